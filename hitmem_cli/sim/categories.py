@@ -88,6 +88,7 @@ _STRUCTURE = [
     _c("Mirror", "structure", (0.6, 0.03, 0.8)),
     _c("Wall", "structure", (1.0, 0.1, 2.5)),
     _c("Floor", "structure", (1.0, 1.0, 0.02)),
+    _c("Ceiling", "structure", (1.0, 1.0, 0.02)),
 ]
 
 _CARRIED = [
@@ -154,7 +155,7 @@ _AGENTS = [
 CATEGORIES: dict[str, CategoryInfo] = {c.name: c for c in _CARRIERS + _STRUCTURE + _CARRIED + _AGENTS}
 CARRIER_CATEGORIES = tuple(c.name for c in _CARRIERS)
 CARRIED_CATEGORIES = tuple(c.name for c in _CARRIED)
-FURNITURE_CATEGORIES = tuple(c.name for c in _CARRIERS + _STRUCTURE if c.name not in ("Wall", "Floor"))
+FURNITURE_CATEGORIES = tuple(c.name for c in _CARRIERS + _STRUCTURE if c.name not in ("Wall", "Floor", "Ceiling"))
 
 # Look-alike categories a realistic detector confuses (used by perception's noise model).
 LOOKALIKES: dict[str, tuple[str, ...]] = {

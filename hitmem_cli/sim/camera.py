@@ -1,0 +1,151 @@
+"""Offscreen RGB, depth and segmentation from a model camera, with intrinsics and pose.
+
+Depth and segmentation come from ONE render pass (segment + id-colour flags, then one ``mjr_readPixels`` of both
+buffers), RGB from a second pass only when asked for: on software GL this is about twice as fast as
+``mujoco.Renderer``'s separate passes (REFERENCE.md section 2). Depth is metric z-depth along the optical axis,
+converted with the same reversed-Z formula ``mujoco.Renderer`` uses. Shadows and MSAA are off unless asked for.
+
+Image conventions: row 0 at the top; camera frame x right, y up, looking along -z; a pixel (u, v) at depth d
+back-projects to ``cam_pos + cam_rot @ [(u + 0.5 - cx) d / f, -(v + 0.5 - cy) d / f, -d]``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from . import gl
+
+gl.configure()
+
+import mujoco  # noqa: E402
+import numpy as np  # noqa: E402
+
+HIDDEN_GROUPS = (2, 3, 4)  # 2: the ego's own body, 3: collision primitives; 5 (ceilings) stays visible
+
+
+@dataclass(frozen=True)
+class CameraView:
+    """One rendered view. Arrays are (H, W[, 3]); units metres; pose in the world frame.
+
+    rgb: uint8 or None when not rendered; depth: float32 z-depth (0 where nothing was hit);
+    geom_ids: int32 MuJoCo geom id per pixel, -1 for background (simulator-internal: ``env`` maps it to object
+    indices before anything leaves ``sim/``).
+    """
+
+    rgb: np.ndarray | None
+    depth: np.ndarray | None
+    geom_ids: np.ndarray | None
+    intrinsics: np.ndarray  # 3x3 K
+    cam_pos: np.ndarray  # (3,)
+    cam_rot: np.ndarray  # (3, 3) camera-to-world rotation (columns: camera x, y, z axes)
+
+
+def intrinsics(width: int, height: int, fovy_deg: float) -> np.ndarray:
+    f = 0.5 * height / np.tan(np.radians(fovy_deg) / 2)
+    return np.array([[f, 0, width / 2], [0, f, height / 2], [0, 0, 1]], dtype=np.float64)
+
+
+class Renderer:
+    """Renders one camera of a model. Use as a context manager or call close()."""
+
+    def __init__(self, model: mujoco.MjModel, *, width: int = 400, height: int = 400, camera: str | int = 0,
+                 shadows: bool = False, hidden_groups=HIDDEN_GROUPS):
+        gl.require_backend()
+        if width > model.vis.global_.offwidth or height > model.vis.global_.offheight:
+            raise ValueError(f"{width}x{height} exceeds the model's offscreen buffer "
+                             f"{model.vis.global_.offwidth}x{model.vis.global_.offheight}")
+        self.model, self.width, self.height = model, width, height
+        self.cam_id = camera if isinstance(camera, int) else mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera)
+        if self.cam_id < 0:
+            raise ValueError(f"camera '{camera}' is not in the model")
+        self._gl = mujoco.GLContext(width, height)
+        self._gl.make_current()
+        self._con = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_100.value)
+        mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN.value, self._con)
+        self._con.readDepthMap = mujoco.mjtDepthMap.mjDEPTH_ZEROFAR
+        self._scene = mujoco.MjvScene(model, maxgeom=max(1000, 2 * model.ngeom))
+        self._scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = shadows
+        self._opt = mujoco.MjvOption()
+        for g in range(len(self._opt.geomgroup)):
+            self._opt.geomgroup[g] = 0 if g in hidden_groups else 1
+        self._cam = mujoco.MjvCamera()
+        self._cam.type = mujoco.mjtCamera.mjCAMERA_FIXED
+        self._cam.fixedcamid = self.cam_id
+        self._rect = mujoco.MjrRect(0, 0, width, height)
+        self._rgb = np.empty((height, width, 3), np.uint8)
+        self._ids = np.empty((height, width, 3), np.uint8)
+        self._zbuf = np.empty((height, width), np.float32)
+        near = model.vis.map.znear * model.stat.extent
+        far = model.vis.map.zfar * model.stat.extent
+        # reversed-Z perspective coefficients, in float32 as OpenGL computes them
+        zn, zf = np.float32(near), np.float32(far)
+        c = -(zf + zn) / (zf - zn)
+        d = -(np.float32(2) * zf * zn) / (zf - zn)
+        self._c, self._d = float(np.float32(-0.5) * c - np.float32(0.5)), float(np.float32(-0.5) * d)
+        self._far = far
+
+    @property
+    def K(self) -> np.ndarray:
+        return intrinsics(self.width, self.height, float(self.model.cam_fovy[self.cam_id]))
+
+    def render(self, data: mujoco.MjData, *, rgb: bool = True, depth: bool = True, seg: bool = True) -> CameraView:
+        """Render the camera's view of ``data`` (kinematics must be current)."""
+        if self._con is None:
+            raise RuntimeError("renderer is closed")
+        self._gl.make_current()
+        mujoco.mjv_updateScene(self.model, data, self._opt, None, self._cam, mujoco.mjtCatBit.mjCAT_ALL.value,
+                               self._scene)
+        out_rgb = out_depth = out_ids = None
+        if rgb:
+            mujoco.mjr_render(self._rect, self._scene, self._con)
+            mujoco.mjr_readPixels(self._rgb, None, self._rect, self._con)
+            out_rgb = np.flipud(self._rgb).copy()
+        if depth or seg:
+            flags = self._scene.flags
+            flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 1
+            flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 1
+            try:
+                mujoco.mjr_render(self._rect, self._scene, self._con)
+                mujoco.mjr_readPixels(self._ids, self._zbuf, self._rect, self._con)
+            finally:
+                flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 0
+                flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 0
+            if depth:
+                z = self._d / (self._zbuf.astype(np.float64) + self._c)
+                z[self._zbuf <= 0] = 0.0  # nothing hit: the far plane maps to zero depth
+                out_depth = np.flipud(z).astype(np.float32)
+            if seg:
+                out_ids = self._decode_ids()
+        rot = data.cam_xmat[self.cam_id].reshape(3, 3).copy()
+        return CameraView(out_rgb, out_depth, out_ids, self.K, data.cam_xpos[self.cam_id].copy(), rot)
+
+    def _decode_ids(self) -> np.ndarray:
+        ids = self._ids.astype(np.int32)
+        segid = ids[..., 0] | (ids[..., 1] << 8) | (ids[..., 2] << 16)
+        n = self._scene.ngeom
+        lut = np.full(n + 1, -1, dtype=np.int32)
+        geom_type = int(mujoco.mjtObj.mjOBJ_GEOM)
+        for k in range(n):
+            g = self._scene.geoms[k]
+            if g.objtype == geom_type and g.segid >= 0:
+                lut[g.segid + 1] = g.objid
+        return np.flipud(lut[np.clip(segid, 0, n)])
+
+    def close(self) -> None:
+        if self._con is not None:
+            self._gl.make_current()
+            self._con.free()
+            self._con = None
+            self._gl.free()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:  # interpreter shutdown: GL may already be gone
+            pass

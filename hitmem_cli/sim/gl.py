@@ -1,0 +1,66 @@
+"""Choosing the OpenGL backend for offscreen rendering, before MuJoCo is imported.
+
+MuJoCo binds its GL backend when ``mujoco`` is first imported (the ``MUJOCO_GL`` variable), so the choice must be
+made before that. A ``MUJOCO_GL`` already set is respected. Otherwise EGL is tried (Mesa's llvmpipe on a CPU, the
+NVIDIA driver on a GPU), then OSMesa, each in a short subprocess so a failing driver cannot break this process;
+the winner is written to ``MUJOCO_GL`` so worker processes inherit it without probing again. If neither works,
+:func:`require_backend` raises one clear error naming the packages to install.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+_PROBE = ("import os; os.environ['MUJOCO_GL'] = {b!r}\n"
+          "from mujoco.rendering.classic.gl_context import GLContext\n"
+          "c = GLContext(8, 8); c.make_current(); c.free()\n")
+_PACKAGES = {"egl": "libegl1 libegl-mesa0 libgl1-mesa-dri", "osmesa": "libosmesa6"}
+_failure: str | None = None
+
+
+class RenderBackendError(RuntimeError):
+    """No offscreen OpenGL backend works on this machine."""
+
+
+def probe(backend: str, timeout_s: float = 60.0) -> str | None:
+    """None if ``backend`` can create a context, else the last line of its error."""
+    try:
+        r = subprocess.run([sys.executable, "-c", _PROBE.format(b=backend)], capture_output=True, text=True,
+                           timeout=timeout_s, env={**os.environ, "MUJOCO_GL": backend})
+    except subprocess.TimeoutExpired:
+        return "timed out"
+    if r.returncode == 0:
+        return None
+    lines = [ln for ln in r.stderr.strip().splitlines() if ln.strip()]
+    return lines[-1] if lines else f"exit code {r.returncode}"
+
+
+def configure() -> str:
+    """Set ``MUJOCO_GL`` if unset: ``egl`` when it works, else ``osmesa``; returns the backend in use."""
+    global _failure
+    if os.environ.get("MUJOCO_GL"):
+        return os.environ["MUJOCO_GL"]
+    if "mujoco" in sys.modules:  # too late to choose; MuJoCo took its default
+        return ""
+    errors = {}
+    for backend in ("egl", "osmesa"):
+        err = probe(backend)
+        if err is None:
+            os.environ["MUJOCO_GL"] = backend
+            return backend
+        errors[backend] = err
+    _failure = "; ".join(f"{b}: {e}" for b, e in errors.items())
+    os.environ["MUJOCO_GL"] = "egl"  # so the import does not try a window system; rendering will raise
+    return ""
+
+
+def require_backend() -> str:
+    """The backend in use; raises RenderBackendError with install advice when none works."""
+    if _failure is not None:
+        raise RenderBackendError(
+            "no offscreen OpenGL backend works (" + _failure + "). Install EGL ("
+            + _PACKAGES["egl"] + ") or OSMesa (" + _PACKAGES["osmesa"] + "), e.g. `apt-get install libosmesa6`, "
+            "or set MUJOCO_GL to a working backend")
+    return os.environ.get("MUJOCO_GL", "")

@@ -1,0 +1,498 @@
+"""Scene spec -> MuJoCo model, with the catalog that maps every geom to an object.
+
+``build_scene`` lays out structure (floors, walls with door openings), furniture (fixed bodies, jointed doors and
+drawers), carried objects (free bodies placed on a free spot of their receptacle's surface), the two agents
+(kinematic mocap bodies: the ego robot with its camera, the human proxy) and lights, compiles the model and
+checks the geometry: furniture inside its room and clear of walls and of each other, spawns free, everything
+reachable. The catalog is ground truth (id, category, role, receptacle kind, surfaces) and stays in ``sim/``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+
+from .assets import AssetModel, build
+from .categories import CATEGORIES, CategoryInfo
+from .mjcf import VISUAL_GROUP, AddedAsset, add_asset, new_spec, yaw_quat
+from .navigation import OccupancyGrid, Rect
+from .spec import SceneError, SceneSpec, load_scene_file, resolve_scene
+
+WALL_T = 0.1
+DOOR_HEIGHT = 2.1
+INTERACT_M = 1.5
+EGO_CAMERA = "ego/camera"
+EGO_CAMERA_HEIGHT = 1.5
+AGENT_GROUP_EGO = 2  # the ego's own body: hidden from its camera
+CEILING_GROUP = 5
+_FLOOR_RGBA = {"kitchen": (0.78, 0.76, 0.7, 1), "living_room": (0.62, 0.47, 0.33, 1),
+               "bedroom": (0.7, 0.6, 0.5, 1), "bathroom": (0.85, 0.87, 0.9, 1)}
+_WALL_RGBA = {"kitchen": (0.93, 0.9, 0.82, 1), "living_room": (0.86, 0.82, 0.74, 1),
+              "bedroom": (0.78, 0.82, 0.88, 1), "bathroom": (0.8, 0.88, 0.86, 1)}
+
+
+@dataclass(frozen=True)
+class SurfaceRef:
+    """A receptacle surface: on body ``body`` (a MuJoCo body name), a rectangle in that body's frame."""
+
+    obj: str
+    name: str
+    kind: str
+    body: str
+    center: tuple[float, float, float]
+    half_extent_m: tuple[float, float]
+    clearance_m: float
+
+
+@dataclass
+class CatalogEntry:
+    """Ground truth about one object in a scene."""
+
+    id: str
+    info: CategoryInfo
+    body: str
+    room: str = ""
+    geoms: list[int] = field(default_factory=list)
+    joint: str | None = None  # the openable's joint
+    open_value: float = 0.0
+    surfaces: list[SurfaceRef] = field(default_factory=list)
+    size_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    @property
+    def category(self) -> str:
+        return self.info.name
+
+    @property
+    def role(self) -> str:
+        return self.info.role
+
+
+class Catalog:
+    """Every object of a scene, and the geom -> object map (``geom_object[g]`` is an index into ``ids``)."""
+
+    def __init__(self, entries: list[CatalogEntry], ngeom: int):
+        self.entries = {e.id: e for e in entries}
+        self.ids = [e.id for e in entries]
+        self.index = {i: k for k, i in enumerate(self.ids)}
+        self.geom_object = np.full(ngeom + 1, -1, dtype=np.int32)  # +1: index -1 (background) maps to -1
+        for k, e in enumerate(entries):
+            self.geom_object[e.geoms] = k
+
+    def __getitem__(self, obj_id: str) -> CatalogEntry:
+        return self.entries[obj_id]
+
+    def __contains__(self, obj_id: str) -> bool:
+        return obj_id in self.entries
+
+    def of_role(self, role: str) -> list[CatalogEntry]:
+        return [e for e in self.entries.values() if e.role == role]
+
+    def object_of_geom(self, geom_id: int) -> str | None:
+        k = self.geom_object[geom_id] if geom_id >= 0 else -1
+        return self.ids[k] if k >= 0 else None
+
+
+@dataclass
+class Scene:
+    """A compiled scene: the spec it came from, the MuJoCo model, its catalog and navigation grid."""
+
+    spec: SceneSpec
+    mjspec: mujoco.MjSpec
+    model: mujoco.MjModel
+    catalog: Catalog
+    grid: OccupancyGrid
+    parents: dict[str, str]  # carried object -> the receptacle it starts on/in
+    parent_surface: dict[str, str]  # carried object -> surface name
+
+    @property
+    def name(self) -> str:
+        return self.spec.name
+
+    def to_xml(self) -> str:
+        return self.mjspec.to_xml()
+
+
+# ---- geometry helpers -------------------------------------------------------------------------------------------
+
+
+def _rot(yaw_deg: float) -> np.ndarray:
+    a = np.radians(yaw_deg)
+    return np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
+
+
+def _footprint(pos, size, yaw_deg) -> Rect:
+    hx, hy = size[0] / 2, size[1] / 2
+    if int(yaw_deg) % 180 == 90:
+        hx, hy = hy, hx
+    return Rect(pos[0] - hx, pos[1] - hy, pos[0] + hx, pos[1] + hy)
+
+
+def _overlap(a: Rect, b: Rect, tol: float = 0.0) -> bool:
+    return a.xmin < b.xmax - tol and b.xmin < a.xmax - tol and a.ymin < b.ymax - tol and b.ymin < a.ymax - tol
+
+
+def _wall_segments(spec: SceneSpec) -> list[tuple[str, float, float, float]]:
+    """Merged wall lines minus door openings: (axis, fixed coordinate, start, end). axis 'x' runs along x."""
+    lines: dict[tuple[str, float], list[tuple[float, float]]] = {}
+    for r in spec.rooms:
+        (x0, y0), (x1, y1) = r.min, r.max
+        for key, iv in ((("x", y0), (x0, x1)), (("x", y1), (x0, x1)), (("y", x0), (y0, y1)), (("y", x1), (y0, y1))):
+            lines.setdefault((key[0], round(key[1], 3)), []).append(iv)
+    merged: dict[tuple[str, float], list[list[float]]] = {}
+    for key, ivs in lines.items():
+        out: list[list[float]] = []
+        for a, b in sorted(ivs):
+            if out and a <= out[-1][1] + 1e-6:
+                out[-1][1] = max(out[-1][1], b)
+            else:
+                out.append([a, b])
+        merged[key] = out
+    for i, d in enumerate(spec.doors):
+        hit = False
+        for (axis, c), ivs in merged.items():
+            along, across = (d.at[0], d.at[1]) if axis == "x" else (d.at[1], d.at[0])
+            if abs(across - c) > WALL_T / 2 + 1e-6:
+                continue
+            for iv in list(ivs):
+                if iv[0] + d.width_m / 2 <= along <= iv[1] - d.width_m / 2:
+                    ivs.remove(iv)
+                    ivs.extend([[iv[0], along - d.width_m / 2], [along + d.width_m / 2, iv[1]]])
+                    hit = True
+                    break
+            if hit:
+                break
+        if not hit:
+            raise SceneError(f"{spec.source}: doors[{i}].at: {d.at} is not on a wall with room for a "
+                             f"{d.width_m} m opening")
+    return [(axis, c, a, b) for (axis, c), ivs in sorted(merged.items()) for a, b in sorted(ivs) if b - a > 1e-6]
+
+
+def _room_of(spec: SceneSpec, x: float, y: float) -> str:
+    for r in spec.rooms:
+        if r.min[0] <= x <= r.max[0] and r.min[1] <= y <= r.max[1]:
+            return r.name
+    return ""
+
+
+# ---- building -----------------------------------------------------------------------------------------------
+
+
+def _add_structure(spec: SceneSpec, mj: mujoco.MjSpec) -> list[CatalogEntry]:
+    entries = []
+    for r in spec.rooms:
+        (x0, y0), (x1, y1) = r.min, r.max
+        name = f"floor_{r.name}"
+        body = mj.worldbody.add_body(name=name)
+        body.add_geom(name=f"{name}/geom", type=mujoco.mjtGeom.mjGEOM_BOX, pos=[(x0 + x1) / 2, (y0 + y1) / 2, -0.01],
+                      size=[(x1 - x0) / 2 + WALL_T / 2, (y1 - y0) / 2 + WALL_T / 2, 0.01],
+                      rgba=list(r.floor_rgba or _FLOOR_RGBA[r.type]), group=VISUAL_GROUP)
+        entries.append(CatalogEntry(name, CATEGORIES["Floor"], name, room=r.name))
+        name = f"ceiling_{r.name}"  # group 5: seen by the ego camera, hidden from overview cameras
+        body = mj.worldbody.add_body(name=name)
+        body.add_geom(name=f"{name}/geom", type=mujoco.mjtGeom.mjGEOM_BOX,
+                      pos=[(x0 + x1) / 2, (y0 + y1) / 2, spec.wall_height_m + 0.01],
+                      size=[(x1 - x0) / 2 + WALL_T / 2, (y1 - y0) / 2 + WALL_T / 2, 0.01],
+                      rgba=[0.96, 0.96, 0.95, 1], group=CEILING_GROUP, contype=0, conaffinity=0)
+        entries.append(CatalogEntry(name, CATEGORIES["Ceiling"], name, room=r.name))
+    h = spec.wall_height_m
+    for k, (axis, c, a, b) in enumerate(_wall_segments(spec)):
+        name = f"wall_{k}"
+        mid, half = (a + b) / 2, (b - a) / 2 + WALL_T / 2
+        if axis == "x":
+            pos, size, probe = [mid, c, h / 2], [half, WALL_T / 2, h / 2], (mid, c + 0.01)
+        else:
+            pos, size, probe = [c, mid, h / 2], [WALL_T / 2, half, h / 2], (c + 0.01, mid)
+        room = _room_of(spec, *probe) or _room_of(spec, probe[0] - 0.02, probe[1] - 0.02)
+        rtype = next((r.type for r in spec.rooms if r.name == room), "living_room")
+        rgba = next((r.wall_rgba for r in spec.rooms if r.name == room and r.wall_rgba), _WALL_RGBA[rtype])
+        body = mj.worldbody.add_body(name=name)
+        body.add_geom(name=f"{name}/geom", type=mujoco.mjtGeom.mjGEOM_BOX, pos=pos, size=size, rgba=list(rgba),
+                      group=VISUAL_GROUP)
+        entries.append(CatalogEntry(name, CATEGORIES["Wall"], name, room=room))
+    for k, d in enumerate(spec.doors):  # lintel above each opening
+        axis = "x" if any(abs(d.at[1] - y) < 1e-3 for r in spec.rooms for y in (r.min[1], r.max[1])) else "y"
+        half = [d.width_m / 2, WALL_T / 2] if axis == "x" else [WALL_T / 2, d.width_m / 2]
+        name = f"lintel_{k}"
+        body = mj.worldbody.add_body(name=name)
+        body.add_geom(name=f"{name}/geom", type=mujoco.mjtGeom.mjGEOM_BOX, pos=[d.at[0], d.at[1], (DOOR_HEIGHT + h) / 2],
+                      size=[*half, (h - DOOR_HEIGHT) / 2], rgba=list(_WALL_RGBA["living_room"]), group=VISUAL_GROUP)
+        entries.append(CatalogEntry(name, CATEGORIES["Wall"], name, room=_room_of(spec, *d.at)))
+    return entries
+
+
+def _surface_refs(obj_id: str, model: AssetModel, added: AddedAsset) -> list[SurfaceRef]:
+    refs = []
+    for link, s in model.surfaces():
+        body = obj_id if link is model.base else f"{obj_id}/{link.name}"
+        refs.append(SurfaceRef(obj_id, s.name, s.kind, body, tuple(s.center), tuple(s.half_extent_m), s.clearance_m))
+    return refs
+
+
+def _surface_world(ref: SurfaceRef, body_pose: dict[str, tuple[np.ndarray, float]]):
+    """World centre (x, y, z) and half extents of a surface, from the static layout (closed joints)."""
+    pos, yaw = body_pose[ref.body]
+    c = np.array(pos) + np.append(_rot(yaw) @ np.array(ref.center[:2]), ref.center[2])
+    hx, hy = ref.half_extent_m
+    if int(round(yaw)) % 180 == 90:
+        hx, hy = hy, hx
+    return c, (hx, hy)
+
+
+def _free_spot(center, half, obj_half, taken: list[Rect], prefer) -> tuple[float, float] | None:
+    """First point on a 2 cm lattice over the surface, nearest ``prefer``, where the object's footprint is free."""
+    axes = []
+    for k in range(2):
+        room = half[k] - obj_half[k]
+        if room <= 0:
+            axes.append(np.array([center[k]]))
+        else:
+            n = int(room / 0.02)
+            axes.append(center[k] + np.arange(-n, n + 1) * 0.02)
+    xs, ys = np.meshgrid(axes[0], axes[1], indexing="ij")
+    pts = np.stack([xs.ravel(), ys.ravel()], axis=1)
+    order = np.lexsort((pts[:, 1], pts[:, 0], np.round(np.hypot(pts[:, 0] - prefer[0], pts[:, 1] - prefer[1]), 4)))
+    for x, y in pts[order]:
+        fp = Rect(x - obj_half[0], y - obj_half[1], x + obj_half[0], y + obj_half[1])
+        if not any(_overlap(fp, t, tol=-0.01) for t in taken):
+            return float(x), float(y)
+    return None
+
+
+HANGING = {("TowelHolder", "Towel"), ("TowelHolder", "HandTowel"), ("TowelHolder", "Cloth")}
+
+
+def _add_agents(spec: SceneSpec, mj: mujoco.MjSpec) -> list[CatalogEntry]:
+    from scipy.spatial.transform import Rotation
+
+    ex, ey, eh = spec.ego_spawn
+    ego = mj.worldbody.add_body(name="ego", mocap=True, pos=[ex, ey, 0], quat=yaw_quat(eh))
+    g = dict(group=AGENT_GROUP_EGO, contype=0, conaffinity=0)
+    ego.add_geom(name="ego/base", type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[0.2, 0.12, 0], pos=[0, 0, 0.14],
+                 rgba=[0.25, 0.27, 0.3, 1], **g)
+    ego.add_geom(name="ego/mast", type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.04, 0.04, 0.65], pos=[-0.08, 0, 0.9],
+                 rgba=[0.7, 0.7, 0.72, 1], **g)
+    ego.add_geom(name="ego/head", type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.06, 0.1, 0.05], pos=[-0.06, 0, 1.5],
+                 rgba=[0.2, 0.5, 0.8, 1], **g)
+    r0 = np.array([[0, 0, -1], [-1, 0, 0], [0, 1, 0]], dtype=float)  # camera looks along body +x, y up
+    q = Rotation.from_matrix(r0).as_quat(scalar_first=True)
+    ego.add_camera(name=EGO_CAMERA, pos=[0.02, 0, EGO_CAMERA_HEIGHT], quat=list(q), fovy=90.0)
+    hx, hy, hh = spec.human_spawn
+    human = mj.worldbody.add_body(name="human", mocap=True, pos=[hx, hy, 0], quat=yaw_quat(hh))
+    skin, shirt, pants = [0.87, 0.7, 0.58, 1], [0.2, 0.45, 0.7, 1], [0.2, 0.2, 0.28, 1]
+    cap = mujoco.mjtGeom.mjGEOM_CAPSULE
+    hg = dict(group=1, contype=0, conaffinity=0)
+    for side in (-1, 1):
+        human.add_geom(name=f"human/leg{side}", type=cap, fromto=[0, 0.09 * side, 0.06, 0, 0.09 * side, 0.85],
+                       size=[0.065, 0, 0], rgba=pants, **hg)
+        human.add_geom(name=f"human/arm{side}", type=cap, fromto=[0, 0.22 * side, 1.42, 0.05, 0.25 * side, 0.9],
+                       size=[0.045, 0, 0], rgba=shirt, **hg)
+    human.add_geom(name="human/torso", type=cap, fromto=[0, 0, 0.95, 0, 0, 1.38], size=[0.17, 0, 0], rgba=shirt, **hg)
+    human.add_geom(name="human/head", type=mujoco.mjtGeom.mjGEOM_SPHERE, pos=[0, 0, 1.6], size=[0.11, 0, 0],
+                   rgba=skin, **hg)
+    return [CatalogEntry("ego", CATEGORIES["Robot"], "ego"), CatalogEntry("human", CATEGORIES["Human"], "human")]
+
+
+def build_scene(spec: SceneSpec) -> Scene:
+    """Compile a validated spec; geometric problems raise SceneError naming the file and the field."""
+    src = spec.source
+    mj = new_spec(spec.name)
+    entries = _add_structure(spec, mj)
+    for i, light in enumerate(spec.lights or _default_lights(spec)):
+        mj.worldbody.add_light(name=f"light_{i}", pos=list(light.pos), dir=[0, 0, -1], castshadow=False,
+                               diffuse=list(light.diffuse), specular=[0.1, 0.1, 0.1])
+
+    body_pose: dict[str, tuple[np.ndarray, float]] = {}
+    models: dict[str, AssetModel] = {}
+    surfaces: dict[str, list[SurfaceRef]] = {}
+    footprints: dict[str, Rect] = {}
+    added_all: dict[str, AddedAsset] = {}
+    room_rects = {r.name: Rect(r.min[0], r.min[1], r.max[0], r.max[1]) for r in spec.rooms}
+
+    def register(obj_id, model, added, pos, yaw):
+        models[obj_id] = model
+        added_all[obj_id] = added
+        body_pose[obj_id] = (np.asarray(pos, dtype=float), yaw)
+        for link in model.links[1:]:
+            lp = np.append(_rot(yaw) @ np.array(link.pos[:2]), link.pos[2])
+            body_pose[f"{obj_id}/{link.name}"] = (np.asarray(pos) + lp, yaw)
+        surfaces[obj_id] = _surface_refs(obj_id, model, added)
+
+    order = sorted(range(len(spec.furniture)), key=lambda i: spec.furniture[i].on is not None)
+    for i in order:
+        f = spec.furniture[i]
+        field_ = f"{src}: furniture[{i}] ({f.id})"
+        model = build(f.category, f.size_m)
+        fp = _footprint(f.pos, model.size_m, f.yaw_deg)
+        z = 0.0
+        if f.on is not None:
+            base = next((s for s in surfaces.get(f.on, []) if s.kind == "on"), None)
+            if base is None:
+                raise SceneError(f"{field_}.on: '{f.on}' has no top to stand on")
+            c, _ = _surface_world(base, body_pose)
+            z = float(c[2])
+        else:
+            inside = [r for r in spec.rooms if _inside(fp, room_rects[r.name], WALL_T / 2)]
+            if not inside:
+                raise SceneError(f"{field_}.pos: footprint {_fmt(fp)} overlaps a wall or lies outside every room")
+            for j, other in footprints.items():
+                if _overlap(fp, other, tol=0.01):
+                    raise SceneError(f"{field_}.pos: footprint {_fmt(fp)} overlaps furniture '{j}'")
+            footprints[f.id] = fp
+        added = add_asset(mj, mj.worldbody, model, f.id, (f.pos[0], f.pos[1], z), f.yaw_deg)
+        register(f.id, model, added, (f.pos[0], f.pos[1], z), f.yaw_deg)
+        entries.append(CatalogEntry(f.id, CATEGORIES[f.category], f.id, room=_room_of(spec, *f.pos),
+                                    size_m=model.size_m))
+
+    parents, parent_surface = _place_objects(spec, mj, surfaces, body_pose, register, entries)
+    entries += _add_agents(spec, mj)
+
+    try:
+        model = mj.compile()
+    except Exception as e:  # MuJoCo's compiler error is already one line
+        raise SceneError(f"{src}: compile: {e}") from None
+    _fill_catalog(model, entries, models, added_all, surfaces)
+    catalog = Catalog(entries, model.ngeom)
+    grid = _grid(spec, footprints)
+    scene = Scene(spec, mj, model, catalog, grid, parents, parent_surface)
+    _check_reachability(scene)
+    return scene
+
+
+def _place_objects(spec, mj, surfaces, body_pose, register, entries):
+    src = spec.source
+    done: set[str] = {f.id for f in spec.furniture}
+    taken: dict[tuple[str, str], list[Rect]] = {}
+    parents: dict[str, str] = {}
+    parent_surface: dict[str, str] = {}
+    pending = list(range(len(spec.objects)))
+    while pending:
+        ready = [i for i in pending if spec.objects[i].receptacle in done]
+        if not ready:
+            i = pending[0]
+            raise SceneError(f"{src}: objects[{i}] ({spec.objects[i].id}): receptacles form a cycle")
+        for i in ready:
+            pending.remove(i)
+            o = spec.objects[i]
+            key = "on" if o.on else "in"
+            field_ = f"{src}: objects[{i}] ({o.id})"
+            model = build(o.category)
+            rec = spec.item(o.receptacle)
+            refs = [s for s in surfaces[o.receptacle] if (s.kind == "on") == (key == "on")]
+            if o.surface is not None:
+                refs = [s for s in refs if s.name == o.surface]
+                if not refs:
+                    names = [s.name for s in surfaces[o.receptacle]]
+                    raise SceneError(f"{field_}.surface: '{o.receptacle}' has no surface '{o.surface}' (has {names})")
+            yaw = (body_pose[o.receptacle][1] + o.yaw_deg) % 360
+            fp0 = _footprint((0, 0), model.size_m, yaw)
+            obj_half = (fp0.xmax, fp0.ymax)
+            spot = None
+            for ref in refs:
+                c, half = _surface_world(ref, body_pose)
+                if ref.kind == "in" and model.size_m[2] > ref.clearance_m + 1e-6:
+                    continue
+                prefer = c[:2] if o.at is None else c[:2] + _rot(body_pose[ref.body][1]) @ np.array(o.at)
+                xy = _free_spot(c[:2], half, obj_half, taken.get((o.receptacle, ref.name), []), prefer)
+                if xy is not None:
+                    spot = (ref, c, xy)
+                    break
+            if spot is None:
+                raise SceneError(f"{field_}.{key}: no free spot {key} '{o.receptacle}' for a {o.category}")
+            ref, c, (x, y) = spot
+            z = float(c[2]) + 0.002
+            if (rec.category, o.category) in HANGING:
+                z = float(c[2]) - model.size_m[2]
+            taken.setdefault((o.receptacle, ref.name), []).append(
+                Rect(x - obj_half[0], y - obj_half[1], x + obj_half[0], y + obj_half[1]))
+            added = add_asset(mj, mj.worldbody, model, o.id, (x, y, z), yaw, free=True)
+            register(o.id, model, added, (x, y, z), yaw)
+            parents[o.id] = o.receptacle
+            parent_surface[o.id] = ref.name
+            entries.append(CatalogEntry(o.id, CATEGORIES[o.category], o.id, room=_room_of(spec, x, y),
+                                        size_m=model.size_m))
+            done.add(o.id)
+    return parents, parent_surface
+
+
+def _fill_catalog(model, entries, models, added_all, surfaces) -> None:
+    for e in entries:
+        a = added_all.get(e.id)
+        names = a.geoms if a is not None else None
+        if names is None:  # structure and agents: every geom of the body
+            bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, e.body)
+            e.geoms = [g for g in range(model.ngeom) if model.geom_bodyid[g] == bid]
+        else:
+            e.geoms = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, n) for n in names]
+        if a is not None and a.joints:
+            link_name, jname = next(iter(a.joints.items()))
+            e.joint = jname
+            e.open_value = next(lk.joint.open for lk in models[e.id].links if lk.name == link_name)
+        e.surfaces = surfaces.get(e.id, [])
+
+
+def _default_lights(spec: SceneSpec):
+    from .spec import LightSpec
+
+    return [LightSpec(pos=((r.min[0] + r.max[0]) / 2, (r.min[1] + r.max[1]) / 2, spec.wall_height_m - 0.1))
+            for r in spec.rooms]
+
+
+def _inside(fp: Rect, room: Rect, margin: float) -> bool:
+    return (fp.xmin >= room.xmin + margin - 1e-6 and fp.ymin >= room.ymin + margin - 1e-6
+            and fp.xmax <= room.xmax - margin + 1e-6 and fp.ymax <= room.ymax - margin + 1e-6)
+
+
+def _fmt(r: Rect) -> str:
+    return f"[{r.xmin:.2f}, {r.ymin:.2f}]-[{r.xmax:.2f}, {r.ymax:.2f}]"
+
+
+def _grid(spec: SceneSpec, footprints: dict[str, Rect]) -> OccupancyGrid:
+    rooms = [Rect(r.min[0], r.min[1], r.max[0], r.max[1]) for r in spec.rooms]
+    openings = []
+    for d in spec.doors:
+        horizontal = any(abs(d.at[1] - y) < 1e-3 for r in spec.rooms for y in (r.min[1], r.max[1]))
+        w, t = d.width_m / 2, 0.5
+        openings.append(Rect(d.at[0] - w, d.at[1] - t, d.at[0] + w, d.at[1] + t) if horizontal
+                        else Rect(d.at[0] - t, d.at[1] - w, d.at[0] + t, d.at[1] + w))
+    return OccupancyGrid.from_footprints(rooms, list(footprints.values()), openings=openings)
+
+
+def _check_reachability(scene: Scene) -> None:
+    spec, grid = scene.spec, scene.grid
+    src = spec.source
+    starts = {}
+    for field_, (x, y, h) in (("ego_spawn", spec.ego_spawn), ("human_spawn", spec.human_spawn)):
+        if int(h) % 90 or abs(h - int(h)) > 0:
+            raise SceneError(f"{src}: {field_}: heading {h} must be a multiple of 90")
+        i, j = grid.cell_of(x, y)
+        cx, cy = grid.center(i, j)
+        if not grid.in_bounds(i, j) or abs(cx - x) > 1e-6 or abs(cy - y) > 1e-6:
+            raise SceneError(f"{src}: {field_}: ({x}, {y}) is not a {grid.step_m} m grid point")
+        if not grid.is_free(i, j):
+            raise SceneError(f"{src}: {field_}: ({x}, {y}) is blocked by furniture or a wall")
+        starts[field_] = (i, j)
+    reach = grid.reachable(starts["ego_spawn"])
+    if starts["human_spawn"] not in reach:
+        raise SceneError(f"{src}: human_spawn: not reachable from ego_spawn")
+    pts = np.array([grid.center(i, j) for i, j in sorted(reach)])
+    for kind, items in (("furniture", spec.furniture), ("objects", spec.objects)):
+        for i, it in enumerate(items):
+            e = scene.catalog[it.id]
+            bid = mujoco.mj_name2id(scene.model, mujoco.mjtObj.mjOBJ_BODY, e.body)
+            xy = scene.model.body_pos[bid][:2] if kind == "objects" else np.array(it.pos)
+            if e.role == "structure":
+                continue
+            half = 0.0 if kind == "objects" else min(e.size_m[:2]) / 2
+            if np.min(np.hypot(*(pts - xy).T)) > INTERACT_M + half - 0.05:
+                raise SceneError(f"{src}: {kind}[{i}] ({it.id}): no reachable grid point within "
+                                 f"{INTERACT_M} m (blocked in by furniture or walls)")
+
+
+def load_scene(name_or_path: str) -> Scene:
+    """Load, validate and compile a scene by name (``kitchen_1``) or path."""
+    return build_scene(load_scene_file(resolve_scene(name_or_path)))
+
+
+__all__ = ["Catalog", "CatalogEntry", "Scene", "SurfaceRef", "build_scene", "load_scene", "EGO_CAMERA"]

@@ -264,7 +264,6 @@ def test_nearest_free():
 #...#
 #####
 """)
-    x0, y0 = g.center(0, 0)
     assert g.nearest_free(*g.center(0, 0)) == (1, 1)
     assert g.nearest_free(*g.center(4, 2)) == (3, 1)
     assert g.nearest_free(*g.center(2, 1)) == (2, 1)
@@ -320,6 +319,8 @@ def test_bad_input_raises_clear_errors():
         execute((0, 0, 0), ["MoveBack"])
     with pytest.raises(ValueError, match="single string"):
         execute((0, 0, 0), "MoveAhead")
+    with pytest.raises(ValueError, match="finite"):
+        g.nearest_free(float("nan"), 0.0)
     with pytest.raises(ValueError, match="at least one room"):
         OccupancyGrid.from_footprints([], [])
     with pytest.raises(ValueError, match="xmin <= xmax"):

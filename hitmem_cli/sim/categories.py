@@ -84,7 +84,7 @@ _STRUCTURE = [
     _c("Television", "structure", (1.1, 0.08, 0.65)),
     _c("FloorLamp", "structure", (0.4, 0.4, 1.6), label="floor lamp"),
     _c("HousePlant", "structure", (0.4, 0.4, 0.9), label="house plant"),
-    _c("Painting", "structure", (0.8, 0.04, 0.6)),
+    _c("Painting", "structure", (0.8, 0.04, 0.6)),  # the panel; it hangs on a wall (furniture.WALL_HUNG)
     _c("Mirror", "structure", (0.6, 0.03, 0.8)),
     _c("Wall", "structure", (1.0, 0.1, 2.5)),
     _c("Floor", "structure", (1.0, 1.0, 0.02)),

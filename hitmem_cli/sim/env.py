@@ -61,9 +61,9 @@ class DynaEnv:
     def __init__(self, scene: str | Scene, *, width: int = 400, height: int = 400, fov_deg: float = 90.0,
                  render_rgb: bool = True, shadows: bool = False):
         self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
-        model = self.scene.model
-        model.cam_fovy[model.camera(EGO_CAMERA).id] = fov_deg
         self.world = World(self.scene)
+        model = self.world.model
+        model.cam_fovy[model.camera(EGO_CAMERA).id] = fov_deg
         self.rules = Rules(self.world)
         self.render_rgb = render_rgb
         self._renderer = Renderer(model, width=width, height=height, camera=EGO_CAMERA, shadows=shadows)

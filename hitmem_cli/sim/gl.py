@@ -13,6 +13,8 @@ import os
 import subprocess
 import sys
 
+from ..errors import HitmemError
+
 _PROBE = ("import os; os.environ['MUJOCO_GL'] = {b!r}\n"
           "from mujoco.rendering.classic.gl_context import GLContext\n"
           "c = GLContext(8, 8); c.make_current(); c.free()\n")
@@ -20,7 +22,7 @@ _PACKAGES = {"egl": "libegl1 libegl-mesa0 libgl1-mesa-dri", "osmesa": "libosmesa
 _failure: str | None = None
 
 
-class RenderBackendError(RuntimeError):
+class RenderBackendError(HitmemError, RuntimeError):
     """No offscreen OpenGL backend works on this machine."""
 
 

@@ -159,6 +159,8 @@ class OccupancyGrid:
 
     def nearest_free(self, x: float, y: float, blocked: Iterable[Cell] = ()) -> Cell | None:
         """The free, non-blocked point nearest to world (x, y), ties to the smallest (i, j); None if none."""
+        if not (math.isfinite(x) and math.isfinite(y)):
+            raise ValueError(f"nearest_free needs finite world coordinates, got ({x!r}, {y!r})")
         mask = self._passable(blocked)
         if not mask.any():
             return None
@@ -260,18 +262,26 @@ def _prepare(grid: OccupancyGrid, start, goals, blocked, goal_headings):
             specs.append((c[0], c[1], g))
             base = (c[0] * ny + c[1]) * 4
             goal_states.update(base + a for a in (range(4) if g == 4 else (g,)))
-    return (si * ny + sj) * 4 + a0, passable.ravel().tolist(), passable.shape, goal_states, specs
+    return (si * ny + sj) * 4 + a0, _move_table(passable), goal_states, specs
 
 
-def _successors(s: int, nx: int, ny: int, passable: list[bool]):
-    """(action, next state) pairs, in ACTIONS order."""
-    cell, a = s >> 2, s & 3
-    i, j = divmod(cell, ny)
-    ni, nj = i + _DELTA[a][0], j + _DELTA[a][1]
-    turns = [("RotateLeft", (cell << 2) | ((a + 1) & 3)), ("RotateRight", (cell << 2) | ((a + 3) & 3))]
-    if 0 <= ni < nx and 0 <= nj < ny and passable[ni * ny + nj]:
-        return [("MoveAhead", ((ni * ny + nj) << 2) | a), *turns]
-    return turns
+def _move_table(passable: np.ndarray) -> list[int]:
+    """move[s]: the state MoveAhead leads to from state s; -1 if the cell ahead is off-grid or impassable."""
+    nx, ny = passable.shape
+    I, J = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
+    padded = np.zeros((nx + 2, ny + 2), bool)
+    padded[1:-1, 1:-1] = passable
+    move = np.empty((nx, ny, 4), dtype=np.int64)
+    for a, (di, dj) in enumerate(_DELTA):
+        ahead = padded[1 + di:nx + 1 + di, 1 + dj:ny + 1 + dj]
+        move[..., a] = np.where(ahead, ((I + di) * ny + J + dj) * 4 + a, -1)
+    return move.ravel().tolist()
+
+
+def _successors(s: int, move: list[int]):
+    """(action, next state) pairs in ACTIONS order; a next state of -1 means the move is impossible."""
+    cell, a = s & ~3, s & 3
+    return ("MoveAhead", move[s]), ("RotateLeft", cell | ((a + 1) & 3)), ("RotateRight", cell | ((a + 3) & 3))
 
 
 def _actions_to(parent: dict, s: int) -> list[str]:
@@ -290,12 +300,12 @@ def plan(grid: OccupancyGrid, start, goals: Iterable[Cell], blocked: Iterable[Ce
     the final heading. Blocked cells (other agents...) are impassable; goals that are blocked, not free or out
     of the grid are never reached, except the start cell itself. Returns [] if the start already is a goal.
     """
-    s0, passable, (nx, ny), goal_states, specs = _prepare(grid, start, goals, blocked, goal_headings)
+    s0, move, goal_states, specs = _prepare(grid, start, goals, blocked, goal_headings)
     if s0 in goal_states:
         return []
     if not goal_states:
         return None
-    h = _heuristic_table((nx, ny), specs).ravel().tolist()
+    h = _heuristic_table(grid.free.shape, specs).ravel().tolist()
     best = {s0: 0}
     parent = {s0: None}
     tie = count()
@@ -307,8 +317,8 @@ def plan(grid: OccupancyGrid, start, goals: Iterable[Cell], blocked: Iterable[Ce
             continue  # stale entry
         if s in goal_states:
             return _actions_to(parent, s)
-        for action, t in _successors(s, nx, ny, passable):
-            if gs + 1 < best.get(t, math.inf):
+        for action, t in _successors(s, move):
+            if t >= 0 and gs + 1 < best.get(t, math.inf):
                 best[t] = gs + 1
                 parent[t] = (s, action)
                 heapq.heappush(heap, (gs + 1 + h[t], h[t], next(tie), t))
@@ -318,15 +328,15 @@ def plan(grid: OccupancyGrid, start, goals: Iterable[Cell], blocked: Iterable[Ce
 def bfs_plan(grid: OccupancyGrid, start, goals: Iterable[Cell], blocked: Iterable[Cell] = (),
              goal_headings: Mapping[Cell, int] | int | None = None) -> list[str] | None:
     """Same contract as :func:`plan`, by plain breadth-first search (the reference for tests)."""
-    s0, passable, (nx, ny), goal_states, _ = _prepare(grid, start, goals, blocked, goal_headings)
+    s0, move, goal_states, _ = _prepare(grid, start, goals, blocked, goal_headings)
     if s0 in goal_states:
         return []
     parent = {s0: None}
     queue = deque([s0])
     while queue and goal_states:
         s = queue.popleft()
-        for action, t in _successors(s, nx, ny, passable):
-            if t not in parent:
+        for action, t in _successors(s, move):
+            if t >= 0 and t not in parent:
                 parent[t] = (s, action)
                 if t in goal_states:
                     return _actions_to(parent, t)

@@ -23,6 +23,7 @@ from .spec import SceneError, SceneSpec, load_scene_file, resolve_scene
 WALL_T = 0.1
 DOOR_HEIGHT = 2.1
 INTERACT_M = 1.5
+AGENT_RADIUS_M = 0.2
 EGO_CAMERA = "ego/camera"
 EGO_CAMERA_HEIGHT = 1.5
 AGENT_GROUP_EGO = 2  # the ego's own body: hidden from its camera
@@ -453,10 +454,11 @@ def _grid(spec: SceneSpec, footprints: dict[str, Rect]) -> OccupancyGrid:
     openings = []
     for d in spec.doors:
         horizontal = any(abs(d.at[1] - y) < 1e-3 for r in spec.rooms for y in (r.min[1], r.max[1]))
-        w, t = d.width_m / 2, 0.5
+        w, t = d.width_m / 2 - AGENT_RADIUS_M, 0.5  # the agent clears the door frame
         openings.append(Rect(d.at[0] - w, d.at[1] - t, d.at[0] + w, d.at[1] + t) if horizontal
                         else Rect(d.at[0] - t, d.at[1] - w, d.at[0] + t, d.at[1] + w))
-    return OccupancyGrid.from_footprints(rooms, list(footprints.values()), openings=openings)
+    return OccupancyGrid.from_footprints(rooms, list(footprints.values()), agent_radius_m=AGENT_RADIUS_M,
+                                         openings=openings)
 
 
 def _check_reachability(scene: Scene) -> None:

@@ -18,6 +18,7 @@ from typing import Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
+from ..errors import HitmemError
 from .categories import CATEGORIES, can_place, category, suggest
 
 SCENE_ROOT = Path(__file__).resolve().parents[2] / "scenes"
@@ -37,7 +38,7 @@ YamlLoader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:true
                                  list("tTfF"))
 
 
-class SceneError(ValueError):
+class SceneError(HitmemError):
     """A bad scene file or name; ``str(err)`` is one line naming the file and the field."""
 
 

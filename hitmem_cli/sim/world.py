@@ -13,6 +13,7 @@ Queries here are ground truth, for the simulator, the external agent, the expert
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 
 import mujoco
@@ -51,7 +52,9 @@ class World:
     """Mutable simulation state of one scene."""
 
     def __init__(self, scene: Scene):
-        self.scene, self.model, self.catalog = scene, scene.model, scene.catalog
+        # a private copy: the world edits the model (camera tilt, collisions of held objects), and several
+        # worlds may share one compiled scene
+        self.scene, self.model, self.catalog = scene, copy.deepcopy(scene.model), scene.catalog
         self.data = mujoco.MjData(self.model)
         m = self.model
         self._body = {e.id: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, e.body) for e in self.catalog.entries.values()}

@@ -6,6 +6,7 @@ rooms:
 furniture:
   - {id: table_1, category: DiningTable, pos: [2.0, 1.5]}
   - {id: cabinet_1, category: Cabinet, pos: [0.75, 2.7], yaw_deg: 0}
+  - {id: tv_1, category: Television, pos: [3.3, 2.85]}
 objects:
   - {id: bowl_1, category: Bowl, on: table_1}
   - {id: apple_1, category: Apple, in: bowl_1}

@@ -1,0 +1,30 @@
+# hitmem: `make demo` runs a small default job, `make test` the test suite. Both install what they need.
+VENV ?= .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+OUT ?= demo
+
+.PHONY: setup test demo bench lint clean
+
+setup: $(STAMP)
+
+$(STAMP): pyproject.toml scripts/setup.sh
+	bash scripts/setup.sh $(VENV)
+	touch $(STAMP)
+
+test: setup
+	$(PY) -m pytest
+
+demo: setup
+	$(VENV)/bin/hitmem scenes list
+	$(VENV)/bin/hitmem scenes render kitchen_1 --out $(OUT)/kitchen_1
+	$(VENV)/bin/hitmem demo --out $(OUT)/episode
+
+bench: setup
+	$(PY) benchmarks/bench_sim.py
+
+lint: setup
+	$(VENV)/bin/ruff check hitmem_cli tests benchmarks
+
+clean:
+	rm -rf $(VENV) $(OUT) .pytest_cache

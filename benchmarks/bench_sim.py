@@ -1,0 +1,98 @@
+"""Rendering and ego-step throughput at 400x400, one scene per category (``make bench``).
+
+For each scene: frames per second of raw ``mujoco.Renderer`` (RGB, depth, segmentation, and all three as three
+passes), of our renderer (RGB pass; the one depth + segmentation pass; all three), and the ego step rate
+(an action, then RGB + depth + segmentation), with its ratio to raw all-three fps. Medians over repeats; nothing
+here asserts a time. Usage: python benchmarks/bench_sim.py [--repeats 5] [--frames 40] [SCENE ...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import statistics
+import time
+
+from hitmem_cli.sim import gl
+
+gl.configure()
+
+import mujoco  # noqa: E402
+
+from hitmem_cli.sim.actions import Action  # noqa: E402
+from hitmem_cli.sim.camera import Renderer  # noqa: E402
+from hitmem_cli.sim.env import DynaEnv  # noqa: E402
+from hitmem_cli.sim.scene import EGO_CAMERA, load_scene  # noqa: E402
+
+DEFAULT = ["kitchen_1", "living_room_1", "bedroom_1", "bathroom_1", "house_4"]
+
+
+def _rate(fn, frames: int, repeats: int) -> float:
+    fn()  # warm up
+    rates = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        for _ in range(frames):
+            fn()
+        rates.append(frames / (time.perf_counter() - t))
+    return statistics.median(rates)
+
+
+def bench_scene(name: str, frames: int, repeats: int) -> dict[str, float]:
+    scene = load_scene(name)
+    env = DynaEnv(scene)
+    env.reset()
+    m, d = env.world.model, env.world.data
+    out = {"geoms": m.ngeom}
+    with mujoco.Renderer(m, 400, 400) as raw:
+        raw.update_scene(d, EGO_CAMERA)
+
+        def mode(depth=False, seg=False):
+            raw.disable_depth_rendering()
+            raw.disable_segmentation_rendering()
+            if depth:
+                raw.enable_depth_rendering()
+            if seg:
+                raw.enable_segmentation_rendering()
+            return raw.render()
+
+        def all_three():
+            raw.update_scene(d, EGO_CAMERA)
+            mode(), mode(depth=True), mode(seg=True)
+
+        out["raw_rgb"] = _rate(lambda: mode(), frames, repeats)
+        out["raw_depth"] = _rate(lambda: mode(depth=True), frames, repeats)
+        out["raw_seg"] = _rate(lambda: mode(seg=True), frames, repeats)
+        out["raw_all3"] = _rate(all_three, frames, repeats)
+    r: Renderer = env._renderer
+    out["rgb"] = _rate(lambda: r.render(d, rgb=True, depth=False, seg=False), frames, repeats)
+    out["depth+seg"] = _rate(lambda: r.render(d, rgb=False), frames, repeats)
+    out["all3"] = _rate(lambda: r.render(d), frames, repeats)
+    actions = [Action("RotateLeft"), Action("RotateLeft"), Action("RotateLeft"), Action("RotateLeft")]
+    k = iter(range(10**9))
+    out["ego_step"] = _rate(lambda: env.step(actions[next(k) % 4]), frames, repeats)
+    out["ratio"] = out["ego_step"] / out["raw_all3"]
+    env.close()
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("scenes", nargs="*", default=DEFAULT)
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--frames", type=int, default=40)
+    args = ap.parse_args()
+    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+          f"MUJOCO_GL={os.environ.get('MUJOCO_GL')}, mujoco {mujoco.__version__}")
+    cols = ["geoms", "raw_rgb", "raw_depth", "raw_seg", "raw_all3", "rgb", "depth+seg", "all3", "ego_step", "ratio"]
+    print("fps at 400x400, median of", args.repeats, "repeats x", args.frames, "frames")
+    print(f"{'scene':<15}" + "".join(f"{c:>11}" for c in cols))
+    for name in args.scenes:
+        row = bench_scene(name, args.frames, args.repeats)
+        print(f"{name:<15}" + "".join(f"{row[c]:>11.2f}" if c == "ratio" else f"{row[c]:>11.0f}" for c in cols),
+              flush=True)
+
+
+if __name__ == "__main__":
+    main()

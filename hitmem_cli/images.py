@@ -1,0 +1,53 @@
+"""Turning depth and segmentation arrays into pictures people can read (PNG writing, colour maps)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+# Turbo colour map, sampled at 9 points and interpolated (Google's turbo; public-domain constants).
+_TURBO = np.array([[48, 18, 59], [70, 107, 227], [40, 187, 236], [49, 242, 153], [162, 252, 60],
+                   [237, 208, 58], [251, 128, 34], [208, 47, 4], [122, 4, 3]], dtype=np.float64)
+
+
+def colorize_depth(depth: np.ndarray, max_m: float | None = None) -> np.ndarray:
+    """(H, W) metres -> (H, W, 3) uint8, near = blue, far = red, no hit = black."""
+    hit = depth > 0
+    top = max_m or (float(depth[hit].max()) if hit.any() else 1.0)
+    t = np.clip(depth / max(top, 1e-6), 0, 1) * (len(_TURBO) - 1)
+    lo = np.floor(t).astype(int).clip(0, len(_TURBO) - 2)
+    frac = (t - lo)[..., None]
+    rgb = _TURBO[lo] * (1 - frac) + _TURBO[lo + 1] * frac
+    rgb[~hit] = 0
+    return rgb.astype(np.uint8)
+
+
+def colorize_labels(seg: np.ndarray) -> np.ndarray:
+    """(H, W) int labels -> (H, W, 3) uint8 with a distinct, stable colour per label; -1 is black."""
+    ids = np.unique(seg)
+    lut_keys = ids[ids >= 0]
+    hues = (lut_keys * 0.61803398875) % 1.0
+    cols = np.stack([_hsv(h, 0.65 + 0.35 * ((k * 7) % 3) / 2, 0.95) for h, k in zip(hues, lut_keys)]) \
+        if len(lut_keys) else np.zeros((0, 3))
+    out = np.zeros((*seg.shape, 3), dtype=np.uint8)
+    for k, c in zip(lut_keys, cols):
+        out[seg == k] = c
+    return out
+
+
+def _hsv(h: float, s: float, v: float) -> np.ndarray:
+    i = int(h * 6) % 6
+    f = h * 6 - int(h * 6)
+    p, q, t = v * (1 - s), v * (1 - f * s), v * (1 - (1 - f) * s)
+    r, g, b = [(v, t, p), (q, v, p), (p, v, t), (p, q, v), (t, p, v), (v, p, q)][i]
+    return (np.array([r, g, b]) * 255).astype(np.uint8)
+
+
+def save_png(path: str | Path, image: np.ndarray) -> Path:
+    from PIL import Image
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    Image.fromarray(image).save(path)
+    return path

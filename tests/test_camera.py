@@ -1,0 +1,54 @@
+"""The one-pass depth + segmentation renderer against mujoco.Renderer, and back-projection geometry."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from hitmem_cli.sim.camera import Renderer, intrinsics
+from hitmem_cli.sim.scene import EGO_CAMERA
+
+
+def test_depth_and_segmentation_match_mujoco_renderer(tiny_scene):
+    m = tiny_scene.model
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    with Renderer(m, camera=EGO_CAMERA, hidden_groups=(2, 3, 4, 5)) as r:
+        view = r.render(d)
+    with mujoco.Renderer(m, 400, 400) as ref:  # mujoco's default options also hide groups 3-5
+        ref.update_scene(d, EGO_CAMERA)
+        ref.enable_depth_rendering()
+        depth = ref.render()
+        ref.enable_segmentation_rendering()
+        seg = ref.render()
+    hit = view.depth > 0
+    assert hit.mean() > 0.5
+    np.testing.assert_allclose(view.depth[hit], depth[hit], atol=1e-3)
+    assert (view.geom_ids == np.where(seg[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM), seg[..., 0], -1)).mean() > 0.999
+
+
+def test_rgb_is_off_when_not_asked_for(tiny_scene):
+    d = mujoco.MjData(tiny_scene.model)
+    mujoco.mj_forward(tiny_scene.model, d)
+    with Renderer(tiny_scene.model, camera=EGO_CAMERA) as r:
+        v = r.render(d, rgb=False)
+    assert v.rgb is None and v.depth is not None and v.geom_ids is not None
+
+
+def test_floor_pixels_back_project_to_height_zero(tiny_env):
+    obs, *_ = tiny_env.step(__import__("hitmem_cli.sim.actions", fromlist=["Action"]).Action("LookDown"))
+    floor = [tiny_env.scene.catalog.index[e.id] for e in tiny_env.scene.catalog.entries.values()
+             if e.category == "Floor"]
+    vs, us = np.nonzero(np.isin(obs.seg, floor))
+    assert len(us) > 1000
+    K = obs.intrinsics
+    z = obs.depth[vs, us]
+    cam_pts = np.stack([(us + 0.5 - K[0, 2]) * z / K[0, 0], -(vs + 0.5 - K[1, 2]) * z / K[1, 1], -z], axis=1)
+    world = obs.cam_pos + cam_pts @ obs.cam_rot.T
+    np.testing.assert_allclose(world[:, 2], 0.0, atol=0.01)
+    assert abs(obs.cam_pos[2] - 1.5) < 1e-6
+
+
+def test_intrinsics_for_a_90_degree_camera():
+    K = intrinsics(400, 400, 90.0)
+    assert np.isclose(K[0, 0], 200.0) and np.isclose(K[1, 1], 200.0) and K[0, 2] == 200 and K[1, 2] == 200

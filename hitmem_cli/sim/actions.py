@@ -187,7 +187,7 @@ class Rules:
 
     def open_close(self, obj_id: str, want_open: bool) -> ActionResult:
         w = self.world
-        if not w.catalog[obj_id].info.openable or obj_id not in w._joint_adr:
+        if not w.is_openable(obj_id):
             return fail("not openable")
         if w.is_open(obj_id) == want_open:
             return fail("already open" if want_open else "already closed")

@@ -18,8 +18,7 @@ from dataclasses import replace
 import numpy as np
 import trimesh
 
-from .assets import (AssetModel, Joint, Link, Part, Surface, box, builder, cyl, hollow_cylinder, lathe,
-                     mesh_part)
+from .assets import AssetModel, Joint, Link, Part, Surface, box, builder, cyl, hollow_cylinder, lathe, mesh_part
 
 RED = (0.8, 0.1, 0.1, 1.0)
 CERAMIC = (0.9, 0.88, 0.8, 1.0)
@@ -34,9 +33,9 @@ CARDBOARD = (0.72, 0.55, 0.36, 1.0)
 SCREEN = (0.08, 0.12, 0.2, 1.0)
 GHOST = (0.5, 0.5, 0.5, 1.0)  # colour of collision-only parts (never drawn)
 
-# Terry-cloth thickness of Towel and HandTowel: their fold's inner top (what rests on a bar) is this far below
-# size z, because the fold itself must stay inside the size box.
-TOWEL_CLOTH_M = 0.004
+# Cloth thickness of Towel and HandTowel. The fold's inner top, which rests on a towel-holder bar, is at size z
+# (scene.py hangs them at bar height minus size z), so the fold itself rises this much above the size box.
+TOWEL_CLOTH_M = 0.003
 
 
 # ---- shared helpers -------------------------------------------------------------------------------------------
@@ -95,18 +94,14 @@ def _lathe_along(profile, p0, direction, rgba, *, sections=24, spin_deg=0.0) -> 
 def _rod(p0, p1, r0, r1, rgba, sections=16) -> Part:
     """A visual tapered rod (a cone when r1 = 0) from p0 to p1."""
     length = float(np.linalg.norm(np.subtract(p1, p0)))
-    return _lathe_along([(0, 0), (r0, 0), (r1, length), (0, length)], p0, np.subtract(p1, p0), rgba,
-                        sections=sections)
+    return _lathe_along([(0, 0), (r0, 0), (r1, length), (0, length)], p0, np.subtract(p1, p0), rgba, sections=sections)
 
 
 def _sweep(path, plane_normal, section, rgba) -> Part:
     """A visual tube: the 2-D ``section`` (offsets along the path's in-plane normal and along ``plane_normal``)
     swept along a planar polyline ``path`` and capped at both ends (mug handles, a towel's fold)."""
-    path = np.asarray(path, float)
-    sec = np.asarray(section, float)
-    b = np.asarray(plane_normal, float)
-    tang = np.gradient(path, axis=0)
-    nrm = np.cross(b, tang)
+    path, sec, b = np.asarray(path, float), np.asarray(section, float), np.asarray(plane_normal, float)
+    nrm = np.cross(b, np.gradient(path, axis=0))
     nrm /= np.linalg.norm(nrm, axis=1, keepdims=True)
     n, k = len(path), len(sec)
     verts = (path[:, None, :] + sec[None, :, :1] * nrm[:, None, :] + sec[None, :, 1:] * b).reshape(-1, 3)
@@ -119,6 +114,17 @@ def _sweep(path, plane_normal, section, rgba) -> Part:
     for j in range(k):
         faces += [(n * k, (j + 1) % k, j), (n * k + 1, (n - 1) * k + j, (n - 1) * k + (j + 1) % k)]
     return _mesh(trimesh.Trimesh(verts, faces, process=True), rgba)
+
+
+def _smooth(points, iterations=3) -> np.ndarray:
+    """Chaikin corner cutting of an open polyline (end points kept): smooth lathe profiles from a few points."""
+    p = np.asarray(points, float)
+    for _ in range(iterations):
+        q = np.empty((2 * len(p) - 2, p.shape[1]))
+        q[0::2] = 0.75 * p[:-1] + 0.25 * p[1:]
+        q[1::2] = 0.25 * p[:-1] + 0.75 * p[1:]
+        p = np.vstack([p[:1], q, p[-1:]])
+    return p
 
 
 def _circle(r, n=10):
@@ -139,18 +145,16 @@ def _plate(poly_xy, z0, z1, rgba) -> Part:
     return _mesh(trimesh.Trimesh(verts, faces, process=True), rgba)
 
 
-def _unit_sphere(subdiv=3) -> np.ndarray:
-    return trimesh.creation.icosphere(subdivisions=subdiv).vertices
-
-
-def _blob(half, rgba, *, e_xy=0.3, e_z=0.5, pos=(0.0, 0.0, 0.0), subdiv=3, shape_z=None) -> Part:
-    """A visual rounded slab (superellipsoid) with half extents ``half`` standing on pos: exponents below 1 make
-    it boxier (soap, pillow, bread). ``shape_z(xn, yn)`` in [0, 1] may thin it towards the edges."""
+def _blob(half, rgba, *, e_xy=0.3, e_z=(0.5, 0.5), pos=(0.0, 0.0, 0.0), subdiv=3, shape_z=None) -> Part:
+    """A visual rounded slab (superellipsoid) with half extents ``half`` standing on pos. Exponents below 1 make
+    it boxier (soap, pillow); e_xy may be (x, y), and e_z = (bottom, top) gives a loaf a flat base and a domed
+    top. ``shape_z(u)`` may reshape the unit heights u[:, 2] in [-1, 1] (a pillow's puff, a cloth's folds)."""
     s = trimesh.creation.icosphere(subdivisions=subdiv)
     v = s.vertices
-    u = np.sign(v) * np.abs(v) ** np.array([e_xy, e_xy, e_z])
+    ex, ey = np.broadcast_to(e_xy, 2)
+    u = np.sign(v) * np.abs(v) ** np.c_[np.full(len(v), ex), np.full(len(v), ey), np.where(v[:, 2] < 0, *e_z)]
     if shape_z is not None:
-        u[:, 2] *= shape_z(u[:, 0], u[:, 1])
+        u[:, 2] = shape_z(u)
     s.vertices = u * np.asarray(half) + np.asarray(pos) + [0, 0, half[2]]
     return _mesh(s, rgba)
 
@@ -171,7 +175,7 @@ def _basin(r_bottom, r_top, height, wall, floor, *, at=(0.0, 0.0), rings=2) -> l
     pulled in by wall/2 because hollow_cylinder's rotated wall boxes reach that far past the radius they get."""
     parts = [cyl((0, 0, floor / 2), r_bottom - wall / 2, floor / 2, GHOST, visual=False)]
     zs = np.linspace(0.0, height, rings + 1)
-    for z0, z1 in zip(zs[:-1], zs[1:]):
+    for z0, z1 in zip(zs[:-1], zs[1:], strict=True):
         r = r_bottom + (r_top - r_bottom) * z0 / height
         parts += hollow_cylinder(r - wall / 2, z1 - z0, wall, 0.001, GHOST, segments=12, z0=z0)[1:]
     return _moved(parts, at[0], at[1])
@@ -197,24 +201,21 @@ def apple(size):
 def tomato(size):
     rx, ry, h = size[0] / 2, size[1] / 2, size[2] - 0.003
     parts = [Part("ellipsoid", (rx, ry, h / 2), (0, 0, h / 2), rgba=(0.9, 0.2, 0.08, 1))]
-    for k in range(5):  # the green calyx star on top
-        a = 72 * k
-        d = 0.008
-        parts.append(_look("box", (0.008, 0.0025, 0.001), (d * np.cos(np.radians(a)), d * np.sin(np.radians(a)),
-                                                            h + 0.0005), LEAF, (0, 12, a)))
+    for a in np.radians(np.arange(0, 360, 72)):  # the green calyx star on top
+        parts.append(_look("box", (0.008, 0.0025, 0.001), (0.008 * np.cos(a), 0.008 * np.sin(a), h + 0.0005), LEAF,
+                           (0, 12, np.degrees(a))))
     parts.append(_rod((0, 0, h - 0.004), (0, 0, size[2]), 0.002, 0.0015, LEAF))
     return _model("Tomato", size, parts)
 
 
 @builder("Egg")
 def egg(size):
-    a, h = size[0] / 2, size[2]
+    a, h = min(size[:2]) / 2, size[2]
     t = np.linspace(0, np.pi, 25)
     r = np.sin(t) * (1 - 0.14 * np.cos(t))  # broad end down, narrow end up
     profile = np.c_[a * r / r.max(), h / 2 * (1 - np.cos(t))]
     profile[[0, -1], 0] = 0
-    parts = [lathe(profile, (0.93, 0.85, 0.72, 1)),
-             _hidden("ellipsoid", (a * 0.95, size[1] / 2 * 0.95, h / 2), (0, 0, h / 2)),
+    parts = [lathe(profile, (0.93, 0.85, 0.72, 1)), _hidden("ellipsoid", (a * 0.95, a * 0.95, h / 2), (0, 0, h / 2)),
              _hidden("cylinder", (0.35 * a, 0.0015), (0, 0, 0.0015))]  # a flat base so the egg stands
     return _model("Egg", size, parts)
 
@@ -247,12 +248,9 @@ def bread(size):
     hx, hy, h = size[0] / 2, size[1] / 2, size[2]
     crust = (0.72, 0.48, 0.22, 1)
     # low exponent along x: square-ended loaf; the top is domed across y
-    parts = [_blob((hx, hy, h / 2), crust, e_xy=0.25, e_z=0.45),
+    parts = [_blob((hx, hy, h / 2), crust, e_xy=(0.25, 0.6), e_z=(0.2, 0.85)),
              _hidden("box", (hx * 0.92, hy * 0.88, h * 0.3), (0, 0, h * 0.3)),
              _hidden("ellipsoid", (hx * 0.95, hy * 0.92, h * 0.5), (0, 0, h * 0.5))]
-    for k in (-1, 0, 1):  # baker's slashes
-        parts.append(_look("box", (0.012, hy * 0.45, 0.003), (k * hx * 0.45, 0, h - 0.0045), (0.5, 0.3, 0.12, 1),
-                           (0, 0, 35)))
     return _model("Bread", size, parts)
 
 
@@ -261,7 +259,7 @@ def bread(size):
 
 @builder("Bowl")
 def bowl(size):
-    r, h = size[0] / 2, size[2]
+    r, h = min(size[:2]) / 2, size[2]
     floor = 0.008
     vis = lathe([(0, 0), (r * 0.55, 0), (r, h), (r - 0.006, h), (r * 0.5, floor), (0, floor)], CERAMIC)
     parts = [vis] + _basin(r * 0.6, r * 0.95, h, 0.006, floor)
@@ -270,7 +268,7 @@ def bowl(size):
 
 @builder("Cup")
 def cup(size):
-    r_top, h = size[0] / 2, size[2]
+    r_top, h = min(size[:2]) / 2, size[2]
     r_bot, wall, floor = r_top * 0.72, 0.003, 0.006
     vis = lathe([(0, 0), (r_bot, 0), (r_top, h), (r_top - wall, h), (r_bot - wall, floor), (0, floor)],
                 (0.75, 0.85, 0.92, 1))
@@ -290,9 +288,8 @@ def mug(size):
     zc, hz = h * 0.52, h * 0.3
     path = np.c_[cx + r - 0.003 + (reach + 0.003) * np.cos(a), np.zeros_like(a), zc + hz * np.sin(a)]
     handle = _sweep(path, (0, 1, 0), _circle(grip), glaze)
-    x_out = size[0] / 2 - grip
     parts = [_moved([body], cx)[0], handle, *_basin(r, r, h, 0.005, floor, at=(cx, 0), rings=1),
-             _hidden("box", (grip, grip, hz), (x_out, 0, zc)),
+             _hidden("box", (grip, grip, hz), (size[0] / 2 - grip, 0, zc)),
              _hidden("box", (reach / 2, grip * 0.8, grip * 0.8), (cx + r + reach / 2, 0, zc + hz)),
              _hidden("box", (reach / 2, grip * 0.8, grip * 0.8), (cx + r + reach / 2, 0, zc - hz))]
     return _model("Mug", size, parts, [_basin_surface((cx, 0), floor, r * 0.5, h - floor)])
@@ -300,12 +297,15 @@ def mug(size):
 
 @builder("Plate")
 def plate(size):
-    r, h = size[0] / 2, size[2]
+    r, h = min(size[:2]) / 2, size[2]
     top, flat = 0.4 * h, 0.68 * r  # the food-bearing face and its radius; the rim rises outside it
     vis = lathe([(0, 0), (flat * 0.85, 0), (flat * 0.9, top * 0.6), (r, h * 0.92), (r, h), (r - 0.004, h),
                  (flat, top), (0, top)], WHITE, sections=32)
+    # a coloured band on the rim, so the plate reads as one from above
+    band = trimesh.creation.torus(0.88 * r, 0.0015, major_sections=48, minor_sections=6)
+    band.apply_translation([0, 0, top + (h * 0.92 - top) * (0.88 * r - flat) / (r - flat) + 0.0006])
     rim = hollow_cylinder(r - 0.006, h - top * 0.6, 0.008, 0.001, GHOST, segments=16, z0=top * 0.6)[1:]
-    parts = [vis, cyl((0, 0, top / 2), flat, top / 2, GHOST, visual=False), *rim]
+    parts = [vis, _mesh(band, (0.2, 0.35, 0.6, 1)), cyl((0, 0, top / 2), flat, top / 2, GHOST, visual=False), *rim]
     return _model("Plate", size, parts, [Surface("top", "on", (0, 0, top), (flat * 0.7, flat * 0.7))])
 
 
@@ -342,7 +342,7 @@ def pan(size):
     z0, z1 = h * 0.7, size[2] - 0.008
     pitch = -np.degrees(np.arctan2(z1 - z0, x1 - x0))
     half = (np.hypot(x1 - x0, z1 - z0) / 2, 0.013, 0.006)
-    handle = _blob(np.array(half) * 0.999, WOOD, e_xy=0.35, e_z=0.6)
+    handle = _blob(np.array(half) * 0.999, WOOD, e_xy=0.35, e_z=(0.6, 0.6))
     handle = replace(handle, mesh=handle.mesh.apply_translation([0, 0, -half[2]]),
                      pos=((x0 + x1) / 2, 0, (z0 + z1) / 2), euler_deg=(0, pitch, 0))
     parts = [_moved([body], cx)[0], handle, *_basin(r_bot, r_top, h, 0.006, floor, at=(cx, 0)),
@@ -353,23 +353,24 @@ def pan(size):
 @builder("Kettle")
 def kettle(size):
     r, h = size[1] / 2, size[2]
+    cx = size[0] / 2 - r  # the body sits at +x so the spout has room at -x
     enamel = (0.75, 0.15, 0.12, 1)
-    shoulder, top = h * 0.55, h * 0.72
-    body = lathe([(0, 0), (r - 0.006, 0), (r, 0.01), (r, shoulder), (r * 0.75, top - 0.01), (r * 0.45, top),
-                  (0, top)], enamel, sections=32)
-    spout0 = np.array([-r * 0.8, 0, h * 0.2])
-    spout1 = np.array([-size[0] / 2 + 0.008, 0, h * 0.62])
+    top = h * 0.66
+    body = lathe(_smooth([(0, 0), (r * 0.9, 0), (r, h * 0.06), (r, h * 0.25), (r * 0.85, h * 0.48),
+                          (r * 0.5, top - 0.004), (r * 0.45, top), (0, top)]), enamel, sections=32)
+    spout0 = np.array([cx - r * 0.7, 0, h * 0.15])
+    spout1 = np.array([-size[0] / 2 + 0.008, 0, h * 0.55])
     a = np.linspace(np.pi, 0, 17)
-    hx, hz = r * 0.55, h - top - 0.012
-    path = np.c_[hx * np.cos(a), np.zeros_like(a), top - 0.01 + hz * np.sin(a)]
-    parts = [body, _rod(spout0, spout1, 0.016, 0.007, enamel),
+    hx, hz = r * 0.6, h - top - 0.01
+    path = np.c_[cx + hx * np.cos(a), np.zeros_like(a), top - 0.02 + (hz + 0.012) * np.sin(a)]
+    parts = [_moved([body], cx)[0], _rod(spout0, spout1, 0.017, 0.007, enamel),
              _sweep(path, (0, 1, 0), _circle(0.008), BLACK),
-             _look("cylinder", (r * 0.45 - 0.002, 0.003), (0, 0, top + 0.002), BLACK),  # lid rim
-             _look("sphere", (0.01,), (0, 0, top + 0.009), BLACK),  # lid knob
-             _hidden("cylinder", (r * 0.98, shoulder / 2), (0, 0, shoulder / 2)),
-             _hidden("cylinder", (r * 0.7, (top - shoulder) / 2), (0, 0, (shoulder + top) / 2)),
+             _look("cylinder", (r * 0.42, 0.003), (cx, 0, top + 0.002), BLACK),  # lid
+             _look("sphere", (0.01,), (cx, 0, top + 0.01), BLACK),  # lid knob
+             _hidden("cylinder", (r * 0.98, h * 0.2), (cx, 0, h * 0.2)),
+             _hidden("cylinder", (r * 0.7, (top - h * 0.4) / 2), (cx, 0, (top + h * 0.4) / 2)),
              _along("capsule", spout0, spout1 + [0.004, 0, -0.004], 0.01),
-             _hidden("box", (hx, 0.008, 0.008), (0, 0, h - 0.012))]
+             _hidden("box", (hx * 0.7, 0.008, 0.008), (cx, 0, h - 0.01))]
     return _model("Kettle", size, parts)
 
 
@@ -380,7 +381,7 @@ def _handle(x0, x1, width, height, rgba) -> list[Part]:
     """A rounded handle lying along x from x0 to x1 on the floor, and its collision box."""
     half = ((x1 - x0) / 2, width / 2, height / 2)
     mid = ((x0 + x1) / 2, 0, 0)
-    return [_blob(half, rgba, e_xy=0.4, e_z=0.6, pos=mid), _hidden("box", half, (mid[0], 0, half[2]))]
+    return [_blob(half, rgba, e_xy=0.4, e_z=(0.6, 0.6), pos=mid), _hidden("box", half, (mid[0], 0, half[2]))]
 
 
 def _flat(x0, x1, width, thick=0.003) -> Part:
@@ -408,7 +409,7 @@ def butter_knife(size):
     a = np.linspace(np.pi / 2, 3 * np.pi / 2, 9)
     tip = np.c_[-L / 2 + w * 0.42 + w * 0.42 * np.cos(a), w * 0.42 * np.sin(a)]  # rounded, blunt end
     blade = [(xh, w * 0.3), *[tuple(p) for p in tip], (xh, -w * 0.3)]
-    parts = [_plate(blade, 0.0, 0.002, STEEL), _flat(-L / 2, xh, w * 0.8),
+    parts = [_plate(blade, 0.0005, 0.0022, STEEL), _flat(-L / 2, xh, w * 0.8),
              *_handle(xh - 0.005, L / 2, w * 0.7, h * 0.75, STEEL)]
     return _model("ButterKnife", size, parts)
 
@@ -419,32 +420,31 @@ def fork(size):
     x_neck, x_tines = -L / 2 + 0.075, -L / 2 + 0.035
     head = [(x_neck + 0.01, -0.003), (x_neck + 0.01, 0.003), (x_neck - 0.01, w * 0.42), (x_tines, w * 0.48),
             (x_tines, -w * 0.48), (x_neck - 0.01, -w * 0.42)]
-    parts = [_plate(head, 0.0, 0.002, STEEL),
+    parts = [_plate(head, 0.0005, 0.0022, STEEL),
              _plate([(x_neck, -0.003), (L / 2 - 0.025, -w * 0.36), (L / 2, -w * 0.25), (L / 2, w * 0.25),
-                     (L / 2 - 0.025, w * 0.36), (x_neck, 0.003)], 0.0, 0.0025, STEEL),
+                     (L / 2 - 0.025, w * 0.36), (x_neck, 0.003)], 0.0005, 0.0027, STEEL),
              _flat(-L / 2, x_neck, w), _flat(x_neck, L / 2, w * 0.7)]
     tine_w = w * 0.96 / 7  # four tines, three gaps
     for k in range(4):
         y = -w * 0.48 + tine_w * (2 * k + 0.5)
-        parts.append(_look("box", ((x_tines + L / 2) / 2 + 0.001, tine_w / 2, 0.001),
-                           ((x_tines - L / 2) / 2, y, 0.001), STEEL))
+        parts.append(_look("box", ((x_tines + L / 2) / 2 + 0.001, tine_w / 2, 0.0008),
+                           ((x_tines - L / 2) / 2, y, 0.0013), STEEL))
     return _model("Fork", size, parts)
 
 
 @builder("Spoon")
 def spoon(size):
     L, w, h = size
-    rx, ry = 0.028, w / 2
+    rx, ry = 0.155 * L, w / 2
     cx = -L / 2 + rx
-    dish = trimesh.creation.revolve([(0, 0), (0.6, 0.12), (1, 0.55), (0.93, 0.55), (0.55, 0.2), (0, 0.1)],
-                                    sections=24)
+    dish = trimesh.creation.revolve([(0, 0), (0.6, 0.12), (1, 0.55), (0.93, 0.55), (0.55, 0.2), (0, 0.1)], sections=24)
     dish.apply_scale([rx, ry, 0.012 / 0.55])
     x_end = cx + rx - 0.003
     parts = [_mesh(dish.apply_translation([cx, 0, 0]), STEEL),
              # the neck climbs from the handle on the floor to the bowl's rim
              _look("box", (0.016, 0.0035, 0.0012), (x_end + 0.014, 0, 0.0065), STEEL, (0, 22, 0)),
              _plate([(x_end + 0.025, -0.003), (L / 2 - 0.02, -w * 0.3), (L / 2, -w * 0.2), (L / 2, w * 0.2),
-                     (L / 2 - 0.02, w * 0.3), (x_end + 0.025, 0.003)], 0.0, 0.0025, STEEL),
+                     (L / 2 - 0.02, w * 0.3), (x_end + 0.025, 0.003)], 0.0005, 0.0027, STEEL),
              _hidden("box", (rx * 0.8, ry * 0.7, 0.003), (cx, 0, 0.003)), _flat(x_end + 0.025, L / 2, w * 0.5)]
     return _model("Spoon", size, parts)
 
@@ -458,10 +458,10 @@ def spatula(size):
     strip = w * 0.9 / (2 * n_strips - 1)
     for k in range(n_strips):
         y = -w * 0.45 + strip * (2 * k + 0.5)
-        parts.append(_look("box", (0.045, strip / 2, 0.0012), (x_head - 0.06, y, 0.0012), BLACK))
-    parts += [_look("box", (0.007, w * 0.47, 0.0014), (x_head - 0.01, 0, 0.0014), BLACK),
+        parts.append(_look("box", (0.045, strip / 2, 0.001), (x_head - 0.06, y, 0.0015), BLACK))
+    parts += [_look("box", (0.007, w * 0.47, 0.0012), (x_head - 0.01, 0, 0.0017), BLACK),
               _plate([(x_head - 0.005, -w * 0.3), (x_head - 0.005, w * 0.3), (x_head + 0.04, 0.008),
-                      (x_head + 0.04, -0.008)], 0.0, 0.003, BLACK),
+                      (x_head + 0.04, -0.008)], 0.0005, 0.003, BLACK),
               *_handle(x_head + 0.035, L / 2, 0.024, h, WOOD)]
     return _model("Spatula", size, parts)
 
@@ -471,13 +471,12 @@ def spatula(size):
 
 def _shaker(size, cap_rgba):
     """Salt and pepper shakers are the same glass body; only the cap colour tells them apart."""
-    r, h = size[0] / 2, size[2]
+    r, h = min(size[:2]) / 2, size[2]
     hb = h * 0.72
     glass = (0.85, 0.88, 0.9, 1)
     cap = lathe([(0, hb - 0.004), (r * 0.9, hb - 0.004), (r * 0.9, h - 0.008), (r * 0.6, h), (0, h)], cap_rgba)
-    parts = [lathe([(0, 0), (r, 0), (r, hb * 0.15), (r * 0.85, hb * 0.6), (r * 0.92, hb), (0, hb)], glass),
-             cap, _hidden("cylinder", (r * 0.95, h / 2), (0, 0, h / 2))]
-    return parts
+    return [lathe([(0, 0), (r, 0), (r, hb * 0.15), (r * 0.85, hb * 0.6), (r * 0.92, hb), (0, hb)], glass),
+            cap, _hidden("cylinder", (r * 0.95, h / 2), (0, 0, h / 2))]
 
 
 @builder("SaltShaker")
@@ -494,7 +493,7 @@ def pepper_shaker(size):
 def dish_sponge(size):
     hx, hy, h = size[0] / 2, size[1] / 2, size[2]
     foam = h * 0.72
-    parts = [_blob((hx, hy, foam / 2), (0.95, 0.82, 0.2, 1), e_xy=0.15, e_z=0.25),
+    parts = [_blob((hx, hy, foam / 2), (0.95, 0.82, 0.2, 1), e_xy=0.15, e_z=(0.25, 0.25)),
              box((0, 0, (foam + h) / 2), (hx * 0.99, hy * 0.99, (h - foam) / 2), (0.15, 0.5, 0.25, 1), collide=False),
              _hidden("box", (hx, hy, h / 2), (0, 0, h / 2))]
     return _model("DishSponge", size, parts)
@@ -527,7 +526,7 @@ def cardboard_box(size):
 def remote_control(size):
     hx, hy, h = size[0] / 2, size[1] / 2, size[2]
     hb = h - 0.002  # buttons stand 2 mm proud
-    parts = [_blob((hx, hy * 0.8, hb / 2), DARK, e_xy=0.3, e_z=0.4),
+    parts = [_blob((hx, hy * 0.8, hb / 2), DARK, e_xy=0.3, e_z=(0.4, 0.4)),
              _hidden("box", (hx * 0.97, hy * 0.75, hb / 2), (0, 0, hb / 2)),
              _look("cylinder", (0.0045, 0.0014), (-hx * 0.78, 0, h - 0.0014), RED)]
     for i in range(4):
@@ -561,9 +560,8 @@ def laptop(size):
 def pillow(size):
     half = (size[0] / 2, size[1] / 2, size[2] / 2)
     # puffy in the middle, thin at the seams: thickness falls off towards the edges
-    puff = lambda xn, yn: 0.35 + 0.65 * (1 - xn ** 4) * (1 - yn ** 4)  # noqa: E731
-    body = _blob(half, (0.78, 0.82, 0.9, 1), e_xy=0.35, e_z=0.8, shape_z=puff, subdiv=4)
-    body.mesh.vertices[:, 2] -= body.mesh.vertices[:, 2].min()
+    puff = lambda u: u[:, 2] * (0.35 + 0.65 * (1 - u[:, 0] ** 4) * (1 - u[:, 1] ** 4))  # noqa: E731
+    body = _blob(half, (0.78, 0.82, 0.9, 1), e_xy=0.35, e_z=(0.8, 0.8), shape_z=puff, subdiv=4)
     parts = [body, _hidden("box", (half[0] * 0.8, half[1] * 0.8, half[2] * 0.75), (0, 0, half[2] * 0.75))]
     return _model("Pillow", size, parts)
 
@@ -576,17 +574,17 @@ def key_chain(size):
     ring = trimesh.creation.torus(r_ring, 0.0013, major_sections=24, minor_sections=8)
     parts = [_mesh(ring.apply_translation([cx, 0, 0.0013]), STEEL),
              _hidden("box", (L / 2, w / 2 * 0.8, 0.002), (0, 0, 0.002))]
-    brass = (0.8, 0.65, 0.3, 1)
-    for k, (yaw, z, rgba) in enumerate(((8, 0.0026, STEEL), (-10, 0.0056, brass))):
+    brass, k = (0.8, 0.65, 0.3, 1), L / 0.08  # k: lengths below are for an 8 cm chain
+    for yaw, z, rgba in ((14, 0.0026, STEEL), (-14, 0.0052, brass)):
         a = np.radians(yaw)
-        head = np.array([cx + r_ring + 0.004, 0]) + [0.004 * np.cos(a), 0.004 * np.sin(a)]
-        tip = head + 0.034 * np.array([np.cos(a), np.sin(a)])
-        parts += [_look("cylinder", (0.0075, 0.0011), (*head, z), rgba),
-                  _look("box", (0.017, 0.0028, 0.001), (*((head + tip) / 2), z), rgba, (0, 0, yaw))]
+        along = np.array([np.cos(a), np.sin(a)])
+        head = np.array([cx + r_ring + 0.004 * k, 0]) + 0.004 * k * along
+        tip = head + 0.034 * k * along
+        parts += [_look("cylinder", (0.0075 * min(k, 1), 0.0011), (*head, z), rgba),
+                  _look("box", (0.017 * k, 0.0028, 0.001), (*((head + tip) / 2), z), rgba, (0, 0, yaw))]
         for j in range(3):  # the cut teeth
-            p = head + (0.018 + 0.007 * j) * np.array([np.cos(a), np.sin(a)])
+            p = head + (0.018 + 0.007 * j) * k * along
             parts.append(_look("box", (0.002, 0.0015, 0.001), (p[0], p[1] - 0.003, z), rgba, (0, 0, yaw)))
-    parts.append(_look("box", (0.006, 0.006, 0.002), (cx - 0.002, r_ring * 0.2, h - 0.002), RED))  # a fob
     return _model("KeyChain", size, parts)
 
 
@@ -602,11 +600,11 @@ def credit_card(size):
 
 @builder("Vase")
 def vase(size):
-    r, h = size[0] / 2, size[2]
-    profile = [(0, 0), (r * 0.6, 0), (r * 0.95, h * 0.25), (r, h * 0.4), (r * 0.75, h * 0.62), (r * 0.36, h * 0.78),
-               (r * 0.32, h * 0.9), (r * 0.48, h), (r * 0.4, h), (r * 0.24, h * 0.88), (0, h * 0.86)]
-    parts = [lathe(profile, (0.2, 0.5, 0.55, 1), sections=32),
-             _hidden("cylinder", (r * 0.9, h * 0.3), (0, 0, h * 0.3)),
+    r, h = min(size[:2]) / 2, size[2]
+    outside = _smooth([(r * 0.6, 0), (r * 0.95, h * 0.25), (r, h * 0.4), (r * 0.75, h * 0.62), (r * 0.36, h * 0.78),
+                       (r * 0.32, h * 0.9), (r * 0.48, h)])
+    profile = [(0, 0), *outside, (r * 0.4, h), (r * 0.24, h * 0.88), (0, h * 0.86)]
+    parts = [lathe(profile, (0.2, 0.5, 0.55, 1), sections=32), _hidden("cylinder", (r * 0.9, h * 0.3), (0, 0, h * 0.3)),
              _hidden("cylinder", (r * 0.4, h * 0.2), (0, 0, h * 0.8))]
     return _model("Vase", size, parts)
 
@@ -621,8 +619,8 @@ def watch(size):
              cyl((0, 0, h * 0.42), rc, h * 0.42, STEEL),
              _look("cylinder", (0.0016, 0.0015), (rc + 0.0015, 0, h * 0.5), STEEL, (0, 90, 0)),
              _look("cylinder", (rc - 0.002, 0.0008), (0, 0, h * 0.84), WHITE),
-             _look("box", (0.0006, rc * 0.35, 0.0003), (0, rc * 0.3, h * 0.86), band),
-             _look("box", (rc * 0.5, 0.0005, 0.0003), (rc * 0.45, 0, h * 0.86), band)]
+             _look("box", (0.0006, rc * 0.35, 0.0003), (0, rc * 0.3, h * 0.84 + 0.001), band),  # the hands
+             _look("box", (rc * 0.5, 0.0005, 0.0003), (rc * 0.45, 0, h * 0.84 + 0.001), band)]
     return _model("Watch", size, parts)
 
 
@@ -650,8 +648,8 @@ def statue(size):
              _look("sphere", (hx * 0.28,), (0, 0, h - hx * 0.28 - 0.01), stone),
              _rod((-0.012, 0, hp + 0.008), (-0.01, 0, h * 0.45), 0.008, 0.01, stone),
              _rod((0.012, 0, hp + 0.008), (0.01, 0, h * 0.45), 0.008, 0.01, stone),
-             _rod((-0.016, 0, h * 0.68), (-hx * 0.8, 0, h * 0.88), 0.006, 0.005, stone),  # a raised arm
-             _rod((0.016, 0, h * 0.68), (hx * 0.55, -0.005, h * 0.45), 0.006, 0.005, stone),
+             _rod((-hx * 0.1, 0, h * 0.68), (-hx * 0.75, 0, h * 0.9), 0.006, 0.005, stone),  # a raised arm
+             _rod((hx * 0.1, 0, h * 0.68), (hx * 0.42, -0.004, h * 0.47), 0.006, 0.005, stone),
              _hidden("cylinder", (hx * 0.35, (h - hp) / 2), (0, 0, (h + hp) / 2))]
     return _model("Statue", size, parts)
 
@@ -671,7 +669,7 @@ def book(size):
 
 @builder("AlarmClock")
 def alarm_clock(size):
-    hx, hy, h = size[0] / 2, size[1] / 2, size[2]
+    hy, h = size[1] / 2, size[2]
     body_rgba = (0.8, 0.15, 0.15, 1)
     feet = 0.012
     r = min(hy * 0.95, (h - feet) * 0.42)
@@ -680,7 +678,7 @@ def alarm_clock(size):
              _look("cylinder", (r * 0.85, 0.001), (0, -hy * 0.6 - 0.001, zc), WHITE, (90, 0, 0)),  # the face
              _look("box", (0.0012, 0.0006, r * 0.3), (0, -hy * 0.6 - 0.0025, zc + r * 0.28), BLACK),
              _look("box", (r * 0.45, 0.0006, 0.0012), (r * 0.43, -hy * 0.6 - 0.0025, zc), BLACK)]
-    rb = min(0.02, h - zc - r * 0.6)
+    rb = min(0.016, h - zc - r * 0.6)
     for s in (-1, 1):  # twin bells on top, and the feet under them
         a = np.radians(s * 38)
         parts += [_look("sphere", (rb,), (s * (r * 0.75), 0, h - rb), body_rgba),
@@ -694,7 +692,7 @@ def alarm_clock(size):
 @builder("CellPhone")
 def cell_phone(size):
     hx, hy, h = size[0] / 2, size[1] / 2, size[2]
-    parts = [_blob((hx, hy, (h - 0.0003) / 2), DARK, e_xy=0.12, e_z=0.35),
+    parts = [_blob((hx, hy, (h - 0.0003) / 2), DARK, e_xy=0.12, e_z=(0.35, 0.35)),
              _look("box", (hx - 0.004, hy - 0.009, 0.0003), (0, 0, h - 0.0003), (0.05, 0.08, 0.14, 1)),
              _hidden("box", (hx * 0.98, hy * 0.99, h / 2), (0, 0, h / 2))]
     return _model("CellPhone", size, parts)
@@ -739,21 +737,17 @@ def pencil(size):
 
 @builder("CD")
 def compact_disc(size):
-    r, t = size[0] / 2, 0.0012
-    hole, hub = 0.0075, 0.022
-
-    def ring(r0, r1, z1):
-        return lathe([(r0, 0), (r1, 0), (r1, z1), (r0, z1), (r0, 0)], GHOST)
-
-    parts = [replace(ring(hub, r, t), rgba=(0.82, 0.83, 0.88, 1)),
-             replace(ring(hole, hub, t * 0.9), rgba=(0.6, 0.62, 0.66, 1)),
+    r, t = min(size[:2]) / 2, 0.0012
+    hole, hub = r * 0.125, r * 0.37  # the hole and the clear hub ring around it
+    parts = [lathe([(hub, 0), (r, 0), (r, t), (hub, t), (hub, 0)], (0.72, 0.74, 0.8, 1)),
+             lathe([(hole, 0), (hub, 0), (hub, t * 0.9), (hole, t * 0.9), (hole, 0)], (0.6, 0.62, 0.66, 1)),
              _hidden("cylinder", (r, 0.0015), (0, 0, 0.0015))]
     return _model("CD", size, parts)
 
 
 @builder("BasketBall")
 def basketball(size):
-    R = size[0] / 2
+    R = min(size) / 2
     ball = trimesh.creation.icosphere(subdivisions=3, radius=R)
     parts = [_mesh(ball.apply_translation([0, 0, R]), (0.85, 0.4, 0.12, 1)), _hidden("sphere", (R,), (0, 0, R))]
     # seams: two great circles and two side curves, tubes just proud of the (faceted) surface
@@ -770,7 +764,7 @@ def basketball(size):
 def teddy_bear(size):
     hx, hy, h = size[0] / 2, size[1] / 2, size[2]
     fur, muzzle = (0.55, 0.35, 0.18, 1), (0.85, 0.7, 0.5, 1)
-    rh = h * 0.19  # head radius
+    rh = min(h * 0.19, hy * 0.8)  # head radius; the nose must stay inside the depth
     zh = h - 0.012 - rh
     ear = rh * 0.38
     parts = [Part("ellipsoid", (hx * 0.6, hy * 0.6, h * 0.28), (0, hy * 0.12, h * 0.31), rgba=fur),
@@ -794,10 +788,13 @@ def teddy_bear(size):
 @builder("BaseballBat")
 def baseball_bat(size):
     L, w, h = size
-    r_barrel, r_knob, r_handle = min(w, h) / 2 - 0.003, 0.018, 0.0125
-    # the axis dips towards the knob so the knob and the barrel's bottom line both touch the floor
+    r_knob, r_handle = 0.26 * h, 0.18 * h
+    # the axis dips towards the knob so the knob and the barrel's bottom line both touch the floor; the barrel's
+    # radius is what keeps its raised far end inside the size box
     s = L - 0.004
     s_barrel = 0.75 * s  # where the full barrel radius begins
+    c = (s - s_barrel) / (s_barrel - 0.006)
+    r_barrel = min(w / 2, (h + c * r_knob) / (2 + c)) - 0.0005
     slope = (r_barrel - r_knob) / (s_barrel - 0.006)
     axis = np.array([-1.0, 0.0, slope])
     start = np.array([L / 2 - 0.002, 0, r_knob - 0.006 * slope])
@@ -820,7 +817,7 @@ def baseball_bat(size):
 
 @builder("ToiletPaper")
 def toilet_paper(size):
-    r, h = size[0] / 2, size[2]
+    r, h = min(size[:2]) / 2, size[2]
     core = r * 0.38
     parts = [lathe([(core, 0), (r, 0), (r, h), (core, h), (core, 0)], WHITE, sections=32),
              lathe([(core * 0.88, 0.0005), (core, 0.0005), (core, h - 0.0005), (core * 0.88, h - 0.0005),
@@ -833,18 +830,17 @@ def toilet_paper(size):
 @builder("SoapBar")
 def soap_bar(size):
     half = np.asarray(size) / 2
-    parts = [_blob(half, (0.95, 0.78, 0.8, 1), e_xy=0.35, e_z=0.45),
+    parts = [_blob(half, (0.95, 0.78, 0.8, 1), e_xy=0.35, e_z=(0.45, 0.45)),
              _hidden("box", half * [0.92, 0.9, 1], (0, 0, half[2]))]
     return _model("SoapBar", size, parts)
 
 
 @builder("SoapBottle")
 def soap_bottle(size):
-    r, h = size[0] / 2, size[2]
+    r, h = min(size[:2]) / 2, size[2]
     body = (0.45, 0.72, 0.55, 1)
     z_sh, z_neck, z_head = h * 0.66, h * 0.76, h * 0.88
-    parts = [lathe([(0, 0), (r - 0.004, 0), (r, 0.006), (r, z_sh), (r * 0.4, z_neck), (0, z_neck)], body,
-                   sections=32),
+    parts = [lathe([(0, 0), (r - 0.004, 0), (r, 0.006), (r, z_sh), (r * 0.4, z_neck), (0, z_neck)], body, sections=32),
              lathe([(0, z_neck - 0.002), (r * 0.45, z_neck - 0.002), (r * 0.45, z_neck + 0.01), (0.005, z_neck + 0.01),
                     (0.005, z_head), (0, z_head)], WHITE),
              lathe([(0, z_head), (r * 0.38, z_head), (r * 0.38, h - 0.006), (r * 0.2, h), (0, h)], WHITE),
@@ -879,7 +875,7 @@ def spray_bottle(size):
 
 @builder("Candle")
 def candle(size):
-    r, h = size[0] / 2, size[2]
+    r, h = min(size[:2]) / 2, size[2]
     hc = h - 0.01  # the wick stands a centimetre above the wax
     parts = [lathe([(0, 0), (r, 0), (r, hc), (r * 0.92, hc), (r * 0.8, hc - 0.004), (0, hc - 0.004)], CREAM,
                    sections=32),
@@ -893,10 +889,13 @@ def cloth(size):
     hx, hy, h = size[0] / 2, size[1] / 2, size[2]
     t = 0.006
     # a rumpled square: gentle folds raise parts of the top
-    folds = lambda xn, yn: 1 + (h / t - 1.2) * np.clip(np.sin(3 * xn + 1) * np.cos(2 * yn), 0, None)  # noqa: E731
-    body = _blob((hx, hy, t / 2), (0.3, 0.65, 0.8, 1), e_xy=0.12, e_z=0.5, shape_z=folds, subdiv=4)
-    v = body.mesh.vertices
-    v[:, 2] = np.clip(v[:, 2] - v[:, 2].min(), 0, h)
+    lift = 2 * (h - t) / t  # the most a fold may raise the top, in the blob's unit heights
+
+    def folds(u):
+        ridge = np.clip(np.sin(2.5 * np.pi * u[:, 0] + 0.7) * np.cos(1.5 * np.pi * u[:, 1]), 0, 1) ** 2
+        return u[:, 2] + (u[:, 2] > 0) * lift * ridge * (1 - u[:, 0] ** 8) * (1 - u[:, 1] ** 8)
+
+    body = _blob((hx, hy, t / 2), (0.3, 0.65, 0.8, 1), e_xy=0.12, e_z=(0.3, 0.5), shape_z=folds, subdiv=4)
     parts = [body, _hidden("box", (hx * 0.97, hy * 0.97, 0.0025), (0, 0, 0.0025))]
     return _model("Cloth", size, parts)
 
@@ -916,20 +915,16 @@ def tissue_box(size):
 
 
 def _towel(name, size, colours):
-    """An inverted U of cloth: two panels hanging from a fold whose inside rests on a towel-holder bar.
-
-    The fold's outer top is at size z, so its inner top (what the bar touches) is ``TOWEL_CLOTH_M`` lower.
-    """
+    """An inverted U of cloth: two panels hanging from a fold whose inside top, at size z, rests on a bar."""
     hx, hy, h = size[0] / 2, size[1] / 2, size[2]
     t = TOWEL_CLOTH_M
     rf = hy - t / 2  # centreline radius of the fold
-    zf = h - t / 2 - rf  # fold centre height, where the panels begin
+    zf = h + t / 2 - rf  # fold centre height, where the panels begin
     main, stripe = colours
     a = np.linspace(0, np.pi, 17)
     arc = np.c_[np.zeros_like(a), rf * np.cos(a), zf + rf * np.sin(a)]
     rect = [(-t / 2, -hx), (t / 2, -hx), (t / 2, hx), (-t / 2, hx)]
-    parts = [_sweep(arc, (1, 0, 0), rect, main),
-             _hidden("box", (hx, hy, t / 2), (0, 0, h - t / 2))]
+    parts = [_sweep(arc, (1, 0, 0), rect, main), _hidden("box", (hx, hy, t / 2), (0, 0, h + t / 2))]
     for s in (-1, 1):
         y = s * rf
         parts += [_look("box", (hx, t / 2, (zf - 0.1 * h) / 2), (0, y, (zf + 0.1 * h) / 2), main),

@@ -56,8 +56,7 @@ class CatalogEntry:
     body: str
     room: str = ""
     geoms: list[int] = field(default_factory=list)
-    joint: str | None = None  # the openable's joint
-    open_value: float = 0.0
+    joints: list[tuple[str, float, str]] = field(default_factory=list)  # (joint, open value, link body) per door
     surfaces: list[SurfaceRef] = field(default_factory=list)
     size_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
@@ -426,10 +425,9 @@ def _fill_catalog(model, entries, models, added_all, surfaces) -> None:
             e.geoms = [g for g in range(model.ngeom) if model.geom_bodyid[g] == bid]
         else:
             e.geoms = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, n) for n in names]
-        if a is not None and a.joints:
-            link_name, jname = next(iter(a.joints.items()))
-            e.joint = jname
-            e.open_value = next(lk.joint.open for lk in models[e.id].links if lk.name == link_name)
+        if a is not None:
+            opens = {lk.name: lk.joint.open for lk in models[e.id].links if lk.joint is not None}
+            e.joints = [(jname, opens[link], f"{e.id}/{link}") for link, jname in a.joints.items()]
         e.surfaces = surfaces.get(e.id, [])
 
 

@@ -63,11 +63,14 @@ class World:
         for e in self.catalog.of_role("carried"):
             jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"{e.id}/free")
             self._free_adr[e.id] = (int(m.jnt_qposadr[jid]), int(m.jnt_dofadr[jid]))
-        self._joint_adr = {}
+        # per openable, each door / drawer / lid: (qpos address, dof address, open value, link body id)
+        self._joints: dict[str, list[tuple[int, int, float, int]]] = {}
         for e in self.catalog.entries.values():
-            if e.joint is not None:
-                jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, e.joint)
-                self._joint_adr[e.id] = (int(m.jnt_qposadr[jid]), int(m.jnt_dofadr[jid]))
+            for jname, open_value, link_body in e.joints:
+                jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, jname)
+                bid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, link_body)
+                self._joints.setdefault(e.id, []).append(
+                    (int(m.jnt_qposadr[jid]), int(m.jnt_dofadr[jid]), open_value, bid))
         self._geom_contype = m.geom_contype.copy()
         self._geom_conaff = m.geom_conaffinity.copy()
         self._cam_id = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_CAMERA, EGO_CAMERA)
@@ -85,7 +88,7 @@ class World:
         self.parent_surface = dict(self.scene.parent_surface)
         self.holder: dict[str, str] = {}
         self._carry_rel: dict[str, dict] = {}
-        self.is_open_state = {oid: False for oid in self._joint_adr}
+        self.is_open_state = {oid: False for oid in self._joints}
         self.agents: dict[str, AgentState] = {}
         spec = self.scene.spec
         for a, (x, y, h) in (("ego", spec.ego_spawn), ("human", spec.human_spawn)):
@@ -195,16 +198,20 @@ class World:
         mujoco.mj_kinematics(self.model, self.data)
         mujoco.mj_camlight(self.model, self.data)
 
+    def is_openable(self, obj_id: str) -> bool:
+        return obj_id in self._joints
+
     def set_open(self, obj_id: str, is_open: bool) -> None:
-        """Open or close an openable; contents on its moving link move with it."""
-        adr, dof = self._joint_adr[obj_id]
-        riders = self._riders_of_link(obj_id)
-        rel = self._relative_poses(riders, obj_id, link=True)
-        self.data.qpos[adr] = self.catalog[obj_id].open_value if is_open else 0.0
-        self.data.qvel[dof] = 0.0
+        """Open or close all doors / drawers / lids of an openable; contents on a moving link move with it."""
+        rel = {bid: self._relative_poses(self._riders_of_link(obj_id, bid), bid)
+               for _, _, _, bid in self._joints[obj_id]}
+        for adr, dof, open_value, _ in self._joints[obj_id]:
+            self.data.qpos[adr] = open_value if is_open else 0.0
+            self.data.qvel[dof] = 0.0
         self.is_open_state[obj_id] = is_open
         self.forward()
-        self._apply_relative(rel, obj_id, link=True)
+        for bid, r in rel.items():
+            self._apply_relative(r, bid)
         self.forward()
 
     def pick(self, agent: str, obj_id: str) -> None:
@@ -215,7 +222,7 @@ class World:
         self.parent_surface.pop(obj_id, None)
         for o in (obj_id, *self.contents(obj_id)):
             self._set_collision(o, False)
-        self._carry_rel[agent] = self._relative_poses(self.contents(obj_id), obj_id)
+        self._carry_rel[agent] = self._relative_poses(self.contents(obj_id), self._body[obj_id])
         self._carry(agent)
         self.forward()
 
@@ -253,7 +260,7 @@ class World:
         rel = self._carry_rel.pop(agent, {})
         self._set_pose(obj_id, pos, _quat_yaw(yaw))
         self.forward()
-        self._apply_relative(rel, obj_id)
+        self._apply_relative(rel, self._body[obj_id])
         self.agents[agent].held = None
         del self.holder[obj_id]
         self.parent[obj_id] = receptacle
@@ -270,15 +277,14 @@ class World:
         """Step physics so ``objects`` come to rest; anything knocked off its receptacle goes back to rest pose."""
         pinned = [o for o in self._free_adr if o not in objects]
         saved = {o: self.data.qpos[self._free_adr[o][0]:self._free_adr[o][0] + 7].copy() for o in pinned}
-        joints = {o: float(self.data.qpos[a]) for o, (a, _) in self._joint_adr.items()}
+        joints = [(adr, dof, float(self.data.qpos[adr])) for js in self._joints.values() for adr, dof, _, _ in js]
         for _ in range(SETTLE_STEPS):
             mujoco.mj_step(self.model, self.data)
             for o, q in saved.items():
                 adr, dof = self._free_adr[o]
                 self.data.qpos[adr:adr + 7] = q
                 self.data.qvel[dof:dof + 6] = 0.0
-            for o, v in joints.items():
-                adr, dof = self._joint_adr[o]
+            for adr, dof, v in joints:
                 self.data.qpos[adr] = v
                 self.data.qvel[dof] = 0.0
         self.data.qvel[:] = 0.0
@@ -309,35 +315,27 @@ class World:
             self.model.geom_contype[g] = self._geom_contype[g] if on else 0
             self.model.geom_conaffinity[g] = self._geom_conaff[g] if on else 0
 
-    def _riders_of_link(self, obj_id: str) -> list[str]:
-        """Objects resting on surfaces that belong to the openable's moving link (drawer contents)."""
-        e = self.catalog[obj_id]
-        link_surfaces = {s.name for s in e.surfaces if s.body != e.body}
+    def _riders_of_link(self, obj_id: str, link_body: int) -> list[str]:
+        """Objects resting on surfaces of one moving link of an openable (a drawer's contents), with theirs."""
+        name = mujoco.mj_id2name(self.model, mujoco.mjtObj.mjOBJ_BODY, link_body)
+        link_surfaces = {s.name for s in self.catalog[obj_id].surfaces if s.body == name}
         direct = [o for o, p in self.parent.items() if p == obj_id and self.parent_surface.get(o) in link_surfaces]
         out = []
         for o in direct:
             out += [o, *self.contents(o)]
         return out
 
-    def _frame_of(self, ref_id: str, link: bool) -> tuple[np.ndarray, np.ndarray]:
-        if ref_id in self._mocap:
-            return self.body_pose(self._body[ref_id])
-        bid = self._body[ref_id]
-        if link:  # the openable's moving link is the child body that holds its joint
-            jid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_JOINT, self.catalog[ref_id].joint)
-            bid = int(self.model.jnt_bodyid[jid])
-        return self.body_pose(bid)
-
-    def _relative_poses(self, objs: list[str], ref_id: str, link: bool = False) -> dict[str, tuple]:
-        p0, r0 = self._frame_of(ref_id, link)
+    def _relative_poses(self, objs: list[str], ref_body: int) -> dict[str, tuple]:
+        """Poses of ``objs`` in the frame of MuJoCo body ``ref_body``."""
+        p0, r0 = self.body_pose(ref_body)
         out = {}
         for o in objs:
             p, r = self.body_pose(self._body[o])
             out[o] = (r0.T @ (p - p0), r0.T @ r)
         return out
 
-    def _apply_relative(self, rel: dict[str, tuple], ref_id: str, link: bool = False) -> None:
-        p0, r0 = self._frame_of(ref_id, link)
+    def _apply_relative(self, rel: dict[str, tuple], ref_body: int) -> None:
+        p0, r0 = self.body_pose(ref_body)
         for o, (dp, dr) in rel.items():
             q = np.empty(4)
             mujoco.mju_mat2Quat(q, (r0 @ dr).ravel())
@@ -353,4 +351,4 @@ class World:
         pos = [x + fx * np.cos(a) - fy * np.sin(a), y + fx * np.sin(a) + fy * np.cos(a), fz]
         self._set_pose(obj_id, pos, _quat_yaw(st.heading))
         self.forward()
-        self._apply_relative(self._carry_rel.get(agent, {}), obj_id)
+        self._apply_relative(self._carry_rel.get(agent, {}), self._body[obj_id])

@@ -11,17 +11,18 @@ furniture:
   - {id: toilet_1, category: Toilet, pos: [1.5, 3.1], yaw_deg: 0}
   - {id: towelholder_1, category: TowelHolder, pos: [2.3, 3.39], yaw_deg: 0}
   - {id: shelf_1, category: Shelf, pos: [3.3, 3.275], yaw_deg: 0}
-  - {id: sink_1, category: Sink, pos: [3.65, 0.5], yaw_deg: 270, size_m: [0.9, 0.6, 0.92]}
-  - {id: countertop_1, category: CounterTop, pos: [3.65, 1.65], yaw_deg: 270, size_m: [1.4, 0.6, 0.92]}
+  - {id: sink_1, category: Sink, pos: [3.61, 0.5], yaw_deg: 270, size_m: [0.9, 0.6, 0.92]}
+  - {id: countertop_1, category: CounterTop, pos: [3.61, 1.65], yaw_deg: 270, size_m: [1.4, 0.6, 0.92]}
   - {id: cabinet_1, category: Cabinet, pos: [1.5, 0.3], yaw_deg: 180}
   - {id: drawer_1, category: Drawer, pos: [2.35, 0.275], yaw_deg: 180}
   - {id: garbagecan_1, category: GarbageCan, pos: [0.3, 0.3]}
   - {id: laundryhamper_1, category: LaundryHamper, pos: [0.25, 1.2], yaw_deg: 90}
+  - {id: mirror_1, category: Mirror, pos: [3.935, 0.5], yaw_deg: 270}
 objects:
   - {id: toiletpaper_1, category: ToiletPaper, on: toilet_1}
   - {id: towel_1, category: Towel, on: towelholder_1}
-  - {id: cloth_2, category: Cloth, on: shelf_1, at: [-0.25, 0.0]}
-  - {id: toiletpaper_3, category: ToiletPaper, on: shelf_1, at: [0.25, 0.0]}
+  - {id: cloth_2, category: Cloth, on: shelf_1, at: [-0.25, 0.0], surface: shelf_1}
+  - {id: toiletpaper_3, category: ToiletPaper, on: shelf_1, at: [0.25, 0.0], surface: shelf_2}
   - {id: soapbar_1, category: SoapBar, in: sink_1}
   - {id: soapbottle_1, category: SoapBottle, on: countertop_1, at: [0.45, 0.0]}
   - {id: spraybottle_1, category: SprayBottle, on: countertop_1, at: [0.0, 0.0]}

@@ -16,6 +16,7 @@ furniture:
   - {id: laundryhamper_1, category: LaundryHamper, pos: [3.2, 0.3], yaw_deg: 180}
   - {id: garbagecan_1, category: GarbageCan, pos: [4.75, 0.35]}
   - {id: houseplant_1, category: HousePlant, pos: [4.6, 3.6]}
+  - {id: painting_1, category: Painting, pos: [4.93, 2.8], yaw_deg: 270}
 objects:
   - {id: pillow_1, category: Pillow, on: bed_1, at: [-0.38, 0.7]}
   - {id: pillow_2, category: Pillow, on: bed_1, at: [0.38, 0.7]}
@@ -27,8 +28,8 @@ objects:
   - {id: box_1, category: Box, on: desk_1, at: [0.35, 0.0]}
   - {id: pen_1, category: Pen, in: box_1, at: [0.0, -0.05]}
   - {id: pencil_1, category: Pencil, in: box_1, at: [0.0, 0.05]}
-  - {id: book_2, category: Book, on: shelf_1, at: [-0.2, 0.0]}
-  - {id: cd_1, category: CD, on: shelf_1, at: [0.2, 0.0]}
+  - {id: book_2, category: Book, on: shelf_1, at: [-0.2, 0.0], surface: shelf_2}
+  - {id: cd_1, category: CD, on: shelf_1, at: [0.2, 0.0], surface: shelf_2}
   - {id: basketball_1, category: BasketBall, on: dresser_1, at: [0.4, 0.0]}
   - {id: keychain_1, category: KeyChain, on: dresser_1, at: [-0.1, 0.0]}
   - {id: watch_1, category: Watch, on: dresser_1, at: [-0.4, 0.0]}

@@ -28,8 +28,8 @@ objects:
   - {id: box_1, category: Box, on: dresser_1, at: [-0.3, 0.0]}
   - {id: creditcard_1, category: CreditCard, in: box_1}
   - {id: cellphone_1, category: CellPhone, on: dresser_1, at: [0.3, 0.0]}
-  - {id: cd_1, category: CD, on: shelf_1, at: [0.2, 0.0]}
-  - {id: book_2, category: Book, on: shelf_1, at: [-0.2, 0.0]}
+  - {id: cd_1, category: CD, on: shelf_1, at: [0.2, 0.0], surface: shelf_1}
+  - {id: book_2, category: Book, on: shelf_1, at: [-0.2, 0.0], surface: shelf_2}
   - {id: cloth_1, category: Cloth, in: laundryhamper_1}
 lights:
   - {pos: [1.5, 2.0, 2.3]}

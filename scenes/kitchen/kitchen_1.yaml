@@ -28,8 +28,8 @@ furniture:
   - {id: shelf_1, category: Shelf, pos: [0.225, 1.5], yaw_deg: 90}
   - {id: garbagecan_1, category: GarbageCan, pos: [3.85, 0.25]}
 objects:
-  - {id: apple_1, category: Apple, in: fridge_1}
-  - {id: egg_1, category: Egg, in: fridge_1}
+  - {id: apple_1, category: Apple, in: fridge_1, surface: shelf_2}
+  - {id: egg_1, category: Egg, in: fridge_1, surface: shelf_1}
   - {id: lettuce_1, category: Lettuce, in: fridge_1}
   - {id: tomato_1, category: Tomato, in: microwave_1}
   - {id: bread_1, category: Bread, on: countertop_1, at: [0.3, 0.0]}
@@ -49,7 +49,7 @@ objects:
   - {id: apple_2, category: Apple, in: bowl_2}
   - {id: saltshaker_1, category: SaltShaker, on: diningtable_1, at: [0.0, 0.25]}
   - {id: peppershaker_1, category: PepperShaker, on: diningtable_1, at: [0.08, 0.25]}
-  - {id: pan_1, category: Pan, on: shelf_1}
+  - {id: pan_1, category: Pan, on: shelf_1, surface: shelf_1}
 lights:
   - {pos: [1.5, 2.0, 2.3]}
   - {pos: [3.75, 2.0, 2.3]}

@@ -29,8 +29,8 @@ furniture:
   - {id: garbagecan_1, category: GarbageCan, pos: [4.35, 0.25]}
 objects:
   - {id: apple_1, category: Apple, in: fridge_1}
-  - {id: tomato_1, category: Tomato, in: fridge_1}
-  - {id: bowl_1, category: Bowl, in: fridge_1}
+  - {id: tomato_1, category: Tomato, in: fridge_1, surface: shelf_2}
+  - {id: bowl_1, category: Bowl, in: fridge_1, surface: shelf_1}
   - {id: egg_1, category: Egg, in: bowl_1}
   - {id: bread_1, category: Bread, on: countertop_1, at: [-0.4, 0.0]}
   - {id: potato_1, category: Potato, in: sink_1}
@@ -47,7 +47,7 @@ objects:
   - {id: apple_2, category: Apple, in: bowl_2}
   - {id: plate_2, category: Plate, on: diningtable_1, at: [0.0, -0.25]}
   - {id: butterknife_1, category: ButterKnife, on: plate_2}
-  - {id: pot_1, category: Pot, on: shelf_1}
+  - {id: pot_1, category: Pot, on: shelf_1, surface: shelf_1}
 lights:
   - {pos: [1.75, 1.75, 2.3]}
   - {pos: [4.75, 1.75, 2.3]}

@@ -19,6 +19,7 @@ furniture:
   - {id: shelf_1, category: Shelf, pos: [0.75, 0.225], yaw_deg: 180}
   - {id: floorlamp_1, category: FloorLamp, pos: [5.6, 4.1]}
   - {id: houseplant_1, category: HousePlant, pos: [0.3, 4.2]}
+  - {id: painting_1, category: Painting, pos: [0.07, 3.3], yaw_deg: 90}
 objects:
   - {id: pillow_1, category: Pillow, on: sofa_1, at: [-0.6, 0.0]}
   - {id: remotecontrol_1, category: RemoteControl, on: sofa_1, at: [0.4, 0.0]}
@@ -32,8 +33,8 @@ objects:
   - {id: watch_1, category: Watch, on: sidetable_2, at: [0.1, 0.0]}
   - {id: tissuebox_1, category: TissueBox, on: sidetable_2, at: [-0.08, 0.1]}
   - {id: vase_1, category: Vase, on: dresser_1}
-  - {id: statue_1, category: Statue, on: shelf_1, at: [-0.25, 0.0]}
-  - {id: book_1, category: Book, on: shelf_1, at: [0.2, 0.0]}
+  - {id: statue_1, category: Statue, on: shelf_1, at: [-0.25, 0.0], surface: shelf_2}
+  - {id: book_1, category: Book, on: shelf_1, at: [0.2, 0.0], surface: shelf_1}
   - {id: remotecontrol_2, category: RemoteControl, on: tvstand_1, at: [0.5, -0.12]}
   - {id: cellphone_1, category: CellPhone, on: ottoman_1}
 lights:

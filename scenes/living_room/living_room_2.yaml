@@ -21,6 +21,7 @@ furniture:
   - {id: ottoman_1, category: Ottoman, pos: [1.0, 1.0]}
   - {id: floorlamp_1, category: FloorLamp, pos: [6.65, 5.0]}
   - {id: houseplant_1, category: HousePlant, pos: [6.6, 0.5]}
+  - {id: painting_1, category: Painting, pos: [3.0, 0.07], yaw_deg: 180}
 objects:
   - {id: pillow_1, category: Pillow, on: sofa_1, at: [-0.55, 0.0]}
   - {id: pillow_2, category: Pillow, on: sofa_1, at: [0.55, 0.0]}
@@ -32,9 +33,9 @@ objects:
   - {id: box_1, category: Box, on: ottoman_1}
   - {id: creditcard_1, category: CreditCard, in: box_1}
   - {id: watch_1, category: Watch, in: box_1}
-  - {id: book_1, category: Book, on: shelf_1, at: [-0.2, 0.0]}
-  - {id: book_2, category: Book, on: shelf_1, at: [0.2, 0.0]}
-  - {id: statue_1, category: Statue, on: shelf_2}
+  - {id: book_1, category: Book, on: shelf_1, at: [-0.2, 0.0], surface: shelf_2}
+  - {id: book_2, category: Book, on: shelf_1, at: [0.2, 0.0], surface: shelf_2}
+  - {id: statue_1, category: Statue, on: shelf_2, surface: shelf_1}
   - {id: candle_1, category: Candle, on: dresser_1, at: [-0.3, 0.0]}
   - {id: tissuebox_1, category: TissueBox, on: dresser_1, at: [0.3, 0.0]}
   - {id: cellphone_1, category: CellPhone, on: tvstand_1, at: [0.5, -0.12]}

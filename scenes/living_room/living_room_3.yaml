@@ -19,6 +19,7 @@ furniture:
   - {id: ottoman_1, category: Ottoman, pos: [4.4, 0.5]}
   - {id: floorlamp_1, category: FloorLamp, pos: [4.6, 3.4]}
   - {id: houseplant_1, category: HousePlant, pos: [0.3, 1.2]}
+  - {id: painting_1, category: Painting, pos: [0.07, 3.6], yaw_deg: 90}
 objects:
   - {id: pillow_1, category: Pillow, on: sofa_1, at: [0.5, 0.0]}
   - {id: remotecontrol_1, category: RemoteControl, on: sofa_1, at: [-0.4, 0.0]}
@@ -28,8 +29,8 @@ objects:
   - {id: cd_1, category: CD, in: box_1, at: [0.08, 0.0]}
   - {id: pillow_2, category: Pillow, on: armchair_1}
   - {id: laptop_1, category: Laptop, on: ottoman_1}
-  - {id: book_1, category: Book, on: shelf_1, at: [-0.2, 0.0]}
-  - {id: vase_1, category: Vase, on: shelf_1, at: [0.25, 0.0]}
+  - {id: book_1, category: Book, on: shelf_1, at: [-0.2, 0.0], surface: shelf_2}
+  - {id: vase_1, category: Vase, on: shelf_1, at: [0.25, 0.0], surface: shelf_1}
   - {id: statue_1, category: Statue, on: dresser_1, at: [-0.35, 0.0]}
   - {id: watch_1, category: Watch, on: dresser_1, at: [0.3, 0.0]}
   - {id: creditcard_1, category: CreditCard, on: sidetable_1, at: [0.1, 0.0]}

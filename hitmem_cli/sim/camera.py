@@ -11,6 +11,8 @@ back-projects to ``cam_pos + cam_rot @ [(u + 0.5 - cx) d / f, -(v + 0.5 - cy) d 
 
 from __future__ import annotations
 
+import atexit
+import weakref
 from dataclasses import dataclass
 
 from . import gl
@@ -19,6 +21,16 @@ gl.configure()
 
 import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
+
+_LIVE: weakref.WeakSet = weakref.WeakSet()
+
+
+@atexit.register
+def _close_all() -> None:
+    """Free GL contexts before the interpreter tears down the modules their free() needs (OSMesa)."""
+    for r in list(_LIVE):
+        r.close()
+
 
 HIDDEN_GROUPS = (2, 3, 4)  # 2: the ego's own body, 3: collision primitives; 5 (ceilings) stays visible
 
@@ -50,7 +62,6 @@ class Renderer:
 
     def __init__(self, model: mujoco.MjModel, *, width: int = 400, height: int = 400, camera: str | int = 0,
                  shadows: bool = False, hidden_groups=HIDDEN_GROUPS):
-        gl.require_backend()
         if width > model.vis.global_.offwidth or height > model.vis.global_.offheight:
             raise ValueError(f"{width}x{height} exceeds the model's offscreen buffer "
                              f"{model.vis.global_.offwidth}x{model.vis.global_.offheight}")
@@ -58,7 +69,7 @@ class Renderer:
         self.cam_id = camera if isinstance(camera, int) else mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera)
         if self.cam_id < 0:
             raise ValueError(f"camera '{camera}' is not in the model")
-        self._gl = mujoco.GLContext(width, height)
+        self._gl = gl.context_class()(width, height)
         self._gl.make_current()
         self._con = mujoco.MjrContext(model, mujoco.mjtFontScale.mjFONTSCALE_100.value)
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN.value, self._con)
@@ -83,6 +94,7 @@ class Renderer:
         d = -(np.float32(2) * zf * zn) / (zf - zn)
         self._c, self._d = float(np.float32(-0.5) * c - np.float32(0.5)), float(np.float32(-0.5) * d)
         self._far = far
+        _LIVE.add(self)
 
     @property
     def K(self) -> np.ndarray:
@@ -137,6 +149,7 @@ class Renderer:
             self._con.free()
             self._con = None
             self._gl.free()
+            self._gl = None
 
     def __enter__(self):
         return self

@@ -209,7 +209,7 @@ PLACEMENT: dict[str, frozenset[str]] = {
              "Bathtub"}, _CLOSED_STORAGE, "GarbageCan"),
     **_allow("Towel HandTowel", "TowelHolder", "LaundryHamper", "Bathtub"),
     **_allow("Cloth", {"CounterTop", "Shelf", "Dresser", "Toilet", "Bathtub", "Sink"}, _CLOSED_STORAGE,
-             "LaundryHamper", "TowelHolder"),
+             "LaundryHamper"),
 }
 PLACEMENT["SoapBar"] = PLACEMENT["SoapBar"] | {"Sink"}
 PLACEMENT["Candle"] = PLACEMENT["Candle"] | {"Toilet", "Bathtub"}

@@ -596,7 +596,7 @@ def bathtub(size):
 def towel_holder(size):
     """A free-standing towel rail: base plate, two posts and a top bar (flat-topped in collision)."""
     w, d, h = size
-    xp, r, hy = w / 2 - 0.03, 0.015, min(0.025, d / 2)
+    xp, r, hy = w / 2 - 0.03, 0.015, min(0.015, d / 2)  # collision bar as wide as the drawn one
     parts = [_slab(-w / 2, w / 2, -d / 2, d / 2, 0, 0.02, DARK)]
     parts += [cyl((s * xp, 0, h / 2), 0.015, h / 2, STEEL) for s in (-1, 1)]
     parts += [cyl((0, 0, h - r), r, xp, STEEL, collide=False, euler_deg=(0, 90, 0)),

@@ -1,7 +1,8 @@
 """Choosing the OpenGL backend for offscreen rendering, before MuJoCo is imported.
 
-MuJoCo binds its GL backend when ``mujoco`` is first imported (the ``MUJOCO_GL`` variable), so the choice must be
-made before that. A ``MUJOCO_GL`` already set is respected. Otherwise EGL is tried (Mesa's llvmpipe on a CPU, the
+MuJoCo binds its default GL backend when ``mujoco`` is first imported (the ``MUJOCO_GL`` variable), so the choice is
+made before that where possible, and our renderer takes the chosen backend's context class directly (so a script
+that imported ``mujoco`` first still renders). A ``MUJOCO_GL`` already set is respected. Otherwise EGL is tried (Mesa's llvmpipe on a CPU, the
 NVIDIA driver on a GPU), then OSMesa, each in a short subprocess so a failing driver cannot break this process;
 the winner is written to ``MUJOCO_GL`` so worker processes inherit it without probing again. If neither works,
 :func:`require_backend` raises one clear error naming the packages to install.
@@ -44,8 +45,6 @@ def configure() -> str:
     global _failure
     if os.environ.get("MUJOCO_GL"):
         return os.environ["MUJOCO_GL"]
-    if "mujoco" in sys.modules:  # too late to choose; MuJoCo took its default
-        return ""
     errors = {}
     for backend in ("egl", "osmesa"):
         err = probe(backend)
@@ -56,6 +55,30 @@ def configure() -> str:
     _failure = "; ".join(f"{b}: {e}" for b, e in errors.items())
     os.environ["MUJOCO_GL"] = "egl"  # so the import does not try a window system; rendering will raise
     return ""
+
+
+def context_class():
+    """The GLContext class of the chosen backend, imported directly, so rendering works even when ``mujoco`` was
+    imported (and bound its default, a window system) before this module chose."""
+    backend = require_backend()
+    if backend == "egl":
+        from mujoco.egl import GLContext
+    elif backend == "osmesa":
+        from mujoco.osmesa import GLContext
+    else:
+        from mujoco.rendering.classic.gl_context import GLContext
+    return _owned(GLContext)
+
+
+_OWNED: dict[type, type] = {}
+
+
+def _owned(cls: type) -> type:
+    """A subclass whose ``__del__`` does nothing: the renderer frees the context itself, in order, and OSMesa's
+    ``free`` fails when called a second time at interpreter exit."""
+    if cls not in _OWNED:
+        _OWNED[cls] = type(f"Owned{cls.__name__}", (cls,), {"__del__": lambda self: None})
+    return _OWNED[cls]
 
 
 def require_backend() -> str:

@@ -55,8 +55,8 @@ def new_spec(model_name: str, *, width: int = 400, height: int = 400) -> mujoco.
     spec.visual.global_.offheight = height
     spec.visual.quality.offsamples = 0
     spec.visual.quality.shadowsize = 0
-    spec.visual.headlight.ambient = [0.35, 0.35, 0.35]
-    spec.visual.headlight.diffuse = [0.45, 0.45, 0.45]
+    spec.visual.headlight.ambient = [0.5, 0.5, 0.5]
+    spec.visual.headlight.diffuse = [0.35, 0.35, 0.35]
     spec.visual.map.znear = 0.01
     spec.stat.extent = 10.0
     return spec

@@ -6,7 +6,9 @@ is at z = 0 so an object dropped on a table rests flat; round or thin objects ge
 of a rolling cylinder. The look comes from visual-only parts and meshes (lathes, sweeps, rounded slabs), with one
 to three colours per object because ``mjcf`` fuses visual parts of one colour into one render mesh. Small
 receptacles (Bowl, Cup, Mug, Pot, Pan, Plate, Box) carry a Surface whose height is exactly the top of a collision
-primitive, and hollow ones are hollow in collision too. Builders are deterministic: "random" lumps are fixed sines.
+primitive, and hollow ones are hollow in collision too. The one deliberate overhang: Towel and HandTowel hang
+with their fold's inner top at size z, so the cloth of the fold (``TOWEL_CLOTH_M``) rises above it. Builders are
+deterministic: "random" lumps are fixed sines.
 
 May import numpy and trimesh only (like ``assets.py``); knows nothing of MuJoCo.
 """
@@ -181,8 +183,15 @@ def _basin(r_bottom, r_top, height, wall, floor, *, at=(0.0, 0.0), rings=2) -> l
     return _moved(parts, at[0], at[1])
 
 
-def _basin_surface(at, floor, half, clearance) -> Surface:
-    return Surface("basin", "basin", (at[0], at[1], floor), (half, half), clearance)
+def _vessel(r_bottom, r_top, height, wall, floor, rgba, *, at=(0.0, 0.0), surface=0.6, rings=2):
+    """An open round container (bowl, cup, mug, pot, pan): its visual lathe, its hollow collision and the basin
+    surface on its inner floor, ``surface`` x r_bottom square."""
+    body = lathe([(0, 0), (r_bottom, 0), (r_top, height), (r_top - wall, height), (r_bottom - wall, floor),
+                  (0, floor)], rgba, sections=32)
+    parts = _moved([body], at[0], at[1]) + _basin(r_bottom, r_top, height, max(wall, 0.005), floor, at=at,
+                                                   rings=1 if r_top == r_bottom else rings)
+    half = surface * r_bottom
+    return parts, Surface("basin", "basin", (at[0], at[1], floor), (half, half), height - floor)
 
 
 # ---- food -----------------------------------------------------------------------------------------------------
@@ -259,40 +268,33 @@ def bread(size):
 
 @builder("Bowl")
 def bowl(size):
-    r, h = min(size[:2]) / 2, size[2]
-    floor = 0.008
-    vis = lathe([(0, 0), (r * 0.55, 0), (r, h), (r - 0.006, h), (r * 0.5, floor), (0, floor)], CERAMIC)
-    parts = [vis] + _basin(r * 0.6, r * 0.95, h, 0.006, floor)
-    return _model("Bowl", size, parts, [_basin_surface((0, 0), floor, r * 0.33, h - floor)])
+    r = min(size[:2]) / 2
+    parts, basin = _vessel(r * 0.55, r, size[2], 0.006, 0.008, CERAMIC)
+    return _model("Bowl", size, parts, [basin])
 
 
 @builder("Cup")
 def cup(size):
-    r_top, h = min(size[:2]) / 2, size[2]
-    r_bot, wall, floor = r_top * 0.72, 0.003, 0.006
-    vis = lathe([(0, 0), (r_bot, 0), (r_top, h), (r_top - wall, h), (r_bot - wall, floor), (0, floor)],
-                (0.75, 0.85, 0.92, 1))
-    parts = [vis] + _basin(r_bot, r_top, h, 0.004, floor)
-    return _model("Cup", size, parts, [_basin_surface((0, 0), floor, r_bot * 0.55, h - floor)])
+    r = min(size[:2]) / 2  # a tumbler: tapered, thin-walled
+    parts, basin = _vessel(r * 0.72, r, size[2], 0.003, 0.006, (0.75, 0.85, 0.92, 1))
+    return _model("Cup", size, parts, [basin])
 
 
 @builder("Mug")
 def mug(size):
     r, h = size[1] / 2, size[2]
     cx = -size[0] / 2 + r  # the body sits at -x, the handle reaches +x
-    wall, floor, grip = 0.004, 0.008, 0.006
-    glaze = (0.2, 0.35, 0.65, 1)
-    body = lathe([(0, 0), (r - 0.002, 0), (r, 0.004), (r, h), (r - wall, h), (r - wall, floor), (0, floor)], glaze)
+    grip, glaze = 0.006, (0.2, 0.35, 0.65, 1)
+    parts, basin = _vessel(r, r, h, 0.004, 0.008, glaze, at=(cx, 0), surface=0.5)
     reach = size[0] / 2 - grip - (cx + r)  # how far the handle's tube centre bulges out of the wall
     a = np.linspace(np.pi / 2, -np.pi / 2, 17)
     zc, hz = h * 0.52, h * 0.3
     path = np.c_[cx + r - 0.003 + (reach + 0.003) * np.cos(a), np.zeros_like(a), zc + hz * np.sin(a)]
-    handle = _sweep(path, (0, 1, 0), _circle(grip), glaze)
-    parts = [_moved([body], cx)[0], handle, *_basin(r, r, h, 0.005, floor, at=(cx, 0), rings=1),
-             _hidden("box", (grip, grip, hz), (size[0] / 2 - grip, 0, zc)),
-             _hidden("box", (reach / 2, grip * 0.8, grip * 0.8), (cx + r + reach / 2, 0, zc + hz)),
-             _hidden("box", (reach / 2, grip * 0.8, grip * 0.8), (cx + r + reach / 2, 0, zc - hz))]
-    return _model("Mug", size, parts, [_basin_surface((cx, 0), floor, r * 0.5, h - floor)])
+    parts += [_sweep(path, (0, 1, 0), _circle(grip), glaze),
+              _hidden("box", (grip, grip, hz), (size[0] / 2 - grip, 0, zc)),
+              _hidden("box", (reach / 2, grip * 0.8, grip * 0.8), (cx + r + reach / 2, 0, zc + hz)),
+              _hidden("box", (reach / 2, grip * 0.8, grip * 0.8), (cx + r + reach / 2, 0, zc - hz))]
+    return _model("Mug", size, parts, [basin])
 
 
 @builder("Plate")
@@ -303,7 +305,7 @@ def plate(size):
                  (flat, top), (0, top)], WHITE, sections=32)
     # a coloured band on the rim, so the plate reads as one from above
     band = trimesh.creation.torus(0.88 * r, 0.0015, major_sections=48, minor_sections=6)
-    band.apply_translation([0, 0, top + (h * 0.92 - top) * (0.88 * r - flat) / (r - flat) + 0.0006])
+    band.apply_translation([0, 0, top + (h - top) * (0.88 * r - flat) / (r - 0.004 - flat) + 0.0004])
     rim = hollow_cylinder(r - 0.006, h - top * 0.6, 0.008, 0.001, GHOST, segments=16, z0=top * 0.6)[1:]
     parts = [vis, _mesh(band, (0.2, 0.35, 0.6, 1)), cyl((0, 0, top / 2), flat, top / 2, GHOST, visual=False), *rim]
     return _model("Plate", size, parts, [Surface("top", "on", (0, 0, top), (flat * 0.7, flat * 0.7))])
@@ -318,36 +320,30 @@ def _loop_handle(x_root, x_tip, width, z, grip, rgba) -> Part:
 
 @builder("Pot")
 def pot(size):
-    r, h = size[1] / 2, size[2]
-    wall, floor, grip = 0.004, 0.006, 0.006
-    body = lathe([(0, 0), (r - 0.004, 0), (r, 0.006), (r, h), (r - wall, h), (r - wall, floor), (0, floor)], STEEL,
-                 sections=32)
-    parts = [body, *_basin(r, r, h, 0.006, floor, rings=1)]
+    r, h, grip = size[1] / 2, size[2], 0.006
+    parts, basin = _vessel(r, r, h, 0.004, 0.006, STEEL)
     x_tip = size[0] / 2 - grip
-    for s in (-1, 1):
+    for s in (-1, 1):  # two loop handles
         parts.append(_loop_handle(s * (r - 0.002), s * x_tip, 0.035, h * 0.82, grip, BLACK))
         parts.append(_hidden("box", ((x_tip - r) / 2 + grip, 0.035, grip), (s * (r + x_tip) / 2, 0, h * 0.82)))
-    return _model("Pot", size, parts, [_basin_surface((0, 0), floor, r * 0.6, h - floor)])
+    return _model("Pot", size, parts, [basin])
 
 
 @builder("Pan")
 def pan(size):
     r_top, h = size[1] / 2, size[2] * 0.8
-    r_bot, wall, floor = r_top * 0.82, 0.004, 0.005
-    cx = -size[0] / 2 + r_top
-    body = lathe([(0, 0), (r_bot, 0), (r_top, h), (r_top - wall, h), (r_bot - wall, floor), (0, floor)], DARK,
-                 sections=32)
+    cx = -size[0] / 2 + r_top  # the pan sits at -x, its long handle reaches +x
+    parts, basin = _vessel(r_top * 0.82, r_top, h, 0.004, 0.005, DARK, at=(cx, 0))
     # the handle rises from the rim to the top of the size box
     x0, x1 = cx + r_top - 0.01, size[0] / 2 - 0.01
     z0, z1 = h * 0.7, size[2] - 0.008
     pitch = -np.degrees(np.arctan2(z1 - z0, x1 - x0))
     half = (np.hypot(x1 - x0, z1 - z0) / 2, 0.013, 0.006)
     handle = _blob(np.array(half) * 0.999, WOOD, e_xy=0.35, e_z=(0.6, 0.6))
-    handle = replace(handle, mesh=handle.mesh.apply_translation([0, 0, -half[2]]),
-                     pos=((x0 + x1) / 2, 0, (z0 + z1) / 2), euler_deg=(0, pitch, 0))
-    parts = [_moved([body], cx)[0], handle, *_basin(r_bot, r_top, h, 0.006, floor, at=(cx, 0)),
-             _hidden("box", half, ((x0 + x1) / 2, 0, (z0 + z1) / 2), (0, pitch, 0))]
-    return _model("Pan", size, parts, [_basin_surface((cx, 0), floor, r_bot * 0.6, h - floor)])
+    parts += [replace(handle, mesh=handle.mesh.apply_translation([0, 0, -half[2]]),
+                      pos=((x0 + x1) / 2, 0, (z0 + z1) / 2), euler_deg=(0, pitch, 0)),
+              _hidden("box", half, ((x0 + x1) / 2, 0, (z0 + z1) / 2), (0, pitch, 0))]
+    return _model("Pan", size, parts, [basin])
 
 
 @builder("Kettle")
@@ -892,10 +888,10 @@ def cloth(size):
     lift = 2 * (h - t) / t  # the most a fold may raise the top, in the blob's unit heights
 
     def folds(u):
-        ridge = np.clip(np.sin(2.5 * np.pi * u[:, 0] + 0.7) * np.cos(1.5 * np.pi * u[:, 1]), 0, 1) ** 2
-        return u[:, 2] + (u[:, 2] > 0) * lift * ridge * (1 - u[:, 0] ** 8) * (1 - u[:, 1] ** 8)
+        ridge = (0.5 + 0.5 * np.sin(1.6 * np.pi * u[:, 0] + 0.9 * np.pi * u[:, 1])) ** 3
+        return u[:, 2] + (u[:, 2] > 0) * lift * ridge * (1 - u[:, 0] ** 2) * (1 - u[:, 1] ** 2)
 
-    body = _blob((hx, hy, t / 2), (0.3, 0.65, 0.8, 1), e_xy=0.12, e_z=(0.3, 0.5), shape_z=folds, subdiv=4)
+    body = _blob((hx, hy, t / 2), (0.3, 0.65, 0.8, 1), e_xy=0.3, e_z=(0.3, 0.5), shape_z=folds, subdiv=4)
     parts = [body, _hidden("box", (hx * 0.97, hy * 0.97, 0.0025), (0, 0, 0.0025))]
     return _model("Cloth", size, parts)
 

@@ -16,6 +16,7 @@ import numpy as np
 
 from .assets import AssetModel, build
 from .categories import CATEGORIES, CategoryInfo
+from .furniture import WALL_HUNG
 from .mjcf import VISUAL_GROUP, AddedAsset, add_asset, new_spec, yaw_quat
 from .navigation import OccupancyGrid, Rect
 from .spec import SceneError, SceneSpec, load_scene_file, resolve_scene
@@ -105,6 +106,7 @@ class Scene:
     grid: OccupancyGrid
     parents: dict[str, str]  # carried object -> the receptacle it starts on/in
     parent_surface: dict[str, str]  # carried object -> surface name
+    fixtures: dict[tuple[str, str], list[Rect]]  # (receptacle, surface) -> footprints of furniture standing on it
 
     @property
     def name(self) -> str:
@@ -133,8 +135,9 @@ def _overlap(a: Rect, b: Rect, tol: float = 0.0) -> bool:
     return a.xmin < b.xmax - tol and b.xmin < a.xmax - tol and a.ymin < b.ymax - tol and b.ymin < a.ymax - tol
 
 
-def _wall_segments(spec: SceneSpec) -> list[tuple[str, float, float, float]]:
-    """Merged wall lines minus door openings: (axis, fixed coordinate, start, end). axis 'x' runs along x."""
+def _wall_segments(spec: SceneSpec) -> tuple[list[tuple[str, float, float, float]], list[str]]:
+    """Merged wall lines minus door openings, as (axis, fixed coordinate, start, end) with axis 'x' running along
+    x, and the axis of the wall each door was cut into."""
     lines: dict[tuple[str, float], list[tuple[float, float]]] = {}
     for r in spec.rooms:
         (x0, y0), (x1, y1) = r.min, r.max
@@ -149,6 +152,7 @@ def _wall_segments(spec: SceneSpec) -> list[tuple[str, float, float, float]]:
             else:
                 out.append([a, b])
         merged[key] = out
+    door_axes = []
     for i, d in enumerate(spec.doors):
         hit = False
         for (axis, c), ivs in merged.items():
@@ -160,13 +164,15 @@ def _wall_segments(spec: SceneSpec) -> list[tuple[str, float, float, float]]:
                     ivs.remove(iv)
                     ivs.extend([[iv[0], along - d.width_m / 2], [along + d.width_m / 2, iv[1]]])
                     hit = True
+                    door_axes.append(axis)
                     break
             if hit:
                 break
         if not hit:
             raise SceneError(f"{spec.source}: doors[{i}].at: {d.at} is not on a wall with room for a "
                              f"{d.width_m} m opening")
-    return [(axis, c, a, b) for (axis, c), ivs in sorted(merged.items()) for a, b in sorted(ivs) if b - a > 1e-6]
+    segments = [(axis, c, a, b) for (axis, c), ivs in sorted(merged.items()) for a, b in sorted(ivs) if b - a > 1e-6]
+    return segments, door_axes
 
 
 def _room_of(spec: SceneSpec, x: float, y: float) -> str:
@@ -179,7 +185,7 @@ def _room_of(spec: SceneSpec, x: float, y: float) -> str:
 # ---- building -----------------------------------------------------------------------------------------------
 
 
-def _add_structure(spec: SceneSpec, mj: mujoco.MjSpec) -> list[CatalogEntry]:
+def _add_structure(spec: SceneSpec, mj: mujoco.MjSpec, walls, door_axes) -> list[CatalogEntry]:
     entries = []
     for r in spec.rooms:
         (x0, y0), (x1, y1) = r.min, r.max
@@ -197,7 +203,7 @@ def _add_structure(spec: SceneSpec, mj: mujoco.MjSpec) -> list[CatalogEntry]:
                       rgba=[0.96, 0.96, 0.95, 1], group=CEILING_GROUP, contype=0, conaffinity=0)
         entries.append(CatalogEntry(name, CATEGORIES["Ceiling"], name, room=r.name))
     h = spec.wall_height_m
-    for k, (axis, c, a, b) in enumerate(_wall_segments(spec)):
+    for k, (axis, c, a, b) in enumerate(walls):
         name = f"wall_{k}"
         mid, half = (a + b) / 2, (b - a) / 2 + WALL_T / 2
         if axis == "x":
@@ -211,8 +217,7 @@ def _add_structure(spec: SceneSpec, mj: mujoco.MjSpec) -> list[CatalogEntry]:
         body.add_geom(name=f"{name}/geom", type=mujoco.mjtGeom.mjGEOM_BOX, pos=pos, size=size, rgba=list(rgba),
                       group=VISUAL_GROUP)
         entries.append(CatalogEntry(name, CATEGORIES["Wall"], name, room=room))
-    for k, d in enumerate(spec.doors):  # lintel above each opening
-        axis = "x" if any(abs(d.at[1] - y) < 1e-3 for r in spec.rooms for y in (r.min[1], r.max[1])) else "y"
+    for k, (d, axis) in enumerate(zip(spec.doors, door_axes, strict=True)):  # lintel above each opening
         half = [d.width_m / 2, WALL_T / 2] if axis == "x" else [WALL_T / 2, d.width_m / 2]
         name = f"lintel_{k}"
         body = mj.worldbody.add_body(name=name)
@@ -260,7 +265,7 @@ def _free_spot(center, half, obj_half, taken: list[Rect], prefer) -> tuple[float
     return None
 
 
-HANGING = {("TowelHolder", "Towel"), ("TowelHolder", "HandTowel"), ("TowelHolder", "Cloth")}
+HANGING = {("TowelHolder", "Towel"), ("TowelHolder", "HandTowel")}  # draped over the bar, below its top
 
 
 def _add_agents(spec: SceneSpec, mj: mujoco.MjSpec) -> list[CatalogEntry]:
@@ -298,7 +303,8 @@ def build_scene(spec: SceneSpec) -> Scene:
     """Compile a validated spec; geometric problems raise SceneError naming the file and the field."""
     src = spec.source
     mj = new_spec(spec.name)
-    entries = _add_structure(spec, mj)
+    walls, door_axes = _wall_segments(spec)
+    entries = _add_structure(spec, mj, walls, door_axes)
     for i, light in enumerate(spec.lights or _default_lights(spec)):
         mj.worldbody.add_light(name=f"light_{i}", pos=list(light.pos), dir=[0, 0, -1], castshadow=False,
                                diffuse=list(light.diffuse), specular=[0.1, 0.1, 0.1])
@@ -308,6 +314,7 @@ def build_scene(spec: SceneSpec) -> Scene:
     surfaces: dict[str, list[SurfaceRef]] = {}
     footprints: dict[str, Rect] = {}
     added_all: dict[str, AddedAsset] = {}
+    fixtures: dict[tuple[str, str], list[Rect]] = {}  # (receptacle, surface) -> footprints of furniture on it
     room_rects = {r.name: Rect(r.min[0], r.min[1], r.max[0], r.max[1]) for r in spec.rooms}
 
     def register(obj_id, model, added, pos, yaw):
@@ -330,8 +337,18 @@ def build_scene(spec: SceneSpec) -> Scene:
             base = next((s for s in surfaces.get(f.on, []) if s.kind == "on"), None)
             if base is None:
                 raise SceneError(f"{field_}.on: '{f.on}' has no top to stand on")
-            c, _ = _surface_world(base, body_pose)
+            c, half = _surface_world(base, body_pose)
+            top = Rect(c[0] - half[0], c[1] - half[1], c[0] + half[0], c[1] + half[1])
+            if not _inside(fp, top, -0.05):
+                raise SceneError(f"{field_}.pos: footprint {_fmt(fp)} does not fit on the top of '{f.on}'")
+            for other in fixtures.get((f.on, base.name), []):
+                if _overlap(fp, other, tol=0.01):
+                    raise SceneError(f"{field_}.pos: footprint {_fmt(fp)} overlaps another item on '{f.on}'")
+            fixtures.setdefault((f.on, base.name), []).append(fp)  # objects must not be placed into it
             z = float(c[2])
+        elif f.category in WALL_HUNG:  # hangs above whatever stands below it: only the wall matters
+            if not any(_inside(fp, room_rects[r.name], -WALL_T / 2) for r in spec.rooms):
+                raise SceneError(f"{field_}.pos: footprint {_fmt(fp)} lies outside every room")
         else:
             inside = [r for r in spec.rooms if _inside(fp, room_rects[r.name], WALL_T / 2)]
             if not inside:
@@ -345,7 +362,7 @@ def build_scene(spec: SceneSpec) -> Scene:
         entries.append(CatalogEntry(f.id, CATEGORIES[f.category], f.id, room=_room_of(spec, *f.pos),
                                     size_m=model.size_m))
 
-    parents, parent_surface = _place_objects(spec, mj, surfaces, body_pose, register, entries)
+    parents, parent_surface = _place_objects(spec, mj, surfaces, body_pose, register, entries, fixtures)
     entries += _add_agents(spec, mj)
 
     try:
@@ -354,16 +371,16 @@ def build_scene(spec: SceneSpec) -> Scene:
         raise SceneError(f"{src}: compile: {e}") from None
     _fill_catalog(model, entries, models, added_all, surfaces)
     catalog = Catalog(entries, model.ngeom)
-    grid = _grid(spec, footprints)
-    scene = Scene(spec, mj, model, catalog, grid, parents, parent_surface)
+    grid = _grid(spec, footprints, door_axes)
+    scene = Scene(spec, mj, model, catalog, grid, parents, parent_surface, fixtures)
     _check_reachability(scene)
     return scene
 
 
-def _place_objects(spec, mj, surfaces, body_pose, register, entries):
+def _place_objects(spec, mj, surfaces, body_pose, register, entries, fixtures):
     src = spec.source
     done: set[str] = {f.id for f in spec.furniture}
-    taken: dict[tuple[str, str], list[Rect]] = {}
+    taken: dict[tuple[str, str], list[Rect]] = {k: list(v) for k, v in fixtures.items()}
     parents: dict[str, str] = {}
     parent_surface: dict[str, str] = {}
     pending = list(range(len(spec.objects)))
@@ -447,11 +464,11 @@ def _fmt(r: Rect) -> str:
     return f"[{r.xmin:.2f}, {r.ymin:.2f}]-[{r.xmax:.2f}, {r.ymax:.2f}]"
 
 
-def _grid(spec: SceneSpec, footprints: dict[str, Rect]) -> OccupancyGrid:
+def _grid(spec: SceneSpec, footprints: dict[str, Rect], door_axes: list[str]) -> OccupancyGrid:
     rooms = [Rect(r.min[0], r.min[1], r.max[0], r.max[1]) for r in spec.rooms]
     openings = []
-    for d in spec.doors:
-        horizontal = any(abs(d.at[1] - y) < 1e-3 for r in spec.rooms for y in (r.min[1], r.max[1]))
+    for d, axis in zip(spec.doors, door_axes, strict=True):
+        horizontal = axis == "x"
         w, t = d.width_m / 2 - AGENT_RADIUS_M, 0.5  # the agent clears the door frame
         openings.append(Rect(d.at[0] - w, d.at[1] - t, d.at[0] + w, d.at[1] + t) if horizontal
                         else Rect(d.at[0] - t, d.at[1] - w, d.at[0] + t, d.at[1] + w))

@@ -97,7 +97,7 @@ class ObjectSpec(_Strict):
 
 class LightSpec(_Strict):
     pos: Vec3
-    diffuse: Vec3 = (0.55, 0.55, 0.55)
+    diffuse: Vec3 = (0.45, 0.45, 0.45)
 
 
 class SceneSpec(_Strict):

@@ -234,7 +234,7 @@ class World:
             if ref.kind == "in" and size[2] > ref.clearance_m + 1e-6:
                 continue
             oh = (size[1] / 2, size[0] / 2) if int(round(yaw / 90.0)) % 2 else (size[0] / 2, size[1] / 2)
-            taken = []
+            taken = list(self.scene.fixtures.get((receptacle, ref.name), []))
             for o, s in self.parent_surface.items():
                 if self.parent.get(o) == receptacle and s == ref.name and o != obj_id:
                     q = self.position(o)

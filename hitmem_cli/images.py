@@ -25,14 +25,14 @@ def colorize_depth(depth: np.ndarray, max_m: float | None = None) -> np.ndarray:
 
 def colorize_labels(seg: np.ndarray) -> np.ndarray:
     """(H, W) int labels -> (H, W, 3) uint8 with a distinct, stable colour per label; -1 is black."""
-    ids = np.unique(seg)
-    lut_keys = ids[ids >= 0]
-    hues = (lut_keys * 0.61803398875) % 1.0
-    cols = np.stack([_hsv(h, 0.65 + 0.35 * ((k * 7) % 3) / 2, 0.95) for h, k in zip(hues, lut_keys)]) \
-        if len(lut_keys) else np.zeros((0, 3))
     out = np.zeros((*seg.shape, 3), dtype=np.uint8)
-    for k, c in zip(lut_keys, cols):
-        out[seg == k] = c
+    ids = np.unique(seg)
+    ids = ids[ids >= 0]
+    if len(ids):
+        # golden-ratio hues keep neighbouring labels apart; saturation cycles to separate similar hues
+        lut = np.stack([_hsv((k * 0.61803398875) % 1.0, 0.55 + 0.2 * (k % 3), 0.95) for k in ids])
+        hit = seg >= 0
+        out[hit] = lut[np.searchsorted(ids, seg[hit])]
     return out
 
 

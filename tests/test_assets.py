@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 
 from hitmem_cli.sim.assets import build, has_builder
-from hitmem_cli.sim.furniture import WALL_HUNG
 from hitmem_cli.sim.categories import (
     CARRIED_CATEGORIES,
     CARRIER_CATEGORIES,
@@ -15,6 +14,7 @@ from hitmem_cli.sim.categories import (
     LOOKALIKES,
     PLACEMENT,
 )
+from hitmem_cli.sim.furniture import WALL_HUNG
 
 BUILT = [c for c in (*FURNITURE_CATEGORIES, *CARRIED_CATEGORIES)]
 

@@ -109,7 +109,7 @@ class Rules:
         cat = self.world.catalog
         if action.object_id is not None:
             if not privileged:
-                raise PermissionError("object ids are ground truth: only the external agent and the expert may use them")
+                raise PermissionError("object ids are ground truth: only the external agent and the expert use them")
             if action.object_id not in cat:
                 return None, f"no object '{action.object_id}'"
             return action.object_id, ""

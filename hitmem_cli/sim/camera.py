@@ -66,7 +66,8 @@ class Renderer:
             raise ValueError(f"{width}x{height} exceeds the model's offscreen buffer "
                              f"{model.vis.global_.offwidth}x{model.vis.global_.offheight}")
         self.model, self.width, self.height = model, width, height
-        self.cam_id = camera if isinstance(camera, int) else mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera)
+        self.cam_id = (camera if isinstance(camera, int)
+                       else mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, camera))
         if self.cam_id < 0:
             raise ValueError(f"camera '{camera}' is not in the model")
         self._gl = gl.context_class()(width, height)

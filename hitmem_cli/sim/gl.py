@@ -2,10 +2,10 @@
 
 MuJoCo binds its default GL backend when ``mujoco`` is first imported (the ``MUJOCO_GL`` variable), so the choice is
 made before that where possible, and our renderer takes the chosen backend's context class directly (so a script
-that imported ``mujoco`` first still renders). A ``MUJOCO_GL`` already set is respected. Otherwise EGL is tried (Mesa's llvmpipe on a CPU, the
-NVIDIA driver on a GPU), then OSMesa, each in a short subprocess so a failing driver cannot break this process;
-the winner is written to ``MUJOCO_GL`` so worker processes inherit it without probing again. If neither works,
-:func:`require_backend` raises one clear error naming the packages to install.
+that imported ``mujoco`` first still renders). A ``MUJOCO_GL`` already set is respected. Otherwise EGL is tried
+(Mesa's llvmpipe on a CPU, the NVIDIA driver on a GPU), then OSMesa, each in a short subprocess so a failing driver
+cannot break this process; the winner is written to ``MUJOCO_GL`` so worker processes inherit it without probing
+again. If neither works, :func:`require_backend` raises one clear error naming the packages to install.
 """
 
 from __future__ import annotations

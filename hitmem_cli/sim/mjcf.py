@@ -118,7 +118,8 @@ def add_asset(spec: mujoco.MjSpec, parent, model: AssetModel, obj_id: str, pos, 
             jname = f"{obj_id}/{link.name}/joint"
             child.add_joint(name=jname,
                             type=mujoco.mjtJoint.mjJNT_HINGE if j.kind == "hinge" else mujoco.mjtJoint.mjJNT_SLIDE,
-                            axis=list(j.axis), pos=list(j.pos), range=list(j.range), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+                            axis=list(j.axis), pos=list(j.pos), range=list(j.range),
+                            limited=mujoco.mjtLimited.mjLIMITED_TRUE,
                             damping=5.0, armature=0.1)
             out.joints[link.name] = jname
         _add_link_geoms(spec, child, f"{obj_id}/{link.name}", link.parts, out)

@@ -221,8 +221,9 @@ def _add_structure(spec: SceneSpec, mj: mujoco.MjSpec, walls, door_axes) -> list
         half = [d.width_m / 2, WALL_T / 2] if axis == "x" else [WALL_T / 2, d.width_m / 2]
         name = f"lintel_{k}"
         body = mj.worldbody.add_body(name=name)
-        body.add_geom(name=f"{name}/geom", type=mujoco.mjtGeom.mjGEOM_BOX, pos=[d.at[0], d.at[1], (DOOR_HEIGHT + h) / 2],
-                      size=[*half, (h - DOOR_HEIGHT) / 2], rgba=list(_WALL_RGBA["living_room"]), group=VISUAL_GROUP)
+        body.add_geom(name=f"{name}/geom", type=mujoco.mjtGeom.mjGEOM_BOX,
+                      pos=[d.at[0], d.at[1], (DOOR_HEIGHT + h) / 2], size=[*half, (h - DOOR_HEIGHT) / 2],
+                      rgba=list(_WALL_RGBA["living_room"]), group=VISUAL_GROUP)
         entries.append(CatalogEntry(name, CATEGORIES["Wall"], name, room=_room_of(spec, *d.at)))
     return entries
 

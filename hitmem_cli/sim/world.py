@@ -20,7 +20,7 @@ import mujoco
 import numpy as np
 
 from .navigation import Rect
-from .scene import EGO_CAMERA, HANGING, Scene, SurfaceRef, _free_spot, _overlap
+from .scene import EGO_CAMERA, HANGING, Scene, SurfaceRef, _free_spot
 
 AGENTS = ("ego", "human")
 HORIZON_LIMITS_DEG = (-30.0, 60.0)
@@ -57,7 +57,8 @@ class World:
         self.scene, self.model, self.catalog = scene, copy.deepcopy(scene.model), scene.catalog
         self.data = mujoco.MjData(self.model)
         m = self.model
-        self._body = {e.id: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, e.body) for e in self.catalog.entries.values()}
+        self._body = {e.id: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, e.body)
+                      for e in self.catalog.entries.values()}
         self._mocap = {a: int(m.body_mocapid[self._body[a]]) for a in AGENTS}
         self._free_adr = {}
         for e in self.catalog.of_role("carried"):

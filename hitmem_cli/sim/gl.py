@@ -31,13 +31,18 @@ def probe(backend: str, timeout_s: float = 60.0) -> str | None:
     """None if ``backend`` can create a context, else the last line of its error."""
     try:
         r = subprocess.run([sys.executable, "-c", _PROBE.format(b=backend)], capture_output=True, text=True,
-                           timeout=timeout_s, env={**os.environ, "MUJOCO_GL": backend})
+                           timeout=timeout_s, env={**_clean_env(), "MUJOCO_GL": backend})
     except subprocess.TimeoutExpired:
         return "timed out"
     if r.returncode == 0:
         return None
     lines = [ln for ln in r.stderr.strip().splitlines() if ln.strip()]
     return lines[-1] if lines else f"exit code {r.returncode}"
+
+
+def _clean_env() -> dict[str, str]:
+    # PYOPENGL_PLATFORM is set by whichever backend this process loaded; a probe of another must not inherit it
+    return {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "PYOPENGL_PLATFORM")}
 
 
 def configure() -> str:

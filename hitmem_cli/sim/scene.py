@@ -124,11 +124,20 @@ def _rot(yaw_deg: float) -> np.ndarray:
     return np.array([[np.cos(a), -np.sin(a)], [np.sin(a), np.cos(a)]])
 
 
-def _footprint(pos, size, yaw_deg) -> Rect:
-    hx, hy = size[0] / 2, size[1] / 2
-    if int(yaw_deg) % 180 == 90:
-        hx, hy = hy, hx
+def half_extents(hx: float, hy: float, yaw_deg: float) -> tuple[float, float]:
+    """Axis-aligned half extents of a rectangle turned by a multiple of 90 degrees."""
+    return (hy, hx) if int(round(yaw_deg / 90.0)) % 2 else (hx, hy)
+
+
+def footprint(pos, size, yaw_deg) -> Rect:
+    """World rectangle covered by an item of ``size`` (x, y, ...) at ``pos`` turned by ``yaw_deg``."""
+    hx, hy = half_extents(size[0] / 2, size[1] / 2, yaw_deg)
     return Rect(pos[0] - hx, pos[1] - hy, pos[0] + hx, pos[1] + hy)
+
+
+def rest_height(surface_z: float, receptacle: str, obj: str, obj_height: float) -> float:
+    """Height of an object's origin (its bottom) resting on a surface; towels hang over a bar instead."""
+    return surface_z - obj_height if (receptacle, obj) in HANGING else surface_z + 0.002
 
 
 def _overlap(a: Rect, b: Rect, tol: float = 0.0) -> bool:
@@ -240,10 +249,7 @@ def _surface_world(ref: SurfaceRef, body_pose: dict[str, tuple[np.ndarray, float
     """World centre (x, y, z) and half extents of a surface, from the static layout (closed joints)."""
     pos, yaw = body_pose[ref.body]
     c = np.array(pos) + np.append(_rot(yaw) @ np.array(ref.center[:2]), ref.center[2])
-    hx, hy = ref.half_extent_m
-    if int(round(yaw)) % 180 == 90:
-        hx, hy = hy, hx
-    return c, (hx, hy)
+    return c, half_extents(*ref.half_extent_m, yaw)
 
 
 def _free_spot(center, half, obj_half, taken: list[Rect], prefer) -> tuple[float, float] | None:
@@ -332,7 +338,7 @@ def build_scene(spec: SceneSpec) -> Scene:
         f = spec.furniture[i]
         field_ = f"{src}: furniture[{i}] ({f.id})"
         model = build(f.category, f.size_m)
-        fp = _footprint(f.pos, model.size_m, f.yaw_deg)
+        fp = footprint(f.pos, model.size_m, f.yaw_deg)
         z = 0.0
         if f.on is not None:
             base = next((s for s in surfaces.get(f.on, []) if s.kind == "on"), None)
@@ -404,8 +410,7 @@ def _place_objects(spec, mj, surfaces, body_pose, register, entries, fixtures):
                     names = [s.name for s in surfaces[o.receptacle]]
                     raise SceneError(f"{field_}.surface: '{o.receptacle}' has no surface '{o.surface}' (has {names})")
             yaw = (body_pose[o.receptacle][1] + o.yaw_deg) % 360
-            fp0 = _footprint((0, 0), model.size_m, yaw)
-            obj_half = (fp0.xmax, fp0.ymax)
+            obj_half = half_extents(model.size_m[0] / 2, model.size_m[1] / 2, yaw)
             spot = None
             for ref in refs:
                 c, half = _surface_world(ref, body_pose)
@@ -419,9 +424,7 @@ def _place_objects(spec, mj, surfaces, body_pose, register, entries, fixtures):
             if spot is None:
                 raise SceneError(f"{field_}.{key}: no free spot {key} '{o.receptacle}' for a {o.category}")
             ref, c, (x, y) = spot
-            z = float(c[2]) + 0.002
-            if (rec.category, o.category) in HANGING:
-                z = float(c[2]) - model.size_m[2]
+            z = rest_height(float(c[2]), rec.category, o.category, model.size_m[2])
             taken.setdefault((o.receptacle, ref.name), []).append(
                 Rect(x - obj_half[0], y - obj_half[1], x + obj_half[0], y + obj_half[1]))
             added = add_asset(mj, mj.worldbody, model, o.id, (x, y, z), yaw, free=True)

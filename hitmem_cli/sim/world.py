@@ -19,8 +19,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from .navigation import Rect
-from .scene import EGO_CAMERA, HANGING, Scene, SurfaceRef, _free_spot
+from .scene import EGO_CAMERA, HANGING, Scene, SurfaceRef, _free_spot, footprint, half_extents, rest_height
 
 AGENTS = ("ego", "human")
 HORIZON_LIMITS_DEG = (-30.0, 60.0)
@@ -138,10 +137,7 @@ class World:
         pos, rot = self.body_pose(bid)
         c = pos + rot @ np.array(ref.center)
         yaw = _yaw_of(rot)
-        hx, hy = ref.half_extent_m
-        if int(round(yaw / 90.0)) % 2:
-            hx, hy = hy, hx
-        return c, (hx, hy), yaw
+        return c, half_extents(*ref.half_extent_m, yaw), yaw
 
     def support_of(self, obj_id: str) -> tuple[str, str] | None:
         """(receptacle id, surface name) that ``obj_id`` physically rests on or in, from the geometry."""
@@ -234,19 +230,14 @@ class World:
             c, half, yaw = self.surface_world(ref)
             if ref.kind == "in" and size[2] > ref.clearance_m + 1e-6:
                 continue
-            oh = (size[1] / 2, size[0] / 2) if int(round(yaw / 90.0)) % 2 else (size[0] / 2, size[1] / 2)
             taken = list(self.scene.fixtures.get((receptacle, ref.name), []))
             for o, s in self.parent_surface.items():
                 if self.parent.get(o) == receptacle and s == ref.name and o != obj_id:
-                    q = self.position(o)
-                    ohs = self.catalog[o].size_m
-                    hx, hy = (ohs[1] / 2, ohs[0] / 2) if int(round(yaw / 90.0)) % 2 else (ohs[0] / 2, ohs[1] / 2)
-                    taken.append(Rect(q[0] - hx, q[1] - hy, q[0] + hx, q[1] + hy))
-            xy = _free_spot(c[:2], half, oh, taken, c[:2])
+                    o_yaw = _yaw_of(self.data.xmat[self._body[o]])
+                    taken.append(footprint(self.position(o), self.catalog[o].size_m, o_yaw))
+            xy = _free_spot(c[:2], half, half_extents(size[0] / 2, size[1] / 2, yaw), taken, c[:2])
             if xy is not None:
-                z = c[2] + 0.002
-                if (self.catalog[receptacle].category, self.catalog[obj_id].category) in HANGING:
-                    z = c[2] - size[2]
+                z = rest_height(c[2], self.catalog[receptacle].category, self.catalog[obj_id].category, size[2])
                 return ref, np.array([xy[0], xy[1], z])
         return None
 

@@ -2,8 +2,9 @@
 
 For each scene: frames per second of raw ``mujoco.Renderer`` (RGB, depth, segmentation, and all three as three
 passes), of our renderer (RGB pass; the one depth + segmentation pass; all three), and the ego step rate
-(an action, then RGB + depth + segmentation), with its ratio to raw all-three fps. Medians over repeats; nothing
-here asserts a time. Usage: python benchmarks/bench_sim.py [--repeats 5] [--frames 40] [SCENE ...]
+(an action, then RGB + depth + segmentation), with its ratio to raw all-three fps. Every column cycles the ego
+through the same four headings at its spawn point (the ego step column by RotateLeft), so all see the same views.
+Medians over repeats; nothing here asserts a time. Usage: python benchmarks/bench_sim.py [--repeats 5] [--frames 40] [SCENE ...]
 """
 
 from __future__ import annotations
@@ -28,14 +29,19 @@ from hitmem_cli.sim.scene import EGO_CAMERA, load_scene  # noqa: E402
 DEFAULT = ["kitchen_1", "living_room_1", "bedroom_1", "bathroom_1", "house_4"]
 
 
-def _rate(fn, frames: int, repeats: int) -> float:
+def _rate(fn, frames: int, repeats: int, turn=None) -> float:
+    """Median calls per second of ``fn``; ``turn(k)`` (untimed) sets the k-th view before each call."""
     fn()  # warm up
     rates = []
     for _ in range(repeats):
-        t = time.perf_counter()
-        for _ in range(frames):
+        spent = 0.0
+        for k in range(frames):
+            if turn is not None:
+                turn(k)
+            t = time.perf_counter()
             fn()
-        rates.append(frames / (time.perf_counter() - t))
+            spent += time.perf_counter() - t
+        rates.append(frames / spent)
     return statistics.median(rates)
 
 
@@ -44,7 +50,11 @@ def bench_scene(name: str, frames: int, repeats: int) -> dict[str, float]:
     env = DynaEnv(scene)
     env.reset()
     m, d = env.world.model, env.world.data
+    cell = env.world.agents["ego"].cell
     out = {"geoms": m.ngeom}
+
+    def turn(k: int) -> None:
+        env.world.set_agent("ego", cell, 90 * ((k + 1) % 4))
     with mujoco.Renderer(m, 400, 400) as raw:
         raw.update_scene(d, EGO_CAMERA)
 
@@ -61,17 +71,20 @@ def bench_scene(name: str, frames: int, repeats: int) -> dict[str, float]:
             raw.update_scene(d, EGO_CAMERA)
             mode(), mode(depth=True), mode(seg=True)
 
-        out["raw_rgb"] = _rate(lambda: mode(), frames, repeats)
-        out["raw_depth"] = _rate(lambda: mode(depth=True), frames, repeats)
-        out["raw_seg"] = _rate(lambda: mode(seg=True), frames, repeats)
-        out["raw_all3"] = _rate(all_three, frames, repeats)
+        def one(**kw):
+            raw.update_scene(d, EGO_CAMERA)
+            mode(**kw)
+
+        out["raw_rgb"] = _rate(lambda: one(), frames, repeats, turn)
+        out["raw_depth"] = _rate(lambda: one(depth=True), frames, repeats, turn)
+        out["raw_seg"] = _rate(lambda: one(seg=True), frames, repeats, turn)
+        out["raw_all3"] = _rate(all_three, frames, repeats, turn)
     r: Renderer = env._renderer
-    out["rgb"] = _rate(lambda: r.render(d, rgb=True, depth=False, seg=False), frames, repeats)
-    out["depth+seg"] = _rate(lambda: r.render(d, rgb=False), frames, repeats)
-    out["all3"] = _rate(lambda: r.render(d), frames, repeats)
-    actions = [Action("RotateLeft"), Action("RotateLeft"), Action("RotateLeft"), Action("RotateLeft")]
-    k = iter(range(10**9))
-    out["ego_step"] = _rate(lambda: env.step(actions[next(k) % 4]), frames, repeats)
+    out["rgb"] = _rate(lambda: r.render(d, rgb=True, depth=False, seg=False), frames, repeats, turn)
+    out["depth+seg"] = _rate(lambda: r.render(d, rgb=False), frames, repeats, turn)
+    out["all3"] = _rate(lambda: r.render(d), frames, repeats, turn)
+    turn(-1)  # back to heading 0; RotateLeft then walks the same four headings
+    out["ego_step"] = _rate(lambda: env.step(Action("RotateLeft")), frames, repeats)
     out["ratio"] = out["ego_step"] / out["raw_all3"]
     env.close()
     return out

@@ -23,13 +23,25 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 _LIVE: weakref.WeakSet = weakref.WeakSet()
+_HOOKED = False
 
 
-@atexit.register
 def _close_all() -> None:
-    """Free GL contexts before the interpreter tears down the modules their free() needs (OSMesa)."""
+    """Free GL contexts before the interpreter tears down what their free() needs (OSMesa's modules)."""
     for r in list(_LIVE):
-        r.close()
+        try:
+            r.close()
+        except Exception:  # noqa: BLE001 - at exit a half-torn-down GL stack may refuse; nothing is lost
+            pass
+
+
+def _track(renderer) -> None:
+    # registered after the backend module (whose own exit hook ends the EGL display), so this runs first
+    global _HOOKED
+    if not _HOOKED:
+        atexit.register(_close_all)
+        _HOOKED = True
+    _LIVE.add(renderer)
 
 
 HIDDEN_GROUPS = (2, 3, 4)  # 2: the ego's own body, 3: collision primitives; 5 (ceilings) stays visible
@@ -95,7 +107,7 @@ class Renderer:
         d = -(np.float32(2) * zf * zn) / (zf - zn)
         self._c, self._d = float(np.float32(-0.5) * c - np.float32(0.5)), float(np.float32(-0.5) * d)
         self._far = far
-        _LIVE.add(self)
+        _track(self)
 
     @property
     def K(self) -> np.ndarray:

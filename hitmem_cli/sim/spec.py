@@ -122,7 +122,8 @@ class SceneSpec(_Strict):
         return None
 
 
-def _loc(loc: tuple) -> str:
+def field_path(loc: tuple) -> str:
+    """A pydantic error location as a field path: ('objects', 2, 'on') -> objects[2].on."""
     out = ""
     for part in loc:
         out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
@@ -137,7 +138,7 @@ def parse_scene(data, source: str = "<scene>") -> SceneSpec:
         spec = SceneSpec.model_validate(data)
     except ValidationError as e:
         err = e.errors()[0]
-        raise SceneError(f"{source}: {_loc(err['loc']) or 'scene'}: {err['msg']}") from None
+        raise SceneError(f"{source}: {field_path(err['loc']) or 'scene'}: {err['msg']}") from None
     spec = spec.model_copy(update={"source": source})
     _check_names(spec)
     return spec

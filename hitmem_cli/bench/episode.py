@@ -1,0 +1,176 @@
+"""One Dyna episode: start poses, the external agent's script at its triggers, the ego's actions, the verdict.
+
+``Episode`` wraps a :class:`DynaEnv` for one task. The ego acts through :meth:`Episode.step`; before each ego
+action the episode fires any external-agent burst that is due (``before_start`` at once, ``at_step`` when the ego's
+step count reaches n, ``after_subgoal`` when the ego's controller reports sub-goal k done). The human's every
+low-level step advances the shared clock while the ego stands still and keeps rendering, so the ego may see the
+human for part of the walk: the ticks with at least ``SEEN_PX`` human pixels are counted per burst.
+
+Ground truth is read here for the verdict only (goal conditions, displacement bookkeeping).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from ..sim.actions import Action
+from ..sim.env import DynaEnv, Observation
+from .spec import GoalCondition, TaskSpec
+
+MAX_EGO_STEPS = 500
+SEEN_PX = 50
+
+
+@dataclass
+class BurstRecord:
+    """What one external-agent burst did."""
+
+    kind: str
+    object: str
+    trigger: str
+    ticks: int = 0
+    seen_ticks: int = 0  # ticks during which the ego saw the human (>= SEEN_PX pixels)
+    ok: bool = True
+    reason: str = ""
+
+
+@dataclass
+class EpisodeResult:
+    """One row of episodes.jsonl."""
+
+    task: str
+    scene: str
+    category: str
+    method: str
+    seed: int
+    instruction_level: str
+    success: bool = False
+    goal_met: int = 0
+    goal_total: int = 0
+    steps: int = 0  # ego low-level steps, exploration included
+    exploration_steps: int = 0
+    expert_steps: int = 0
+    spl: float = 0.0
+    wall_s: float = 0.0
+    error: str = ""
+    failure: str = ""
+    displacement_seen: bool = False
+    bursts: list[dict] = field(default_factory=list)
+
+    def to_json(self) -> dict:
+        return asdict(self)
+
+
+def goal_status(env: DynaEnv, goal: list[GoalCondition]) -> list[bool]:
+    """Which goal conditions hold in the current ground-truth state."""
+    w = env.world
+    out = []
+    for g in goal:
+        if g.on or g.in_:
+            rec = g.on or g.in_
+            chain, cur = [], g.object
+            while cur in w.parent:  # on/in counts through containers: an apple in a bowl in the fridge is in it
+                cur = w.parent[cur]
+                chain.append(cur)
+            out.append(rec in chain and g.object not in w.holder)
+        elif g.open is not None:
+            out.append(w.is_open(g.object) == g.open)
+        else:
+            out.append((w.held_by("ego") == g.object) == g.held)
+    return out
+
+
+def spl(success: bool, expert_steps: int, steps: int) -> float:
+    """Success weighted by (step) path length: S * L* / max(T, L*)."""
+    if not success or expert_steps <= 0:
+        return 0.0
+    return expert_steps / max(steps, expert_steps)
+
+
+class Episode:
+    """Runs one task in an environment; the ego's controller calls :meth:`step` and :meth:`subgoal_done`."""
+
+    def __init__(self, env: DynaEnv, task: TaskSpec, *, max_steps: int = MAX_EGO_STEPS):
+        self.env, self.task, self.max_steps = env, task, max_steps
+        opts = {}
+        for agent in ("ego", "human"):
+            pose = getattr(task, agent)
+            if pose is not None:
+                opts[f"{agent}_pose"] = (*pose.position, pose.heading_deg, pose.horizon_deg)
+        self.obs, _ = env.reset(options=opts)
+        self._human_index = env.scene.catalog.index["human"]
+        self._pending = list(range(len(task.external_agent)))
+        self.bursts: list[BurstRecord] = []
+        self.subgoals_done = 0
+        self._fire(lambda t: t.before_start)
+
+    @property
+    def steps(self) -> int:
+        return self.env.log.ego_steps
+
+    @property
+    def out_of_steps(self) -> bool:
+        return self.steps >= self.max_steps
+
+    def step(self, action: Action, *, privileged: bool = False):
+        """One ego action (after any due external-agent burst). Returns env.step's tuple."""
+        self._fire(lambda t: t.at_step is not None and self.steps >= t.at_step)
+        out = self.env.step(action, privileged=privileged)
+        self.obs = out[0]
+        return out
+
+    def subgoal_done(self) -> None:
+        """The ego's controller finished its current sub-goal; bursts waiting for it fire now."""
+        self.subgoals_done += 1
+        k = self.subgoals_done
+        self._fire(lambda t: t.after_subgoal == k)
+
+    def _fire(self, due) -> None:
+        for i in list(self._pending):
+            d = self.task.external_agent[i]
+            if not due(d.trigger):
+                continue
+            self._pending.remove(i)
+            trig = ("before_start" if d.trigger.before_start else
+                    f"after_subgoal {d.trigger.after_subgoal}" if d.trigger.after_subgoal else
+                    f"at_step {d.trigger.at_step}")
+            rec = BurstRecord(d.kind, d.object, trig)
+            for name, oid in d.actions:
+                obs, _, _, _, info = self.env.step(Action(name, agent="human", object_id=oid))
+                frames: list[Observation] = info["frames"]
+                rec.ticks += len(frames)
+                rec.seen_ticks += sum(int(np.count_nonzero(f.seg == self._human_index) >= SEEN_PX) for f in frames)
+                self.obs = obs
+                if not info["success"]:
+                    rec.ok, rec.reason = False, f"{name} {oid}: {info['reason']}"
+                    break
+            self.bursts.append(rec)
+
+    def finish(self, method: str, seed: int, level: str, *, exploration_steps: int = 0, wall_s: float = 0.0,
+               error: str = "", failure: str = "") -> EpisodeResult:
+        """Judge the final state and make the row. Bursts whose trigger never came (the ego stopped first) do
+        not happen."""
+        status = goal_status(self.env, self.task.goal)
+        success = all(status) and not error
+        steps = self.steps
+        expert = self.task.expert_steps or 0
+        return EpisodeResult(
+            task=self.task.id, scene=self.task.scene, category=self.task.category, method=method, seed=seed,
+            instruction_level=level, success=success, goal_met=int(sum(status)), goal_total=len(status),
+            steps=steps, exploration_steps=exploration_steps, expert_steps=expert,
+            spl=round(spl(success, expert, steps), 6),
+            wall_s=round(wall_s, 3), error=error, failure="" if success else (failure or "goal not reached"),
+            displacement_seen=any(b.seen_ticks > 0 for b in self.bursts),
+            bursts=[asdict(b) for b in self.bursts])
+
+
+class Stopwatch:
+    def __init__(self):
+        self.t0 = time.perf_counter()
+
+    @property
+    def seconds(self) -> float:
+        return time.perf_counter() - self.t0

@@ -18,9 +18,12 @@ app = typer.Typer(help="HitMem: memory in changing homes, on MuJoCo (Dyna-THOR r
                   add_completion=False, pretty_exceptions_enable=False)
 scenes_app = typer.Typer(help="List, render and export household scenes.", no_args_is_help=True)
 app.add_typer(scenes_app, name="scenes")
+tasks_app = typer.Typer(help="List, show and compose Dyna task files.", no_args_is_help=True)
+app.add_typer(tasks_app, name="tasks")
 
 SceneArg = Annotated[str, typer.Argument(help="scene name (e.g. kitchen_1) or path to a scene YAML")]
 OutDir = Annotated[Path, typer.Option("--out", help="output folder")]
+RUN_DIR = Path("runs/latest")
 
 
 @scenes_app.command("list")
@@ -60,16 +63,85 @@ def scenes_export(scene: SceneArg, out: Annotated[Path, typer.Option("--out", he
 
 
 @app.command("validate")
-def validate(paths: Annotated[list[Path], typer.Argument(help="scene YAML files or folders")]):
-    """Check scene files: schema, names, categories, geometry, reachability."""
+def validate(paths: Annotated[list[Path], typer.Argument(help="scene or task YAML files, or folders of them")]):
+    """Check scene files (schema, geometry, reachability) and task files (schema, ids, the expert reaches the goal)."""
     from .scenes_cmd import validate as run
 
-    bad = run(paths)
+    bad, n = run(paths, progress=lambda msg: typer.echo(msg, err=True))
     for _, msg in bad:
         typer.echo(f"error: {msg}", err=True)
     if bad:
         raise typer.Exit(2)
-    typer.echo("all files valid")
+    typer.echo(f"all {n} files valid")
+
+
+@tasks_app.command("list")
+def tasks_list(selector: Annotated[str | None, typer.Argument(help="dyna, smoke, a glob or ids")] = None,
+               as_json: Annotated[bool, typer.Option("--json", help="print JSON lines")] = False):
+    """Id, scene, category, sub-goals, displacements and expert steps of every task."""
+    from .tasks_cmd import list_tasks
+
+    rows = list_tasks(selector)
+    if as_json:
+        for r in rows:
+            typer.echo(json.dumps(asdict(r)))
+        return
+    typer.echo(f"{'task':<24}{'scene':<16}{'subgoals':>9}{'expert':>8}  displacements")
+    for r in rows:
+        disp = ", ".join(f"{k}@{t}" for k, t in zip(r.displacements, r.triggers, strict=True))
+        typer.echo(f"{r.id:<24}{r.scene:<16}{r.subgoals:>9}{r.expert_steps or '-':>8}  {disp}")
+    typer.echo(f"{len(rows)} tasks over {len({r.scene for r in rows})} scenes")
+
+
+@tasks_app.command("show")
+def tasks_show(task: Annotated[str, typer.Argument(help="task id")]):
+    """The task with its includes merged."""
+    from .tasks_cmd import show_task
+
+    typer.echo(show_task(task), nl=False)
+
+
+@tasks_app.command("schema")
+def tasks_schema():
+    """The task file format as JSON Schema."""
+    from .bench.spec import json_schema
+
+    typer.echo(json_schema())
+
+
+@tasks_app.command("compose")
+def tasks_compose(paths: Annotated[list[Path], typer.Argument(help="task files to fill in")]):
+    """Write the expert demonstration (and expert_steps) into task files by acting them out with ground truth."""
+    from .tasks_cmd import compose
+
+    for line in compose(paths):
+        typer.echo(line)
+
+
+@app.command("run")
+def run(method: Annotated[str, typer.Option(help="method to evaluate (expert, ...)")] = "expert",
+        tasks: Annotated[str, typer.Option(help="dyna, smoke, houses, a glob, a file, or ids a,b")] = "smoke",
+        out: Annotated[Path, typer.Option(help="run folder: episodes.jsonl, summary.csv, table.md")] = RUN_DIR,
+        seeds: Annotated[int, typer.Option(min=1, help="seeds per task")] = 1,
+        instructions: Annotated[str, typer.Option(help="clear, medium, vague, a list, or all")] = "clear",
+        overwrite: Annotated[bool, typer.Option(help="replace an existing episodes.jsonl")] = False):
+    """Run a method on tasks; prints one line per episode and the SR / SPL / GCR table."""
+    from .bench.runner import load_tasks, parse_levels
+    from .bench.runner import run as run_all
+    from .registry import METHODS
+
+    METHODS.get(method)  # unknown method: fail before loading anything
+    levels = parse_levels(instructions)
+    selected = load_tasks(tasks)
+    rows = run_all(method, selected, out, seeds=seeds, levels=levels, overwrite=overwrite, progress=typer.echo)
+    from .bench.metrics import aggregate, table_markdown
+
+    typer.echo("")
+    typer.echo(table_markdown(aggregate(rows)), nl=False)
+    errors = sum(bool(r["error"]) for r in rows)
+    typer.echo(f"{len(rows)} episodes, {errors} errors -> {out}/episodes.jsonl, summary.csv, table.md")
+    if errors:
+        raise typer.Exit(1)
 
 
 @app.command("demo")

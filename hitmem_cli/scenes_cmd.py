@@ -83,16 +83,19 @@ def export_scene(scene: str, out: Path) -> Path:
     return out
 
 
-def validate(paths: list[Path]) -> list[tuple[Path, str]]:
-    """Check scene files (and folders of them); returns (path, error) for each bad file, [] when all pass."""
+def validate(paths: list[Path], progress=None) -> tuple[list[tuple[Path, str]], int]:
+    """Check scene and task files (and folders of them); returns (path, error) per bad file and the file count.
+
+    Files whose names start with '_' are include fragments, checked through the tasks that include them."""
     from .sim.scene import build_scene
-    from .sim.spec import SceneError, load_scene_file
+    from .sim.spec import load_scene_file
+    from .tasks_cmd import check_task_file, is_task_file
 
     files: list[Path] = []
     for p in paths:
         p = Path(p)
         if p.is_dir():
-            files += sorted(p.rglob("*.yaml"))
+            files += sorted(f for f in p.rglob("*.yaml") if not f.name.startswith("_"))
         elif p.exists():
             files.append(p)
         else:
@@ -100,12 +103,21 @@ def validate(paths: list[Path]) -> list[tuple[Path, str]]:
     if not files:
         raise UserError("validate: no YAML files found in " + ", ".join(map(str, paths)))
     bad = []
+    envs: dict = {}
+    tasks = [f for f in files if is_task_file(f)]
     for f in files:
         try:
-            build_scene(load_scene_file(f))
-        except SceneError as e:
+            if f in tasks:
+                check_task_file(f, envs)
+            else:
+                build_scene(load_scene_file(f))
+        except HitmemError as e:
             bad.append((f, str(e)))
-    return bad
+    for env in envs.values():
+        env.close()
+    if progress and tasks:
+        progress(f"checked {len(files) - len(tasks)} scene files and {len(tasks)} task files")
+    return bad, len(files)
 
 
 def demo(out: Path, scene: str = "kitchen_1") -> list[str]:

@@ -134,10 +134,7 @@ class Episode:
             if not due(d.trigger):
                 continue
             self._pending.remove(i)
-            trig = ("before_start" if d.trigger.before_start else
-                    f"after_subgoal {d.trigger.after_subgoal}" if d.trigger.after_subgoal else
-                    f"at_step {d.trigger.at_step}")
-            rec = BurstRecord(d.kind, d.object, trig)
+            rec = BurstRecord(d.kind, d.object, d.trigger.describe())
             for name, oid in d.actions:
                 obs, _, _, _, info = self.env.step(Action(name, agent="human", object_id=oid))
                 frames: list[Observation] = info["frames"]

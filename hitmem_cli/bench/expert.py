@@ -97,3 +97,8 @@ def replay_expert(env: DynaEnv, task: TaskSpec, *, seed: int = 0, level: str = "
         ep.subgoal_done()
     ep.step(Action("Done"))
     return ep.finish("expert", seed, level, wall_s=clock.seconds, failure="expert did not reach the goal")
+
+
+def run_episode(env: DynaEnv, task: TaskSpec, *, seed: int = 0, level: str = "clear") -> EpisodeResult:
+    """The ``expert`` method of ``hitmem run``: the committed demonstration (it needs no instruction)."""
+    return replay_expert(env, task, seed=seed, level=level)

@@ -61,6 +61,11 @@ class Trigger(_Strict):
             raise ValueError("give exactly one of before_start, after_subgoal, at_step")
         return self
 
+    def describe(self) -> str:
+        if self.before_start:
+            return "before_start"
+        return f"after_subgoal:{self.after_subgoal}" if self.after_subgoal else f"at_step:{self.at_step}"
+
 
 AgentAction = tuple[Literal["GoToObject", "PickupObject", "PutObject", "OpenObject", "CloseObject"], str]
 # the expert may also tilt its camera when a target is not in view (the id names what it looks for)

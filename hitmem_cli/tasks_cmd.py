@@ -62,14 +62,15 @@ def check_task_file(path: Path, scenes: dict) -> None:
     env = scenes[task.scene]
     check_against_scene(task, env.scene)
     result = replay_expert(env, task)
+    bad = [b for b in result.bursts if not b["ok"]]
+    if bad:  # the root cause comes first: a broken human script also spoils the expert's run
+        k = next(i for i, b in enumerate(result.bursts) if not b["ok"])
+        raise TaskError(f"{path}: external_agent[{k}].actions: {bad[0]['reason']}")
     if not result.success:
         status = [g.describe() for g, ok in zip(task.goal, goal_status(env, task.goal), strict=True) if not ok]
         raise TaskError(f"{path}: expert: the demonstration does not reach the goal ({'; '.join(status)})")
     if task.expert_steps is not None and result.steps != task.expert_steps:
         raise TaskError(f"{path}: expert_steps: {task.expert_steps}, but the demonstration takes {result.steps}")
-    bad = [b for b in result.bursts if not b["ok"]]
-    if bad:
-        raise TaskError(f"{path}: external_agent: {bad[0]['reason']}")
 
 
 def is_task_file(path: Path) -> bool:

@@ -1,0 +1,141 @@
+"""Task files: schema, include inheritance, checks against the scene, bad input, the expert, metrics, `run`."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+import yaml
+
+from hitmem_cli.bench.metrics import aggregate
+from hitmem_cli.bench.spec import TaskError, load_task_file
+from hitmem_cli.cli import main
+from hitmem_cli.sim.spec import YamlLoader
+
+TASKS = Path(__file__).parent / "data" / "tasks"
+BREAD = TASKS / "kitchen_1_bread.yaml"
+
+
+def _cli(capsys, *argv):
+    with pytest.raises(SystemExit) as e:
+        main(list(argv))
+    out = capsys.readouterr()
+    return e.value.code, out.out, out.err.strip()
+
+
+def _variant(tmp_path, edit, name="kitchen_1_bread"):
+    data = yaml.load(BREAD.read_text(), Loader=YamlLoader)
+    data["include"] = [str(TASKS / "_kitchen_1.yaml")]
+    edit(data)
+    p = tmp_path / f"{name}.yaml"
+    p.write_text(yaml.safe_dump(data, sort_keys=False))
+    return p
+
+
+def test_include_supplies_the_shared_fields():
+    t = load_task_file(BREAD)
+    assert (t.scene, t.category, t.benchmark_version) == ("kitchen_1", "kitchen", 1)
+    assert t.subgoals == [["Pick", "Bread"], ["Put", "Bread", "DiningTable"]]
+
+
+def test_the_file_overrides_what_it_includes(tmp_path):
+    frag = tmp_path / "_base.yaml"
+    frag.write_text("benchmark_version: 1\nscene: kitchen_2\ncategory: kitchen\nnotes: from the fragment\n")
+    data = yaml.load(BREAD.read_text(), Loader=YamlLoader)
+    data["include"] = ["_base.yaml"]
+    data["scene"] = "kitchen_1"
+    p = tmp_path / "kitchen_1_bread.yaml"
+    p.write_text(yaml.safe_dump(data))
+    t = load_task_file(p)
+    assert t.scene == "kitchen_1" and t.notes == "from the fragment"
+
+
+def test_schema_is_json_schema(capsys):
+    code, out, _ = _cli(capsys, "tasks", "schema")
+    schema = json.loads(out)
+    assert code == 0 and "subgoals" in schema["properties"] and "include" in schema["properties"]
+
+
+def _human_puts_into(data, receptacle):
+    burst = data["external_agent"][0]
+    burst["actions"] = burst["actions"][:2] + [["GoToObject", receptacle], ["PutObject", receptacle]]
+
+
+@pytest.mark.parametrize("edit, field, words", [
+    (lambda d: d.update(scene="kitchen_9"), "scene", "unknown scene"),
+    (lambda d: d["targets"].update(Bread="bread_9"), "targets.Bread", "no object 'bread_9'"),
+    (lambda d: d["targets"].update(Bread="knife_1"), "targets.Bread", "is a Knife"),
+    (lambda d: d["goal"].__setitem__(0, {"object": "bread_1", "in": "coffeemachine_1"}), "goal[0]",
+     "cannot be placed"),
+    (lambda d: d.update(ego={"position": [2.0, 1.5], "heading_deg": 0}), "ego.position", "not a free grid point"),
+    (lambda d: d["goal"].__setitem__(0, {"object": "bread_1", "on": "countertop_3"}), "expert",
+     "does not reach the goal"),
+    (lambda d: d.update(expert_steps=5), "expert_steps", "takes 21"),
+    (lambda d: d["subgoals"].__setitem__(0, ["Grab", "Bread"]), "subgoals[0]", "verb must be one of"),
+    (lambda d: d["subgoals"].__setitem__(0, ["Pick", "Breadd"]), "subgoals[0]", "Did you mean: Bread"),
+    (lambda d: d["external_agent"][0].update(trigger={"after_subgoal": 5}), "after_subgoal", "below the number"),
+    (lambda d: d["external_agent"][0].update(trigger={}), "external_agent[0].trigger", "exactly one"),
+    (lambda d: _human_puts_into(d, "fridge_1"), "external_agent[0].actions", "receptacle closed"),
+    (lambda d: d.update(colour="red"), "colour", "Extra inputs"),
+])
+def test_bad_task_gives_one_line_naming_file_and_field(tmp_path, capsys, edit, field, words):
+    p = _variant(tmp_path, edit)
+    code, _, err = _cli(capsys, "validate", str(p))
+    assert code == 2 and len(err.splitlines()) <= 2 and "Traceback" not in err
+    line = next(ln for ln in err.splitlines() if ln.startswith("error:"))
+    assert str(p) in line and field in line and words in line, line
+
+
+def test_malformed_and_cyclic_includes(tmp_path, capsys):
+    p = tmp_path / "broken.yaml"
+    p.write_text("include: [broken.yaml]\nid: broken\n")
+    with pytest.raises(TaskError, match="include: cycle"):
+        load_task_file(p)
+    p.write_text("id: [unclosed\n")
+    with pytest.raises(TaskError, match="malformed YAML"):
+        load_task_file(p)
+
+
+def test_run_expert_writes_rows_summary_and_table(tmp_path, capsys):
+    code, out, _ = _cli(capsys, "run", "--method", "expert", "--tasks", str(BREAD), "--out", str(tmp_path),
+                        "--instructions", "clear,vague")
+    assert code == 0, out
+    rows = [json.loads(line) for line in (tmp_path / "episodes.jsonl").read_text().splitlines()]
+    assert [r["instruction_level"] for r in rows] == ["clear", "vague"]
+    for r in rows:
+        assert r["success"] and r["steps"] == r["expert_steps"] == 21 and r["spl"] == 1.0
+        assert r["goal_met"] == r["goal_total"] == 1 and r["bursts"][0]["ok"] and r["displacement_seen"]
+    assert (tmp_path / "summary.csv").read_text().count("\n") == 1 + 2 * 2 * 3  # 2 levels x 2 groups x 3 metrics
+    assert "| expert | 100.00 |" in (tmp_path / "table.md").read_text() and "Overall SR" in out
+    code, _, err = _cli(capsys, "run", "--tasks", str(BREAD), "--out", str(tmp_path))
+    assert code == 2 and "exists" in err  # no silent overwrite of results
+
+
+def test_unknown_method_and_tasks(capsys, tmp_path):
+    code, _, err = _cli(capsys, "run", "--method", "hitmen", "--tasks", str(BREAD), "--out", str(tmp_path))
+    assert code == 2 and "Unknown method 'hitmen'" in err
+    code, _, err = _cli(capsys, "run", "--tasks", "kitchen_1_t99", "--out", str(tmp_path))
+    assert code == 2 and "unknown task 'kitchen_1_t99'" in err
+    assert not (tmp_path / "episodes.jsonl").exists()
+
+
+def _row(cat, seed, success, met, total, spl):
+    return dict(method="m", instruction_level="clear", category=cat, seed=seed, success=success, goal_met=met,
+                goal_total=total, spl=spl)
+
+
+def test_metrics_by_category_and_overall():
+    rows = [_row("kitchen", 0, True, 2, 2, 0.5), _row("kitchen", 0, False, 1, 4, 0.0),
+            _row("bedroom", 0, True, 1, 1, 1.0), _row("bedroom", 0, False, 0, 1, 0.0)]
+    agg = aggregate(rows)
+    k, b, o = (agg[("m", "clear", c)] for c in ("kitchen", "bedroom", "overall"))
+    assert k["SR"].value == 50 and k["SPL"].value == 25 and k["GCR"].value == pytest.approx(50.0)  # 3 of 6
+    assert b["GCR"].value == 50 and o["SR"].value == 50 and o["GCR"].value == pytest.approx(100 * 4 / 8)
+    assert o["SPL"].value == pytest.approx(100 * 1.5 / 4)
+
+
+def test_metrics_interval_over_seeds():
+    rows = [_row("kitchen", s, s % 2 == 0, 1, 1, 1.0) for s in range(4)]
+    c = aggregate(rows)[("m", "clear", "overall")]["SR"]
+    assert c.value == 50 and c.low < 50 < c.high and c.episodes == 4

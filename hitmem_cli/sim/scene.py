@@ -184,7 +184,8 @@ def _wall_segments(spec: SceneSpec) -> tuple[list[tuple[str, float, float, float
     return segments, door_axes
 
 
-def _room_of(spec: SceneSpec, x: float, y: float) -> str:
+def room_at(spec: SceneSpec, x: float, y: float) -> str:
+    """Name of the room whose rectangle contains (x, y), or '' outside every room."""
     for r in spec.rooms:
         if r.min[0] <= x <= r.max[0] and r.min[1] <= y <= r.max[1]:
             return r.name
@@ -219,7 +220,7 @@ def _add_structure(spec: SceneSpec, mj: mujoco.MjSpec, walls, door_axes) -> list
             pos, size, probe = [mid, c, h / 2], [half, WALL_T / 2, h / 2], (mid, c + 0.01)
         else:
             pos, size, probe = [c, mid, h / 2], [WALL_T / 2, half, h / 2], (c + 0.01, mid)
-        room = _room_of(spec, *probe) or _room_of(spec, probe[0] - 0.02, probe[1] - 0.02)
+        room = room_at(spec, *probe) or room_at(spec, probe[0] - 0.02, probe[1] - 0.02)
         rtype = next((r.type for r in spec.rooms if r.name == room), "living_room")
         rgba = next((r.wall_rgba for r in spec.rooms if r.name == room and r.wall_rgba), _WALL_RGBA[rtype])
         body = mj.worldbody.add_body(name=name)
@@ -233,7 +234,7 @@ def _add_structure(spec: SceneSpec, mj: mujoco.MjSpec, walls, door_axes) -> list
         body.add_geom(name=f"{name}/geom", type=mujoco.mjtGeom.mjGEOM_BOX,
                       pos=[d.at[0], d.at[1], (DOOR_HEIGHT + h) / 2], size=[*half, (h - DOOR_HEIGHT) / 2],
                       rgba=list(_WALL_RGBA["living_room"]), group=VISUAL_GROUP)
-        entries.append(CatalogEntry(name, CATEGORIES["Wall"], name, room=_room_of(spec, *d.at)))
+        entries.append(CatalogEntry(name, CATEGORIES["Wall"], name, room=room_at(spec, *d.at)))
     return entries
 
 
@@ -366,7 +367,7 @@ def build_scene(spec: SceneSpec) -> Scene:
             footprints[f.id] = fp
         added = add_asset(mj, mj.worldbody, model, f.id, (f.pos[0], f.pos[1], z), f.yaw_deg)
         register(f.id, model, added, (f.pos[0], f.pos[1], z), f.yaw_deg)
-        entries.append(CatalogEntry(f.id, CATEGORIES[f.category], f.id, room=_room_of(spec, *f.pos),
+        entries.append(CatalogEntry(f.id, CATEGORIES[f.category], f.id, room=room_at(spec, *f.pos),
                                     size_m=model.size_m))
 
     parents, parent_surface = _place_objects(spec, mj, surfaces, body_pose, register, entries, fixtures)
@@ -431,7 +432,7 @@ def _place_objects(spec, mj, surfaces, body_pose, register, entries, fixtures):
             register(o.id, model, added, (x, y, z), yaw)
             parents[o.id] = o.receptacle
             parent_surface[o.id] = ref.name
-            entries.append(CatalogEntry(o.id, CATEGORIES[o.category], o.id, room=_room_of(spec, x, y),
+            entries.append(CatalogEntry(o.id, CATEGORIES[o.category], o.id, room=room_at(spec, x, y),
                                         size_m=model.size_m))
             done.add(o.id)
     return parents, parent_surface

@@ -19,7 +19,17 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from .scene import EGO_CAMERA, HANGING, Scene, SurfaceRef, _free_spot, footprint, half_extents, rest_height
+from .scene import (
+    EGO_CAMERA,
+    HANGING,
+    Scene,
+    SurfaceRef,
+    _free_spot,
+    footprint,
+    half_extents,
+    rest_height,
+    room_at,
+)
 
 AGENTS = ("ego", "human")
 HORIZON_LIMITS_DEG = (-30.0, 60.0)
@@ -160,6 +170,11 @@ class World:
                 if dz < best_dz:
                     best, best_dz = (e.id, ref.name), dz
         return best
+
+    def room_of(self, obj_id: str) -> str:
+        """The room an object is in now (by its position)."""
+        x, y, _ = self.position(obj_id)
+        return room_at(self.scene.spec, x, y)
 
     def agent_xy(self, agent: str) -> np.ndarray:
         return np.array(self.scene.grid.center(*self.agents[agent].cell))

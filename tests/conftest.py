@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-import hitmem_cli.sim  # noqa: F401  (chooses the GL backend before any test module imports mujoco)
+import hitmem_cli.sim.camera  # noqa: F401  (chooses the GL backend before any test module imports mujoco)
 
 DATA = Path(__file__).parent / "data"
 

@@ -88,7 +88,7 @@ def test_put_needs_a_held_object_an_open_compatible_receptacle(tiny_env):
     assert info["reason"] == "already open"
     obs, info = _step(env, "PutObject", pixel=_pixel_of(env, obs, "cabinet_1"))
     assert info["success"], info["reason"]
-    assert w.support_of("bowl_1") == ("cabinet_1", "inside")
+    assert w.support_of("bowl_1")[0] == "cabinet_1"
     assert w.support_of("apple_1") == ("bowl_1", "basin")  # contents travelled along
 
 

@@ -71,7 +71,7 @@ def _human_puts_into(data, receptacle):
     (lambda d: d.update(ego={"position": [2.0, 1.5], "heading_deg": 0}), "ego.position", "not a free grid point"),
     (lambda d: d["goal"].__setitem__(0, {"object": "bread_1", "on": "countertop_3"}), "expert",
      "does not reach the goal"),
-    (lambda d: d.update(expert_steps=5), "expert_steps", "takes 21"),
+    (lambda d: d.update(expert_steps=5), "expert_steps", "takes 16"),
     (lambda d: d["subgoals"].__setitem__(0, ["Grab", "Bread"]), "subgoals[0]", "verb must be one of"),
     (lambda d: d["subgoals"].__setitem__(0, ["Pick", "Breadd"]), "subgoals[0]", "Did you mean: Bread"),
     (lambda d: d["external_agent"][0].update(trigger={"after_subgoal": 5}), "after_subgoal", "below the number"),
@@ -104,7 +104,7 @@ def test_run_expert_writes_rows_summary_and_table(tmp_path, capsys):
     rows = [json.loads(line) for line in (tmp_path / "episodes.jsonl").read_text().splitlines()]
     assert [r["instruction_level"] for r in rows] == ["clear", "vague"]
     for r in rows:
-        assert r["success"] and r["steps"] == r["expert_steps"] == 21 and r["spl"] == 1.0
+        assert r["success"] and r["steps"] == r["expert_steps"] == 16 and r["spl"] == 1.0
         assert r["goal_met"] == r["goal_total"] == 1 and r["bursts"][0]["ok"] and r["displacement_seen"]
     assert (tmp_path / "summary.csv").read_text().count("\n") == 1 + 2 * 2 * 3  # 2 levels x 2 groups x 3 metrics
     assert "| expert | 100.00 |" in (tmp_path / "table.md").read_text() and "Overall SR" in out

@@ -39,9 +39,10 @@ def _reach_into(ep: Episode, oid: str, block: list) -> None:
             raise ExpertError(f"OpenObject {closed}: {info['reason']}")
 
 
-def _do(ep: Episode, name: str, oid: str, block: list) -> None:
-    """GoToObject then act; one retry from a fresh GoToObject when the target was not in view."""
-    _act(ep, "GoToObject", oid, block)
+def _do(ep: Episode, name: str, oid: str, block: list, *, go: bool = True) -> None:
+    """GoToObject (unless already there) then act; when the target is not in view, tilt the camera and retry."""
+    if go:
+        _act(ep, "GoToObject", oid, block)
     info = _act(ep, name, oid, block)
     if not info["success"] and info["reason"] == "not visible":
         for look in ("LookDown", "LookUp", "LookUp"):  # horizon +30, then -30 from the start
@@ -67,12 +68,14 @@ def compose_expert(env: DynaEnv, task: TaskSpec) -> tuple[list[list[tuple[str, s
             _do(ep, "PickupObject", ids[0], block)
         elif verb == "Put":
             rec = ids[1]
+            opened = False
             if w.catalog[rec].info.openable and not w.is_open(rec):
                 _reach_into(ep, rec, block)
                 _act(ep, "GoToObject", rec, block)
                 if not _act(ep, "OpenObject", rec, block)["success"]:
                     raise ExpertError(f"OpenObject {rec}: cannot open")
-            _do(ep, "PutObject", rec, block)
+                opened = True
+            _do(ep, "PutObject", rec, block, go=not opened)
         elif verb in ("Open", "Close"):
             if verb == "Open" and w.is_open(ids[0]):
                 pass  # already open (the human left it so): nothing to do

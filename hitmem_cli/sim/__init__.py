@@ -1,8 +1,4 @@
 """The simulator: everything that knows ground truth (DESIGN.md). Methods, memory and planning must not import it.
 
-Importing this package picks the offscreen GL backend (see ``gl.py``) before MuJoCo is loaded.
+Importing ``sim.camera`` (which anything that renders does) picks the offscreen GL backend first (``gl.py``).
 """
-
-from . import gl as _gl
-
-_gl.configure()

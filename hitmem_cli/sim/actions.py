@@ -24,7 +24,9 @@ from .world import World
 MOVE_STEP_M = 0.25
 LOOK_STEP_DEG = 30.0
 INTERACT_M = 1.5
-GOTO_OBJECT_M = 1.0  # GoToObject stops this close (horizontally) to the target, well inside reach
+# GoToObject stops within this horizontal distance of the target, inside the 1.5 m reach; the ego prefers cells
+# from which its camera sees the target (from too close, a 1.5 m camera cannot see into low compartments)
+GOTO_OBJECT_M = 1.4
 MIN_VISIBLE_PX = 1
 
 LOW_LEVEL = ("MoveAhead", "RotateLeft", "RotateRight", "LookUp", "LookDown")

@@ -78,10 +78,14 @@ class DynaEnv:
         del seed  # the simulator is deterministic; randomness lives in perception and methods
         self.world.reset()
         options = options or {}
-        for agent in ("ego", "human"):
-            pose = options.get(f"{agent}_pose")
-            if pose is not None:
-                self._place_agent(agent, pose)
+        ego, human = options.get("ego_pose"), options.get("human_pose")
+        if ego is not None and human is not None and self.scene.grid.cell_of(*ego[:2]) == \
+                self.scene.grid.cell_of(*human[:2]):
+            raise ValueError(f"ego_pose and human_pose: both at ({ego[0]}, {ego[1]})")
+        if human is not None:  # the human first: the ego may start where the human's default spawn is
+            self._place_agent("human", human)
+        if ego is not None:
+            self._place_agent("ego", ego)
         self.log = StepLog()
         obs = self._observe("Reset", ActionResult(True))
         return obs, {}
@@ -104,7 +108,7 @@ class DynaEnv:
             frames.append(self._tick(action, result))
         if not result.success:
             self.log.failures[result.reason] = self.log.failures.get(result.reason, 0) + 1
-        obs = frames[-1]
+        obs = frames[-1] if frames else self._last  # a GoTo that is already there costs no step
         info = {"success": result.success, "reason": result.reason, "steps": len(frames), "frames": frames}
         return obs, 0.0, action.name == "Done" and action.agent == "ego", False, info
 
@@ -126,9 +130,11 @@ class DynaEnv:
     def _place_agent(self, agent: str, pose) -> None:
         grid = self.scene.grid
         cell = grid.cell_of(pose[0], pose[1])
-        other = self.world.agents["human" if agent == "ego" else "ego"].cell
-        if not grid.in_bounds(*cell) or not grid.is_free(*cell) or cell == other:
+        other = "human" if agent == "ego" else "ego"
+        if not grid.in_bounds(*cell) or not grid.is_free(*cell):
             raise ValueError(f"{agent}_pose: ({pose[0]}, {pose[1]}) is not a free grid point in {self.scene.name}")
+        if cell == self.world.agents[other].cell:
+            raise ValueError(f"{agent}_pose: ({pose[0]}, {pose[1]}) is where the {other} stands")
         self.world.set_agent(agent, cell, int(pose[2]) % 360)
         if agent == "ego" and len(pose) > 3:
             self.world.set_horizon(pose[3])
@@ -203,8 +209,6 @@ class DynaEnv:
                 frames.append(self._tick(Action(name), r))
                 if not r.success:
                     return r
-        if not frames:
-            frames.append(self._tick(action, ActionResult(True)))
         return ActionResult(True)
 
     def _cell_dist(self, cell, obj: str) -> float:

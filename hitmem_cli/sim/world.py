@@ -35,6 +35,7 @@ AGENTS = ("ego", "human")
 HORIZON_LIMITS_DEG = (-30.0, 60.0)
 _HOLD_OFFSET = {"ego": (0.45, 0.0, 0.95), "human": (0.35, -0.22, 0.9)}
 SETTLE_STEPS = 150
+PUT_HEIGHT_M = 1.0
 
 
 @dataclass
@@ -241,7 +242,9 @@ class World:
     def free_spot(self, obj_id: str, receptacle: str) -> tuple[SurfaceRef, np.ndarray] | None:
         """Where ``obj_id`` would go on/in ``receptacle``: the first surface with room, and the base position."""
         size = self.catalog[obj_id].size_m
-        for ref in self.catalog[receptacle].surfaces:
+        # an agent puts things where it can: the surface nearest its hand height first, not the lowest shelf
+        refs = sorted(self.catalog[receptacle].surfaces, key=lambda r: abs(self.surface_world(r)[0][2] - PUT_HEIGHT_M))
+        for ref in refs:
             c, half, yaw = self.surface_world(ref)
             if ref.kind == "in" and size[2] > ref.clearance_m + 1e-6:
                 continue

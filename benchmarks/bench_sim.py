@@ -4,7 +4,8 @@ For each scene: frames per second of raw ``mujoco.Renderer`` (RGB, depth, segmen
 passes), of our renderer (RGB pass; the one depth + segmentation pass; all three), and the ego step rate
 (an action, then RGB + depth + segmentation), with its ratio to raw all-three fps. Every column cycles the ego
 through the same four headings at its spawn point (the ego step column by RotateLeft), so all see the same views.
-Medians over repeats; nothing here asserts a time. Usage: python benchmarks/bench_sim.py [--repeats 5] [--frames 40] [SCENE ...]
+Medians over repeats; nothing here asserts a time.
+Usage: python benchmarks/bench_sim.py [--repeats 5] [--frames 40] [SCENE ...]
 """
 
 from __future__ import annotations

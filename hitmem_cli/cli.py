@@ -155,6 +155,23 @@ def demo(out: Annotated[Path, typer.Option("--out", help="output folder")] = Pat
     typer.echo(f"frames in {out}/")
 
 
+@app.command("explore")
+def explore(scene: SceneArg,
+            noise: Annotated[str, typer.Option(help="perception noise: none or default")] = "default",
+            out: Annotated[Path | None, typer.Option(help="folder for map.png")] = None,
+            seed: Annotated[int, typer.Option(help="perception noise seed")] = 0,
+            as_json: Annotated[bool, typer.Option("--json", help="print the report as JSON")] = False):
+    """Pre-explore a scene, build HitMem's memory from the frames, report its quality against ground truth."""
+    from .explore_cmd import explore as run_explore
+
+    report = run_explore(scene, noise=noise, out=out, seed=seed)
+    if as_json:
+        typer.echo(json.dumps(report))
+        return
+    for k, v in report.items():
+        typer.echo(f"{k:<24}{v}")
+
+
 def main(argv: list[str] | None = None) -> None:
     """Console entry point: user errors become one line and exit code 2."""
     from .errors import HitmemError

@@ -305,8 +305,9 @@ def icp_transform(new_points: np.ndarray, node_points: np.ndarray, eps_m: float,
     """open3d point-to-point ICP new -> node from the identity, max correspondence distance eps; (4, 4)."""
     o3d = _open3d()
     reg = o3d.pipelines.registration
-    src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.ascontiguousarray(new_points, dtype=np.float64)))
-    tgt = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.ascontiguousarray(node_points, dtype=np.float64)))
+    # open3d wants writable float64 buffers; perception hands out read-only arrays
+    src = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.array(new_points, dtype=np.float64)))
+    tgt = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.array(node_points, dtype=np.float64)))
     res = reg.registration_icp(
         src,
         tgt,

@@ -75,7 +75,7 @@ def check_task_file(path: Path, scenes: dict) -> None:
 
 def is_task_file(path: Path) -> bool:
     """Task files have a 'scene' or 'include' key; scene files have 'rooms'."""
-    from .sim.spec import YamlLoader
+    from .yamlio import YamlLoader
 
     try:
         data = yaml.load(path.read_text(), Loader=YamlLoader)
@@ -91,7 +91,7 @@ def compose(paths: list[Path]) -> list[str]:
     from .bench.expert import ExpertError, compose_expert
     from .bench.spec import _read_yaml, parse_task
     from .sim.env import DynaEnv
-    from .sim.spec import YamlLoader
+    from .yamlio import YamlLoader
 
     lines = []
     envs: dict[str, DynaEnv] = {}

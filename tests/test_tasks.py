@@ -11,7 +11,7 @@ import yaml
 from hitmem_cli.bench.metrics import aggregate
 from hitmem_cli.bench.spec import TaskError, load_task_file
 from hitmem_cli.cli import main
-from hitmem_cli.sim.spec import YamlLoader
+from hitmem_cli.yamlio import YamlLoader
 
 TASKS = Path(__file__).parent / "data" / "tasks"
 BREAD = TASKS / "kitchen_1_bread.yaml"

@@ -18,12 +18,11 @@ import re
 from pathlib import Path
 from typing import Literal
 
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ..errors import HitmemError
 from ..sim.categories import CATEGORIES, can_place, suggest
-from ..sim.spec import YamlLoader, field_path
+from ..yamlio import read_yaml, validate_model
 
 TASK_ROOT = Path(__file__).resolve().parents[2] / "tasks"
 BENCHMARK_VERSION = 1
@@ -155,17 +154,7 @@ def json_schema() -> str:
 def _read_yaml(path: Path, stack: tuple[Path, ...] = ()) -> dict:
     if path in stack:
         raise TaskError(f"{stack[-1]}: include: cycle through {path}")
-    try:
-        text = path.read_text()
-    except OSError as e:
-        where = f"{stack[-1]}: include" if stack else str(path)
-        raise TaskError(f"{where}: cannot read {path}: {e.strerror}") from None
-    try:
-        data = yaml.load(text, Loader=YamlLoader)
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        raise TaskError(f"{path}: {f'line {mark.line + 1}' if mark else 'yaml'}: malformed YAML "
-                        f"({getattr(e, 'problem', e)})") from None
+    data = read_yaml(path, TaskError, where=f"{stack[-1]}: include" if stack else None)
     if not isinstance(data, dict):
         raise TaskError(f"{path}: top level must be a mapping, got {type(data).__name__}")
     includes = data.pop("include", [])
@@ -187,12 +176,7 @@ def _merge(base: dict, top: dict) -> dict:
 
 
 def parse_task(data: dict, source: str = "<task>") -> TaskSpec:
-    try:
-        task = TaskSpec.model_validate(data)
-    except ValidationError as e:
-        err = e.errors()[0]
-        raise TaskError(f"{source}: {field_path(err['loc']) or 'task'}: {err['msg']}") from None
-    task = task.model_copy(update={"source": source})
+    task = validate_model(TaskSpec, data, source, TaskError, "task")
     _check_self(task)
     return task
 

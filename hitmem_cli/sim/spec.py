@@ -15,28 +15,16 @@ import re
 from pathlib import Path
 from typing import Literal
 
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from ..errors import HitmemError
+from ..yamlio import read_yaml, validate_model
 from .categories import CATEGORIES, can_place, category, suggest
 
 SCENE_ROOT = Path(__file__).resolve().parents[2] / "scenes"
 SCENE_CATEGORIES = ("kitchen", "living_room", "bedroom", "bathroom", "house")
 ROOM_TYPES = ("kitchen", "living_room", "bedroom", "bathroom")
 _ID = re.compile(r"^[a-z][a-z0-9_]*$")
-
-
-class YamlLoader(yaml.SafeLoader):
-    """SafeLoader with YAML 1.2 booleans: only true/false, so ``on:`` and ``off:`` stay keys."""
-
-
-YamlLoader.yaml_implicit_resolvers = {
-    k: [(tag, rx) for tag, rx in v if tag != "tag:yaml.org,2002:bool"]
-    for k, v in yaml.SafeLoader.yaml_implicit_resolvers.items()
-}
-YamlLoader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
-                                 list("tTfF"))
 
 
 class SceneError(HitmemError):
@@ -122,24 +110,9 @@ class SceneSpec(_Strict):
         return None
 
 
-def field_path(loc: tuple) -> str:
-    """A pydantic error location as a field path: ('objects', 2, 'on') -> objects[2].on."""
-    out = ""
-    for part in loc:
-        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
-    return out.replace("in_", "in")
-
-
 def parse_scene(data, source: str = "<scene>") -> SceneSpec:
     """Validate a parsed YAML mapping; raise SceneError with one line on the first problem."""
-    if not isinstance(data, dict):
-        raise SceneError(f"{source}: top level must be a mapping, got {type(data).__name__}")
-    try:
-        spec = SceneSpec.model_validate(data)
-    except ValidationError as e:
-        err = e.errors()[0]
-        raise SceneError(f"{source}: {field_path(err['loc']) or 'scene'}: {err['msg']}") from None
-    spec = spec.model_copy(update={"source": source})
+    spec = validate_model(SceneSpec, data, source, SceneError, "scene")
     _check_names(spec)
     return spec
 
@@ -197,17 +170,7 @@ def _check_names(spec: SceneSpec) -> None:
 def load_scene_file(path: str | Path) -> SceneSpec:
     """Read and validate one scene YAML (schema and names; geometry is checked when it is built)."""
     path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as e:
-        raise SceneError(f"{path}: cannot read: {e.strerror}") from None
-    try:
-        data = yaml.load(text, Loader=YamlLoader)
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None)
-        where = f"line {mark.line + 1}" if mark else "yaml"
-        raise SceneError(f"{path}: {where}: malformed YAML ({getattr(e, 'problem', e)})") from None
-    spec = parse_scene(data, str(path))
+    spec = parse_scene(read_yaml(path, SceneError), str(path))
     if spec.name != path.stem:
         _fail(spec, "name", f"'{spec.name}' must equal the file name '{path.stem}'")
     return spec

@@ -283,7 +283,7 @@ def test_opposite_view_of_a_box_fuses_thanks_to_visibility():
     back = box(lo, hi, step=0.02, faces=("top", "ymax"))  # seen from +y
     cam_back = np.array([0.2, 2.0, 1.5])
     for vis, fused in ((True, True), (False, False)):
-        mem = HierarchicalMemory(config(bwd_visibility=vis))
+        mem = HierarchicalMemory(config(bwd_visibility=vis, same_box_overlap=1.0))
         mem.update(percept(1, [det(front, BOX_E, "Box")], cam=(0.2, -2.0, 1.5)))
         st = mem.update(percept(2, [det(back, BOX_E, "Box")], cam=cam_back))
         assert (st.fused == 1) is fused, (vis, st)
@@ -296,7 +296,7 @@ def test_partial_view_cut_by_the_image_border_fuses():
     part = full[~FrameOcclusion(cam, [], 0.025, 0.05, cam_rot=rot, fov_deg=90.0).out_of_view(full)]
     assert 50 < len(part) < len(full) / 4
     for fov, fused in ((90.0, True), (None, False)):  # without the frustum the cut-off table looks unexplained
-        mem = HierarchicalMemory(config(fov_deg=fov))
+        mem = HierarchicalMemory(config(fov_deg=fov, same_box_overlap=1.0))
         mem.update(percept(1, [det(full, TABLE_E, "DiningTable")]))
         st = mem.update(percept(2, [det(part, TABLE_E, "DiningTable")], cam=cam, rot=rot))
         assert (st.fused == 1) is fused, (fov, st)
@@ -551,3 +551,24 @@ def test_update_timing_is_measured(capsys):
     wall = (time.perf_counter() - t0) * 1e3 / 10
     with capsys.disabled():
         print(f"\n[memory] 10-detection frame: median {np.median(ms):.2f} ms (wall incl. test overhead {wall:.2f} ms)")
+
+
+def test_two_sides_of_a_draped_towel_fuse_by_their_shared_box():
+    """A towel over a bar seen from the front (front panel and the fold), then from behind (the back panel, 6 cm
+    away): almost no shared surface, so ICP cannot match, but the second view lies inside the first one's box."""
+    xs, zs = np.meshgrid(np.arange(0.0, 0.5, 0.02), np.arange(0.3, 0.9, 0.02), indexing="ij")
+    panel = np.stack([xs.ravel(), np.zeros(xs.size), zs.ravel()], axis=1)
+    fold = rect(0.0, 0.5, 0.0, 0.06, 0.9, step=0.02)
+    front, back = np.concatenate([panel, fold]), panel + [0, 0.06, 0]
+    for rule, nodes in ((0.5, 1), (1.0, 2)):  # with the rule one node; with it off (1.0) two: the rule did it
+        mem = HierarchicalMemory(config(same_box_overlap=rule))
+        mem.update(percept(1, [det(front, BOOK_E, "Towel")], cam=(0.25, -1.0, 1.2)))
+        mem.update(percept(2, [det(back, BOOK_E, "Towel")], cam=(0.25, 1.0, 1.2)))
+        assert len(mem) == nodes, rule
+
+
+def test_two_same_label_objects_side_by_side_stay_apart():
+    mem = HierarchicalMemory(config())
+    mem.update(percept(1, [det(cup(0.0, 0.0, 0.75), CUP_E, "Cup")]))
+    mem.update(percept(2, [det(cup(0.1, 0.0, 0.75), CUP_E, "Cup")]))  # touching, not overlapping
+    assert len(mem) == 2

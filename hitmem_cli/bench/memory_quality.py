@@ -10,8 +10,10 @@ Evaluation code: it reads the simulator's ground truth, the memory never does. D
 - position error: mean centroid-to-box-centre distance of the matches.
 - duplicates: claiming nodes left unmatched that lie within ``MATCH_M`` of an object already matched with their
   label, as a fraction of all nodes.
-- edge accuracy: matched nodes whose parent node is a carrier node matching the object's true receptacle (same
-  category, centroid inside its box grown by 0.3 m), over matched nodes.
+- edge accuracy: matched nodes whose parent node is a carrier node matching the object's true carrier (same
+  category, centroid inside its box grown by 0.3 m), over matched nodes. The true carrier is the nearest
+  receptacle up the containment chain whose category is a carrier: an apple in a bowl on a table belongs to the
+  table, as HitMem's graph has two levels (carriers hold carried objects; a bowl is carried).
 - role accuracy: nodes whose role (carrier / carried) agrees with their label's true role.
 """
 
@@ -68,6 +70,8 @@ def evaluate(memory, env, seen: set[str]) -> MemoryQuality:
     for nid, o in match.items():
         parent = memory.parent(nid)
         rec = world.parent.get(o)
+        while rec is not None and cat[rec].role != "carrier":
+            rec = world.parent.get(rec)
         if parent is None or rec is None or parent.label != cat[rec].category:
             continue
         lo, hi = env.rules.object_aabb(rec)

@@ -33,6 +33,7 @@ verification): a moved object simply appears as a new node elsewhere.
 from __future__ import annotations
 
 import bisect
+import dataclasses
 import time
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
@@ -94,6 +95,8 @@ class MemoryConfig:
     #   on "a photo of a {label}" over the 74-label vocabulary: look-alike pairs 0.42-0.92 (they must still fuse,
     #   perception confuses them), other pairs median 0.42, 90th pct 0.53; so 0.4 vetoes about half of the
     #   unrelated pairs and no look-alike, and geometry (the ICP scores) decides the rest. Encoder-specific.
+    same_label_cos: float = 0.95  # _same_instance: this close in label embedding (the same perceived label) ...
+    same_box_overlap: float = 0.5  # ... and 3D boxes sharing this much of the smaller one: fuse anyway (1 = off)
     gate_m: float = 0.5  # centroid gate: |dc| <= gate_m + 0.5 * larger box diagonal
     voxel_m: float = 0.025  # base voxel of node point clouds (ConceptGraphs uses the same)
     max_points_per_node: int = 3000  # above this a node is re-voxelised coarser
@@ -347,6 +350,8 @@ class HierarchicalMemory:
                 st.icp_evals += 1
                 res = bidirectional_match(pts, node.points, node.tree, self._fusion, occ, lazy, node.voxel_m)
                 st.icp_runs += int(res.icp_ran)
+                if not res.accepted and self._same_instance(node, pts, emb):
+                    res = dataclasses.replace(res, accepted=True, reason="same box")
                 if res.accepted and (best is None or res.quality > best[1].quality):
                     best = (node, res)
             if best is not None:
@@ -387,6 +392,21 @@ class HierarchicalMemory:
             self._version += 1
         st.ms = (time.perf_counter() - t0) * 1e3
         return st
+
+    def _same_instance(self, node: Node, pts: np.ndarray, emb: np.ndarray) -> bool:
+        """Another view of the same thing that ICP could not align: the same perceived label (cosine >=
+        ``same_label_cos``) and 3D boxes that overlap by >= ``same_box_overlap`` of the smaller one. A thin object
+        seen from front and back (an open laptop, a towel) shares little surface but all of its box; two same-label
+        objects side by side, an object moved away, or a small object on a big one of another label do not pass."""
+        cfg = self.config
+        if cfg.same_box_overlap >= 1.0 or float(node.feature @ emb) < cfg.same_label_cos:
+            return False
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        pad = cfg.voxel_m / 2  # boxes of sparse, thin clouds: give each side half a voxel
+        a_lo, a_hi, b_lo, b_hi = lo - pad, hi + pad, node.bbox_min - pad, node.bbox_max + pad
+        inter = np.prod(np.clip(np.minimum(a_hi, b_hi) - np.maximum(a_lo, b_lo), 0.0, None))
+        smaller = min(np.prod(a_hi - a_lo), np.prod(b_hi - b_lo))
+        return bool(smaller > 0 and inter / smaller >= cfg.same_box_overlap)
 
     def _fusion_candidates(self, pts: np.ndarray, emb: np.ndarray, exclude: set[int], st: UpdateStats) -> list[Node]:
         cfg = self.config

@@ -22,6 +22,10 @@ demo: setup
 
 bench: setup
 	$(PY) benchmarks/bench_sim.py
+	@echo "--- perception + memory per frame during pre-exploration (kitchen_1, default noise)"
+	$(VENV)/bin/hitmem explore kitchen_1 --noise default
+	@echo "--- memory update cost with 50 / 200 / 1000 nodes in memory (synthetic frames of 10 detections)"
+	$(PY) -m pytest -q -s -p no:cacheprovider tests/test_memory.py -k "update_cost or update_timing" | grep "\[memory\]"
 
 lint: setup
 	$(VENV)/bin/ruff check hitmem_cli tests benchmarks

@@ -525,11 +525,13 @@ def test_update_cost_does_not_grow_with_graph_size():
         results[n_bg] = (first, stats, len(mem))
         tab = by_label(mem, "DiningTable")
         assert len(mem.children(tab.id)) == 9
+    base = float(np.median([s.ms for s in results[50][1]]))
     for n_bg, (first, stats, n) in results.items():
         ms = [s.ms for s in stats]
         print(
             f"\n[memory] {n_bg:5d} background nodes ({n} total): create frame {first.ms:.2f} ms, "
-            f"update median {np.median(ms):.2f} ms (p90 {np.percentile(ms, 90):.2f}), "
+            f"update median {np.median(ms):.2f} ms = {np.median(ms) / base:.2f}x the 50-node cost "
+            f"(p90 {np.percentile(ms, 90):.2f}), "
             f"icp_evals/frame {stats[0].icp_evals}, icp_runs/frame {np.mean([s.icp_runs for s in stats]):.1f}"
         )
     # structural: the per-detection candidate and ICP work is the same whatever the graph size

@@ -76,7 +76,7 @@ def validate(paths: Annotated[list[Path], typer.Argument(help="scene or task YAM
 
 
 @tasks_app.command("list")
-def tasks_list(selector: Annotated[str | None, typer.Argument(help="dyna, smoke, a glob or ids")] = None,
+def tasks_list(selector: Annotated[str, typer.Argument(help="dyna, smoke, houses, all, a glob or ids")] = "dyna",
                as_json: Annotated[bool, typer.Option("--json", help="print JSON lines")] = False):
     """Id, scene, category, sub-goals, displacements and expert steps of every task."""
     from .tasks_cmd import list_tasks

@@ -23,10 +23,11 @@ class TaskSummary:
     path: str
 
 
-def list_tasks(selector: str | None = None) -> list[TaskSummary]:
+def list_tasks(selector: str = "dyna") -> list[TaskSummary]:
+    """Tasks a selector names ('all' for every task file under tasks/)."""
     from .bench.spec import TASK_ROOT, load_task_file, resolve_tasks, task_files
 
-    paths = resolve_tasks(selector) if selector else list(task_files(TASK_ROOT).values())
+    paths = list(task_files(TASK_ROOT).values()) if selector == "all" else resolve_tasks(selector)
     out = []
     for p in paths:
         t = load_task_file(p)

@@ -83,3 +83,11 @@ def test_smoke_run_reports_full_marks(tmp_path, capsys):
     rows = [json.loads(x) for x in (tmp_path / "episodes.jsonl").read_text().splitlines()]
     assert len(rows) == 4 and all(r["success"] and r["spl"] == 1.0 for r in rows)
     assert "| expert | 100.00 | 100.00 | 100.00 |" in capsys.readouterr().out
+
+
+def test_tasks_list_json_shows_the_benchmark(capsys):
+    with pytest.raises(SystemExit) as e:
+        main(["tasks", "list", "--json"])
+    rows = [json.loads(x) for x in capsys.readouterr().out.splitlines()]
+    assert e.value.code == 0 and len(rows) == 60 and len({r["scene"] for r in rows}) == 12
+    assert all(r["levels"] == ["clear", "medium", "vague"] and r["displacements"] for r in rows)

@@ -428,13 +428,22 @@ def test_config_needs_a_carrier_test():
 
 
 def test_role_flip_rewires_locally():
-    mem = HierarchicalMemory(config())
+    mem = HierarchicalMemory(config(carrier_min_footprint_m2=0))  # the semantic test alone decides here
     mem.update(percept(1, [det(table(), TABLE_E, "DiningTable"), det(cup(0, 0, 0.75), CUP_E, "Cup")]))
     tab, c = by_label(mem, "DiningTable"), by_label(mem, "Cup")
     f = unit(0.3 * e(0) + 0.95 * e(1))  # similar enough to fuse (cos 0.48), far from the carrier prompt (0.3)
     for k in range(2, 8):  # the table keeps being perceived as something that is not a carrier
         mem.update(percept(k, [det(table(), f, "Box")]))
     assert not tab.is_carrier and c.parent is None and c.id in mem.unassigned and tab.id in mem.unassigned
+
+
+def test_size_prior_makes_furniture_sized_nodes_carriers():
+    sink = box((1.0, 0.0, 0.0), (1.9, 0.6, 0.9), faces=("top", "ymin", "xmin", "xmax"))  # 0.54 m^2, 0.9 m
+    pillow = box((0.0, 0.0, 0.5), (0.45, 0.45, 0.64), faces=("top", "ymin"))  # 0.2 m^2 but 0.14 m tall
+    for prior, roles in ((0.15, (True, False)), (0.0, (False, False))):
+        mem = HierarchicalMemory(config(carrier_min_footprint_m2=prior))
+        mem.update(percept(1, [det(sink, BOOK_E, "Sink"), det(pillow, BOX_E, "Pillow")]))
+        assert (by_label(mem, "Sink").is_carrier, by_label(mem, "Pillow").is_carrier) == roles, prior
 
 
 # ---------------------------------------------------------------- honesty rule

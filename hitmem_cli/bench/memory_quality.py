@@ -42,9 +42,11 @@ class MemoryQuality:
     edge_accuracy: float
     duplicates: float
     role_accuracy: float
+    missed: tuple[str, ...] = ()  # objects the ego saw that no node matches
 
     def to_json(self) -> dict:
-        return {k: (round(v, 4) if isinstance(v, float) else v) for k, v in asdict(self).items()}
+        return {k: (round(v, 4) if isinstance(v, float) else list(v) if isinstance(v, tuple) else v)
+                for k, v in asdict(self).items()}
 
 
 def evaluate(memory, env, seen: set[str]) -> MemoryQuality:
@@ -88,7 +90,8 @@ def evaluate(memory, env, seen: set[str]) -> MemoryQuality:
         position_error_m=float(np.mean(errors)) if errors else 0.0,
         edge_accuracy=good_edges / len(match) if match else 0.0,
         duplicates=dup / len(nodes) if nodes else 0.0,
-        role_accuracy=role_ok / len(roles) if roles else 0.0)
+        role_accuracy=role_ok / len(roles) if roles else 0.0,
+        missed=tuple(sorted(o for o in seen_objects if o not in taken)))
 
 
 def seen_objects(obs, catalog, min_px: int = SEEN_PX) -> set[str]:

@@ -75,6 +75,13 @@ class MemoryConfig:
     carrier_embedding: np.ndarray | None = None
     theta_sem: float = 0.6  # paper (CLIP); pass the calibrated value for the encoder actually used
     is_carrier: Callable[[np.ndarray], bool] | None = None
+    # Size prior, an adaptation of the paper's purely semantic carrier test: a node whose observed box has at least
+    # this footprint and height is a carrier even below theta_sem. With a text encoder (not the paper's CLIP) the
+    # semantic test puts Sink, StoveBurner, Microwave, Toilet and Bathtub below the threshold, and what rests on
+    # them would stay unassigned; no carried category of the vocabulary is this big (the largest footprints,
+    # Pillow 0.2 m^2 and Pan 0.12 m^2, are under 0.25 m tall). 0 disables the prior (the paper's test alone).
+    carrier_min_footprint_m2: float = 0.15
+    carrier_min_height_m: float = 0.25
     theta_sup: float = 0.5  # paper: edge only if max support score > this
     support: SupportParams = field(default_factory=SupportParams)  # weights 0.35/0.35/0.2/0.1 and constants
     lambda_base: float = 0.1  # paper: baseline decay rate per tick for carried objects (0 disables decay)
@@ -448,7 +455,7 @@ class HierarchicalMemory:
             first_seen=tick,
             last_seen=tick,
             n_obs=1,
-            role=CARRIER if self._is_carrier(emb) else CARRIED,
+            role=CARRIER if self._is_carrier(emb, pts.max(axis=0) - pts.min(axis=0)) else CARRIED,
             label_counts={str(det.label): 1},
             voxel_m=voxel,
         )
@@ -476,15 +483,20 @@ class HierarchicalMemory:
         node.label_counts[lab] = node.label_counts.get(lab, 0) + 1
         return added
 
-    def _is_carrier(self, f: np.ndarray) -> bool:
+    def _is_carrier(self, f: np.ndarray, dims: np.ndarray | None = None) -> bool:
         cfg = self.config
         if cfg.is_carrier is not None:
             return bool(cfg.is_carrier(f))
-        return float(f @ cfg.carrier_embedding) > cfg.theta_sem
+        if float(f @ cfg.carrier_embedding) > cfg.theta_sem:
+            return True
+        # size prior: nothing with a furniture-sized footprint and height is carried by hand (see MemoryConfig)
+        return (dims is not None and cfg.carrier_min_footprint_m2 > 0
+                and float(dims[0] * dims[1]) >= cfg.carrier_min_footprint_m2
+                and float(dims[2]) >= cfg.carrier_min_height_m)
 
     def _refresh_role(self, node: Node, grown_carriers: set[int]) -> set[int]:
         """Re-test the role after F changed; re-wire locally on a flip. Returns nodes needing assignment."""
-        role = CARRIER if self._is_carrier(node.feature) else CARRIED
+        role = CARRIER if self._is_carrier(node.feature, node.dims) else CARRIED
         if role == node.role:
             return set()
         node.role = role

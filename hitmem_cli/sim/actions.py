@@ -78,7 +78,6 @@ class Rules:
     def __init__(self, world: World):
         self.world = world
         m = world.model
-        self._visual = np.flatnonzero(m.geom_group < 2)
         self._aabb_local = m.geom_aabb.reshape(-1, 6) if m.geom_aabb.ndim == 1 else m.geom_aabb
 
     # ---- geometry -------------------------------------------------------------------------------------------

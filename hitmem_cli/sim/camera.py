@@ -106,7 +106,6 @@ class Renderer:
         c = -(zf + zn) / (zf - zn)
         d = -(np.float32(2) * zf * zn) / (zf - zn)
         self._c, self._d = float(np.float32(-0.5) * c - np.float32(0.5)), float(np.float32(-0.5) * d)
-        self._far = far
         _track(self)
 
     @property

@@ -583,3 +583,20 @@ def test_two_same_label_objects_side_by_side_stay_apart():
     mem.update(percept(1, [det(cup(0.0, 0.0, 0.75), CUP_E, "Cup")]))
     mem.update(percept(2, [det(cup(0.1, 0.0, 0.75), CUP_E, "Cup")]))  # touching, not overlapping
     assert len(mem) == 2
+
+
+def test_a_towel_hanging_over_a_bar_gets_the_holder_edge():
+    """The bar holds the towel from above its middle: the hanging form of the support terms applies."""
+    posts = np.concatenate([box((x, 0.0, 0.0), (x + 0.03, 0.03, 1.2), step=0.02) for x in (0.0, 0.57)])
+    bar = box((0.0, 0.0, 1.17), (0.6, 0.03, 1.2), step=0.01)
+    holder = np.concatenate([posts, bar, rect(0.0, 0.6, -0.05, 0.08, 0.02)])
+    xs, zs = np.meshgrid(np.arange(0.06, 0.54, 0.02), np.arange(0.55, 1.2, 0.02), indexing="ij")
+    towel = np.concatenate([np.stack([xs.ravel(), np.full(xs.size, y), zs.ravel()], axis=1) for y in (-0.01, 0.04)])
+    terms = support_terms(towel, holder)
+    assert terms.score > 0.5 and abs(terms.support_height - 1.2) < 0.03
+    mem = HierarchicalMemory(config())
+    mem.update(percept(1, [det(holder, TABLE_E, "TowelHolder"), det(towel, BOOK_E, "Towel")]))
+    assert by_label(mem, "Towel").parent == by_label(mem, "TowelHolder").id
+    # a cup on a table still scores on its bottom, and a floating cup still gets nothing from the hanging form
+    assert support_terms(cup(0, 0, 0.75), table()).support_height == pytest.approx(0.75, abs=0.02)
+    assert support_score(cup(0, 0, 1.25), table()) < 0.5

@@ -38,6 +38,13 @@ bin = 0.025 m, n_min = 8, rho = 2.0, top_band = 0.02 m, sigma_h = 0.03 m.
 * Height consistency  S_h = exp(-(min_{l in L(C)} |z_b - l| / sigma_h)^2), 0 when L(C) is empty: the bottom sits at
   one of the carrier's support heights (a book on a shelf board, a cup on an interior shelf).
 
+Hanging (an adaptation: the paper's terms assume objects resting on top). A towel over a towel-holder bar rests on
+nothing below it. When the object reaches at least ``hang_min_drop`` below a carrier level h_t within
+[z_t - hang_band, z_t + tau_up] of its top z_t = quantile_0.95(O_z), the four terms are evaluated at the top
+instead: R_p = exp(-|z_t - h_t| / sigma_p), R_v over the object's points within dz_v of z_t (carrier points within
+r_v in xy, z in [h_t - dz_v, z_t + tau_up]), S_h = exp(-((z_t - h_t) / sigma_h)^2), R_c unchanged; S is the larger
+of the resting and the hanging score.
+
 Consequences the tests check: a cup on a table scores ~1; a cup inside a walled cabinet on a partly hidden shelf
 scores >= 0.7; a cup floating 0.5 m above a table scores 0.35 (R_c only: R_p = e^-10, R_v = 0, S_h ~ 0) and stays
 unassigned; an object beside (not over) a carrier scores <= w_v + w_h = 0.3. Hence carriers whose xy box does not
@@ -73,6 +80,9 @@ class SupportParams:
     top_band: float = 0.02  # m, band under the carrier's top quantile that forms the top level
     sigma_h: float = 0.03  # m, height consistency length scale
     max_object_points: int = 512  # object points are subsampled to this for speed (the terms are means)
+    top_quantile: float = 0.95  # hanging: object top z_t = this quantile of its z
+    hang_band: float = 0.06  # m, hanging: a level this far below the object's top (to tau_up above) holds it
+    hang_min_drop: float = 0.1  # m, hanging: the object must reach at least this far below that level
 
     def __post_init__(self) -> None:
         w = (self.w_p, self.w_c, self.w_v, self.w_h)
@@ -216,6 +226,29 @@ def support_terms(
         r_v = 0.0
 
     s_h = float(np.exp(-((np.abs(lv - z_b).min() / p.sigma_h) ** 2))) if len(lv) else 0.0
+    score = p.w_p * r_p + p.w_c * r_c + p.w_v * r_v + p.w_h * s_h
+    rest = SupportTerms(r_p, r_c, r_v, s_h, float(score), h, z_b)
+    hang = _hanging_terms(obj, geom, r_c, p) if r_c > 0.0 else None
+    return hang if hang is not None and hang.score > rest.score else rest
+
+
+def _hanging_terms(obj: np.ndarray, geom: CarrierGeometry, r_c: float, p: SupportParams) -> SupportTerms | None:
+    """The terms for an object draped over a carrier level near its top (module docstring, "Hanging")."""
+    z_t = float(np.quantile(obj[:, 2], p.top_quantile))
+    z_b = float(np.quantile(obj[:, 2], p.bottom_quantile))
+    lv = geom.levels
+    held = lv[(lv >= z_t - p.hang_band) & (lv <= z_t + p.tau_up)]
+    if not len(held) or z_b > float(held.max()) - p.hang_min_drop:
+        return None
+    h = float(held.max())
+    r_p = float(np.exp(-abs(z_t - h) / p.sigma_p))
+    top = obj[obj[:, 2] >= z_t - p.dz_v, :2]
+    band = geom.band(h - p.dz_v, z_t + p.tau_up)
+    r_v = 0.0
+    if len(band) and len(top):
+        d, _ = cKDTree(band[:, :2]).query(top, k=1, distance_upper_bound=p.r_v)
+        r_v = float(np.isfinite(d).mean())
+    s_h = float(np.exp(-(((z_t - h) / p.sigma_h) ** 2)))
     score = p.w_p * r_p + p.w_c * r_c + p.w_v * r_v + p.w_h * s_h
     return SupportTerms(r_p, r_c, r_v, s_h, float(score), h, z_b)
 

@@ -26,6 +26,12 @@ OutDir = Annotated[Path, typer.Option("--out", help="output folder")]
 RUN_DIR = Path("runs/latest")
 
 
+def _echo_json_lines(rows) -> None:
+    """One JSON object per line for dataclass rows (the --json form of the list commands)."""
+    for r in rows:
+        typer.echo(json.dumps(asdict(r)))
+
+
 @scenes_app.command("list")
 def scenes_list(as_json: Annotated[bool, typer.Option("--json", help="print JSON lines")] = False):
     """Name, category, rooms, carriers and objects of every scene."""
@@ -33,8 +39,7 @@ def scenes_list(as_json: Annotated[bool, typer.Option("--json", help="print JSON
 
     rows = list_scenes()
     if as_json:
-        for r in rows:
-            typer.echo(json.dumps(asdict(r)))
+        _echo_json_lines(rows)
         return
     typer.echo(f"{'scene':<16}{'category':<13}{'rooms':>6}{'carriers':>10}{'objects':>9}")
     for r in rows:
@@ -83,8 +88,7 @@ def tasks_list(selector: Annotated[str, typer.Argument(help="dyna, smoke, houses
 
     rows = list_tasks(selector)
     if as_json:
-        for r in rows:
-            typer.echo(json.dumps(asdict(r)))
+        _echo_json_lines(rows)
         return
     typer.echo(f"{'task':<24}{'scene':<16}{'subgoals':>9}{'expert':>8}  displacements")
     for r in rows:
@@ -133,11 +137,10 @@ def run(method: Annotated[str, typer.Option(help="method to evaluate (expert, ..
     METHODS.get(method)  # unknown method: fail before loading anything
     levels = parse_levels(instructions)
     selected = load_tasks(tasks)
-    rows = run_all(method, selected, out, seeds=seeds, levels=levels, overwrite=overwrite, progress=typer.echo)
-    from .bench.metrics import aggregate, table_markdown
-
+    rows, table = run_all(method, selected, out, seeds=seeds, levels=levels, overwrite=overwrite,
+                          progress=typer.echo)
     typer.echo("")
-    typer.echo(table_markdown(aggregate(rows)), nl=False)
+    typer.echo(table, nl=False)
     errors = sum(bool(r["error"]) for r in rows)
     typer.echo(f"{len(rows)} episodes, {errors} errors -> {out}/episodes.jsonl, summary.csv, table.md")
     if errors:

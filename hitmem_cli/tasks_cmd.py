@@ -90,15 +90,15 @@ def is_task_file(path: Path) -> bool:
 def compose(paths: list[Path]) -> list[str]:
     """Fill in ``expert`` and ``expert_steps`` of task files by acting them out with ground truth."""
     from .bench.expert import ExpertError, compose_expert
-    from .bench.spec import _read_yaml, parse_task
+    from .bench.spec import TaskError, parse_task, read_task_yaml
     from .sim.env import DynaEnv
-    from .yamlio import YamlLoader
+    from .yamlio import read_yaml
 
     lines = []
     envs: dict[str, DynaEnv] = {}
     for p in paths:
-        raw = yaml.load(Path(p).read_text(), Loader=YamlLoader)
-        data = _read_yaml(Path(p))
+        raw = read_yaml(Path(p), TaskError)  # the file's own keys, written back with the expert filled in
+        data = read_task_yaml(Path(p))
         data["expert"] = [[] for _ in data.get("subgoals", [])]
         task = parse_task(data, str(p))
         env = envs.get(task.scene) or envs.setdefault(task.scene, DynaEnv(task.scene, render_rgb=False))

@@ -48,8 +48,9 @@ def parse_levels(text: str) -> tuple[str, ...]:
 
 
 def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels=("clear",),
-        overwrite: bool = False, progress: Callable[[str], None] = print) -> list[dict]:
-    """Run every (task, seed, level) episode of ``method``; returns the rows written to ``out/episodes.jsonl``."""
+        overwrite: bool = False, progress: Callable[[str], None] = print) -> tuple[list[dict], str]:
+    """Run every (task, seed, level) episode of ``method``; returns the rows written to ``out/episodes.jsonl``
+    and the SR / SPL / GCR table written to ``out/table.md``."""
     fn = METHODS.get(method)
     out = Path(out)
     path = out / "episodes.jsonl"
@@ -84,5 +85,5 @@ def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels
                      f"(expert {row['expert_steps']}) spl {row['spl']:.2f}")
     for env in envs.values():
         env.close()
-    write_summary(rows, out)
-    return rows
+    _, _, table = write_summary(rows, out)
+    return rows, table

@@ -151,7 +151,8 @@ def json_schema() -> str:
 # ---- loading ---------------------------------------------------------------------------------------------------
 
 
-def _read_yaml(path: Path, stack: tuple[Path, ...] = ()) -> dict:
+def read_task_yaml(path: Path, stack: tuple[Path, ...] = ()) -> dict:
+    """A task file as a mapping with its includes merged (``stack``: the including files, for cycle errors)."""
     if path in stack:
         raise TaskError(f"{stack[-1]}: include: cycle through {path}")
     data = read_yaml(path, TaskError, where=f"{stack[-1]}: include" if stack else None)
@@ -164,7 +165,7 @@ def _read_yaml(path: Path, stack: tuple[Path, ...] = ()) -> dict:
         raise TaskError(f"{path}: include: must be a list of file paths")
     merged: dict = {}
     for inc in includes:
-        merged = _merge(merged, _read_yaml((path.parent / inc).resolve(), (*stack, path)))
+        merged = _merge(merged, read_task_yaml((path.parent / inc).resolve(), (*stack, path)))
     return _merge(merged, data)
 
 
@@ -184,7 +185,7 @@ def parse_task(data: dict, source: str = "<task>") -> TaskSpec:
 def load_task_file(path: str | Path) -> TaskSpec:
     """Read, merge includes and validate one task file (the scene checks come with :func:`check_against_scene`)."""
     path = Path(path)
-    task = parse_task(_read_yaml(path), str(path))
+    task = parse_task(read_task_yaml(path), str(path))
     if task.id != path.stem:
         raise TaskError(f"{path}: id: '{task.id}' must equal the file name '{path.stem}'")
     return task

@@ -243,9 +243,8 @@ class World:
         """Where ``obj_id`` would go on/in ``receptacle``: the first surface with room, and the base position."""
         size = self.catalog[obj_id].size_m
         # an agent puts things where it can: the surface nearest its hand height first, not the lowest shelf
-        refs = sorted(self.catalog[receptacle].surfaces, key=lambda r: abs(self.surface_world(r)[0][2] - PUT_HEIGHT_M))
-        for ref in refs:
-            c, half, yaw = self.surface_world(ref)
+        placed = [(ref, *self.surface_world(ref)) for ref in self.catalog[receptacle].surfaces]
+        for ref, c, half, yaw in sorted(placed, key=lambda s: abs(s[1][2] - PUT_HEIGHT_M)):
             if ref.kind == "in" and size[2] > ref.clearance_m + 1e-6:
                 continue
             taken = list(self.scene.fixtures.get((receptacle, ref.name), []))

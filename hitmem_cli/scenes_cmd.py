@@ -25,8 +25,8 @@ class SceneSummary:
 
 def list_scenes() -> list[SceneSummary]:
     """Every scene under scenes/, from the files alone (no compiling)."""
-    from .sim.categories import CATEGORIES
     from .sim.spec import load_scene_file, scene_files
+    from .vocabulary import CATEGORIES
 
     out = []
     for name, path in scene_files().items():
@@ -125,8 +125,8 @@ def demo(out: Path, scene: str = "kitchen_1") -> list[str]:
     import numpy as np
 
     from .sim.actions import Action
-    from .sim.categories import can_place
     from .sim.env import DynaEnv
+    from .vocabulary import can_place
 
     out = Path(out)
     lines = []

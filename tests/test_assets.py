@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from hitmem_cli.sim.assets import build, has_builder
-from hitmem_cli.sim.categories import (
+from hitmem_cli.sim.furniture import WALL_HUNG
+from hitmem_cli.vocabulary import (
     CARRIED_CATEGORIES,
     CARRIER_CATEGORIES,
     CATEGORIES,
@@ -14,7 +15,6 @@ from hitmem_cli.sim.categories import (
     LOOKALIKES,
     PLACEMENT,
 )
-from hitmem_cli.sim.furniture import WALL_HUNG
 
 BUILT = [c for c in (*FURNITURE_CATEGORIES, *CARRIED_CATEGORIES)]
 

@@ -26,7 +26,7 @@ from hitmem_cli.perception import (
 )
 from hitmem_cli.perception import embeddings as emb_mod
 from hitmem_cli.perception import observer as obs_mod
-from hitmem_cli.sim.categories import CATEGORIES
+from hitmem_cli.vocabulary import CATEGORIES
 
 PERCEPTION = Path(__file__).resolve().parent.parent / "hitmem_cli" / "perception"
 
@@ -179,7 +179,7 @@ def test_percept_does_not_depend_on_instance_numbering(table_view, encoder):
         assert (a[k].mask == b[k].mask).all() and a[k].bbox == b[k].bbox
 
 
-def test_perception_imports_only_the_vocabulary_from_sim():
+def test_perception_imports_only_the_vocabulary():
     for path in PERCEPTION.glob("*.py"):
         for node in ast.walk(ast.parse(path.read_text())):
             mods = []
@@ -189,7 +189,7 @@ def test_perception_imports_only_the_vocabulary_from_sim():
                 mods = [a.name for a in node.names]
             for m in mods:
                 if "sim" in m.split(".") or m.startswith("hitmem_cli.") and not m.startswith("hitmem_cli.perception"):
-                    assert m == "hitmem_cli.sim.categories", f"{path.name} imports {m}"
+                    assert m == "hitmem_cli.vocabulary", f"{path.name} imports {m}"
     code = ("import sys, hitmem_cli.perception\n"
             "heavy = [m for m in ('mujoco', 'torch', 'sentence_transformers', 'hitmem_cli.sim') if m in sys.modules]\n"
             "assert not heavy, heavy")  # the encoder loads on first use, never at import

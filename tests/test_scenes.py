@@ -6,8 +6,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from hitmem_cli.sim.categories import CATEGORIES
 from hitmem_cli.sim.spec import scene_files
+from hitmem_cli.vocabulary import CATEGORIES
 
 SCENES = sorted(scene_files())
 ROOMS = [s for s in SCENES if not s.startswith("house_")]

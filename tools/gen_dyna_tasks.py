@@ -52,8 +52,8 @@ from hitmem_cli.bench.episode import Episode  # noqa: E402
 from hitmem_cli.bench.expert import LOOKS, ExpertError, compose_expert, replay_expert  # noqa: E402
 from hitmem_cli.bench.spec import TaskError, check_against_scene, load_task_file, parse_task  # noqa: E402
 from hitmem_cli.sim.actions import Action  # noqa: E402
-from hitmem_cli.sim.categories import CATEGORIES, can_place  # noqa: E402
 from hitmem_cli.sim.env import DynaEnv  # noqa: E402
+from hitmem_cli.vocabulary import CATEGORIES, can_place  # noqa: E402
 
 SEED = 20240917
 TASKS = ROOT / "tasks"

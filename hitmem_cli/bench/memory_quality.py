@@ -23,7 +23,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from ..sim.categories import CATEGORIES
+from ..vocabulary import CATEGORIES
 
 MATCH_M = 0.3
 SEEN_PX = 25

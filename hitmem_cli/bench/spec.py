@@ -21,7 +21,7 @@ from typing import Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ..errors import HitmemError
-from ..sim.categories import CATEGORIES, can_place, suggest
+from ..vocabulary import CATEGORIES, can_place, suggest
 from ..yamlio import read_yaml, validate_model
 
 TASK_ROOT = Path(__file__).resolve().parents[2] / "tasks"

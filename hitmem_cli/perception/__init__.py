@@ -6,7 +6,7 @@ world-frame points, centroid, perceived label, detector score, label embedding) 
 external agent (ground point, tick), under a seeded, documented noise model (``NoiseConfig``).
 
 What it may import: numpy (and open3d / scipy if ever needed), the text encoder (``embeddings``: offline
-MiniLM through sentence-transformers), and from ``sim/`` only the vocabulary in ``hitmem_cli.sim.categories``
+MiniLM through sentence-transformers), and the vocabulary in ``hitmem_cli.vocabulary``
 (category names, natural labels, look-alike pairs). It reads the segmentation image only to cut masks; nothing
 that leaves perception carries a simulator id (no instance index, no object id: ``Detection`` has no id field and
 masks are bool), so memories must associate observations geometrically and semantically.

@@ -10,7 +10,7 @@ Loading is lazy (first ``encode``) and every string is encoded at most once per 
 Label phrasing and ``THETA_SEM`` (calibrated here, for this encoder; the paper's 0.6 is for CLIP)
 -----------------------------------------------------------------------------------------------
 Carrier test (paper, Carrier-Carried Edges): a node is a carrier when cos(F_i, enc(CARRIER_PROMPT)) > theta_sem.
-Measured over the vocabulary of ``hitmem_cli.sim.categories`` (25 ``CARRIER_CATEGORIES`` vs 49
+Measured over the vocabulary of ``hitmem_cli.vocabulary`` (25 ``CARRIER_CATEGORIES`` vs 49
 ``CARRIED_CATEGORIES``, 74 labels), best single threshold for each phrasing of the label:
 
 ==========================  =========  ===============  ==============================
@@ -63,7 +63,7 @@ MINILM_DIM = 384
 
 def _natural(category: str) -> str:
     """The natural label of a category: ``CategoryInfo.text`` when known, else the CamelCase name split."""
-    from hitmem_cli.sim.categories import CATEGORIES
+    from hitmem_cli.vocabulary import CATEGORIES
 
     info = CATEGORIES.get(category)
     if info is not None:
@@ -212,7 +212,7 @@ def get_encoder() -> TextEncoder:
 
 def carrier_accuracy(encoder: TextEncoder | None = None, theta: float = THETA_SEM) -> dict[str, float]:
     """Re-measure the carrier test over the vocabulary: accuracy, carrier recall and carried rejection at theta."""
-    from hitmem_cli.sim.categories import CARRIED_CATEGORIES, CARRIER_CATEGORIES
+    from hitmem_cli.vocabulary import CARRIED_CATEGORIES, CARRIER_CATEGORIES
 
     enc = encoder or get_encoder()
     prompt = enc.encode([CARRIER_PROMPT])[0]

@@ -43,7 +43,7 @@ class NoiseConfig:
         softness (m). Defaults 5.0 / 0.5: 3 m -> 0.98, 4 m -> 0.88, 5 m -> 0.5.
     detect_thin50, detect_thin_scale: mask thickness (px) at which the slenderness term is 0.5, and its softness.
         Defaults 2.5 / 0.75: 3 px -> 0.66, 5 px -> 0.97.
-    confusion_p: probability that a category with look-alikes (``sim.categories.LOOKALIKES``: Cup/Mug,
+    confusion_p: probability that a category with look-alikes (``vocabulary.LOOKALIKES``: Cup/Mug,
         SaltShaker/PepperShaker, ...) is reported as one of them (uniformly). Default 0.1.
     depth_sigma0, depth_sigma_per_m: per-pixel Gaussian depth noise sigma = sigma0 + per_m * depth (m), applied
         along the pixel's ray before back-projection. Defaults 0.005 m + 0.01 * d (2.5 cm at 2 m per pixel;
@@ -112,7 +112,7 @@ class NoiseConfig:
 
     def sample_labels(self, rng: np.random.Generator, labels: list[str]) -> list[str]:
         """Perceived labels: each confused with a look-alike with probability confusion_p (2 uniforms each)."""
-        from hitmem_cli.sim.categories import LOOKALIKES
+        from hitmem_cli.vocabulary import LOOKALIKES
 
         u = rng.random((len(labels), 2))
         out = []

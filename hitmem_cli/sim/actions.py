@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from .categories import can_place
+from ..vocabulary import can_place
 from .world import World
 
 MOVE_STEP_M = 0.25

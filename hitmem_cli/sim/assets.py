@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import trimesh
 
-from .categories import CATEGORIES, category
+from ..vocabulary import CATEGORIES, category
 
 SHAPES = ("box", "cylinder", "sphere", "capsule", "ellipsoid", "mesh")
 

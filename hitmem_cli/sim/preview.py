@@ -16,8 +16,8 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 from PIL import Image  # noqa: E402
 
+from ..vocabulary import CATEGORIES  # noqa: E402
 from .assets import build  # noqa: E402
-from .categories import CATEGORIES  # noqa: E402
 from .mjcf import add_asset, new_spec  # noqa: E402
 
 

@@ -14,8 +14,8 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
+from ..vocabulary import CATEGORIES, CategoryInfo
 from .assets import AssetModel, build
-from .categories import CATEGORIES, CategoryInfo
 from .furniture import WALL_HUNG
 from .mjcf import VISUAL_GROUP, AddedAsset, add_asset, new_spec, yaw_quat
 from .navigation import OccupancyGrid, Rect

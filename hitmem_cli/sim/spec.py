@@ -18,8 +18,8 @@ from typing import Literal
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from ..errors import HitmemError
+from ..vocabulary import CATEGORIES, can_place, category, suggest
 from ..yamlio import read_yaml, validate_model
-from .categories import CATEGORIES, can_place, category, suggest
 
 SCENE_ROOT = Path(__file__).resolve().parents[2] / "scenes"
 SCENE_CATEGORIES = ("kitchen", "living_room", "bedroom", "bathroom", "house")

@@ -1,4 +1,4 @@
-"""The object vocabulary: every category the simulator knows, with its role and receptacle rules.
+"""The object vocabulary: every category the toolkit knows, with its role and receptacle rules.
 
 This is ground truth about *kinds* of things (what a Fridge is, what may be put in it); it says nothing about a
 particular scene. Roles follow DESIGN.md: ``carrier`` (furniture and appliances that hold objects), ``carried``

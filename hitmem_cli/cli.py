@@ -128,17 +128,26 @@ def run(method: Annotated[str, typer.Option(help="method to evaluate (expert, ..
         out: Annotated[Path, typer.Option(help="run folder: episodes.jsonl, summary.csv, table.md")] = RUN_DIR,
         seeds: Annotated[int, typer.Option(min=1, help="seeds per task")] = 1,
         instructions: Annotated[str, typer.Option(help="clear, medium, vague, a list, or all")] = "clear",
-        overwrite: Annotated[bool, typer.Option(help="replace an existing episodes.jsonl")] = False):
+        overwrite: Annotated[bool, typer.Option(help="replace an existing episodes.jsonl")] = False,
+        resume: Annotated[bool, typer.Option(help="keep the episodes already in OUT, run the rest")] = False,
+        workers: Annotated[int, typer.Option(min=1, help="episodes in parallel (local processes)")] = 1,
+        planner: Annotated[str, typer.Option(help="instruction planner: rule, llm or oracle")] = "rule",
+        noise: Annotated[str, typer.Option(help="perception noise: default or none")] = "default",
+        set_: Annotated[list[str] | None, typer.Option("--set", help="method parameter key=value (repeatable)")]
+        = None):
     """Run a method on tasks; prints one line per episode and the SR / SPL / GCR table."""
-    from .bench.runner import load_tasks, parse_levels
+    from .bench.runner import load_tasks, parse_levels, parse_sets
     from .bench.runner import run as run_all
+    from .planning import PLANNERS
     from .registry import METHODS
 
-    METHODS.get(method)  # unknown method: fail before loading anything
+    METHODS.get(method)  # unknown method or planner: fail before loading anything
+    PLANNERS.get(planner)
     levels = parse_levels(instructions)
+    options = {"planner": planner, "noise": noise, "params": parse_sets(set_ or [])}
     selected = load_tasks(tasks)
-    rows, table = run_all(method, selected, out, seeds=seeds, levels=levels, overwrite=overwrite,
-                          progress=typer.echo)
+    rows, table = run_all(method, selected, out, seeds=seeds, levels=levels, overwrite=overwrite, resume=resume,
+                          workers=workers, progress=typer.echo, options=options)
     typer.echo("")
     typer.echo(table, nl=False)
     errors = sum(bool(r["error"]) for r in rows)

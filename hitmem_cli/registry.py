@@ -53,3 +53,4 @@ class Registry:
 
 METHODS = Registry("method")
 METHODS.register("expert", "hitmem_cli.bench.expert:run_episode")
+METHODS.register("hitmem", "hitmem_cli.agent:hitmem")

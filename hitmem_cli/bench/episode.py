@@ -1,17 +1,22 @@
 """One Dyna episode: start poses, the external agent's script at its triggers, the ego's actions, the verdict.
 
-``Episode`` wraps a :class:`DynaEnv` for one task. The ego acts through :meth:`Episode.step`; before each ego
-action the episode fires any external-agent burst that is due (``before_start`` at once, ``at_step`` when the ego's
-step count reaches n, ``after_subgoal`` when the ego's controller reports sub-goal k done). The human's every
-low-level step advances the shared clock while the ego stands still and keeps rendering, so the ego may see the
-human for part of the walk: the ticks with at least ``SEEN_PX`` human pixels are counted per burst.
+``Episode`` wraps a :class:`DynaEnv` for one task. Construction resets the env; a method may then pre-explore
+(its ego steps count) before :meth:`Episode.start` begins execution. The ego acts through :meth:`Episode.step`;
+the episode fires any external-agent burst that is due (``before_start`` at :meth:`start`, ``at_step`` before the
+ego action that follows the n-th execution step, ``after_subgoal`` when the ego's controller reports sub-goal k
+done). The human's every low-level step advances the shared clock while the ego stands still and keeps rendering,
+so the ego may see the human for part of the walk: the ticks with at least ``SEEN_PX`` human pixels are counted
+per burst, and every frame (the ego's and the human's ticks alike) goes to ``on_frame`` when one is given, so a
+method perceives continuously.
 
-Ground truth is read here for the verdict only (goal conditions, displacement bookkeeping).
+Ground truth is read here for the verdict only (goal conditions, displacement bookkeeping, whether what the ego
+picked up was a task object).
 """
 
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
@@ -59,6 +64,9 @@ class EpisodeResult:
     failure: str = ""
     displacement_seen: bool = False
     bursts: list[dict] = field(default_factory=list)
+    wrong_picks: int = 0  # successful PickupObject of an object that is not one of the task's targets
+    method_info: dict = field(default_factory=dict)  # per-method records (phases, planner, relocation, ...)
+    timing: dict = field(default_factory=dict)  # wall-clock figures besides wall_s (differ from run to run)
 
     def to_json(self) -> dict:
         return asdict(self)
@@ -93,8 +101,9 @@ def spl(success: bool, expert_steps: int, steps: int) -> float:
 class Episode:
     """Runs one task in an environment; the ego's controller calls :meth:`step` and :meth:`subgoal_done`."""
 
-    def __init__(self, env: DynaEnv, task: TaskSpec, *, max_steps: int = MAX_EGO_STEPS):
-        self.env, self.task, self.max_steps = env, task, max_steps
+    def __init__(self, env: DynaEnv, task: TaskSpec, *, max_steps: int = MAX_EGO_STEPS, start: bool = True,
+                 on_frame: Callable[[Observation], None] | None = None):
+        self.env, self.task, self.max_steps, self.on_frame = env, task, max_steps, on_frame
         opts = {}
         for agent in ("ego", "human"):
             pose = getattr(task, agent)
@@ -105,6 +114,17 @@ class Episode:
         self._pending = list(range(len(task.external_agent)))
         self.bursts: list[BurstRecord] = []
         self.subgoals_done = 0
+        self.wrong_picks = 0
+        self._targets = set(task.targets.values())
+        self.started_at: int | None = None
+        if start:
+            self.start()
+
+    def start(self) -> None:
+        """Execution begins (after any pre-exploration): ``before_start`` bursts fire, ``at_step`` counts from here."""
+        if self.started_at is not None:
+            raise RuntimeError("the episode has already started")
+        self.started_at = self.steps
         self._fire(lambda t: t.before_start)
 
     @property
@@ -115,12 +135,27 @@ class Episode:
     def out_of_steps(self) -> bool:
         return self.steps >= self.max_steps
 
+    @property
+    def execution_steps(self) -> int:
+        """Ego steps since :meth:`start` (0 before it)."""
+        return 0 if self.started_at is None else self.steps - self.started_at
+
     def step(self, action: Action, *, privileged: bool = False):
         """One ego action (after any due external-agent burst). Returns env.step's tuple."""
-        self._fire(lambda t: t.at_step is not None and self.steps >= t.at_step)
+        if self.started_at is not None:
+            self._fire(lambda t: t.at_step is not None and self.execution_steps >= t.at_step)
         out = self.env.step(action, privileged=privileged)
         self.obs = out[0]
+        info = out[4]
+        if action.name == "PickupObject" and info["success"] and self.env.world.held_by("ego") not in self._targets:
+            self.wrong_picks += 1
+        self._feed(info["frames"])
         return out
+
+    def _feed(self, frames: list[Observation]) -> None:
+        if self.on_frame is not None:
+            for f in frames:
+                self.on_frame(f)
 
     def subgoal_done(self) -> None:
         """The ego's controller finished its current sub-goal; bursts waiting for it fire now."""
@@ -141,17 +176,21 @@ class Episode:
                 rec.ticks += len(frames)
                 rec.seen_ticks += sum(int(np.count_nonzero(f.seg == self._human_index) >= SEEN_PX) for f in frames)
                 self.obs = obs
+                self._feed(frames)
                 if not info["success"]:
                     rec.ok, rec.reason = False, f"{name} {oid}: {info['reason']}"
                     break
             self.bursts.append(rec)
 
     def finish(self, method: str, seed: int, level: str, *, exploration_steps: int = 0, wall_s: float = 0.0,
-               error: str = "", failure: str = "") -> EpisodeResult:
+               error: str = "", failure: str = "", method_info: dict | None = None,
+               timing: dict | None = None) -> EpisodeResult:
         """Judge the final state and make the row. Bursts whose trigger never came (the ego stopped first) do
-        not happen."""
+        not happen. A failed episode in which the ego picked up a non-target object is a "wrong object" failure."""
         status = goal_status(self.env, self.task.goal)
         success = all(status) and not error
+        if not success and self.wrong_picks and failure != "error":
+            failure = f"wrong object ({failure})" if failure else "wrong object"
         steps = self.steps
         expert = self.task.expert_steps or 0
         return EpisodeResult(
@@ -161,7 +200,8 @@ class Episode:
             spl=round(spl(success, expert, steps), 6),
             wall_s=round(wall_s, 3), error=error, failure="" if success else (failure or "goal not reached"),
             displacement_seen=any(b.seen_ticks > 0 for b in self.bursts),
-            bursts=[asdict(b) for b in self.bursts])
+            bursts=[asdict(b) for b in self.bursts], wrong_picks=self.wrong_picks, method_info=method_info or {},
+            timing=timing or {})
 
 
 class Stopwatch:

@@ -102,6 +102,8 @@ def replay_expert(env: DynaEnv, task: TaskSpec, *, seed: int = 0, level: str = "
     return ep.finish("expert", seed, level, wall_s=clock.seconds, failure="expert did not reach the goal")
 
 
-def run_episode(env: DynaEnv, task: TaskSpec, *, seed: int = 0, level: str = "clear") -> EpisodeResult:
-    """The ``expert`` method of ``hitmem run``: the committed demonstration (it needs no instruction)."""
+def run_episode(env: DynaEnv, task: TaskSpec, *, seed: int = 0, level: str = "clear", **options) -> EpisodeResult:
+    """The ``expert`` method of ``hitmem run``: the committed demonstration (it needs no instruction, planner or
+    perception: ``options`` are ignored)."""
+    del options
     return replay_expert(env, task, seed=seed, level=level)

@@ -1,14 +1,18 @@
 """``hitmem run``: expand tasks x seeds x instruction levels for a method, run them, write the results.
 
-Tasks are loaded and checked against their scenes before any episode starts. Episodes run in a fixed order
-(by task id, then seed, then level), one environment per scene; each finished episode is appended to
-``episodes.jsonl`` as one line, flushed and fsynced, so a crash loses nothing written before it. An exception
-inside an episode becomes an error row and the run goes on. ``summary.csv`` and ``table.md`` are derived from the
-rows at the end.
+Tasks are loaded and checked against their scenes before any episode starts. Episodes are keyed by (task id,
+seed, level) and each is fully determined by its key; they run serially or on a local process pool
+(``workers``), one environment per scene per process. Finished episodes are appended to ``episodes.jsonl`` in key
+order (a pool's early finishers wait for their predecessors), one whole line each, flushed and fsynced, so the
+file is the same whatever the number of workers (wall times aside) and a crash loses nothing written before it.
+``resume`` keeps the rows of an interrupted run (a torn last line is dropped with a warning) and runs the rest;
+the run's ``config.json`` must match. An exception inside an episode becomes an error row and the run goes on.
+``summary.csv`` and ``table.md`` are derived from the rows at the end.
 """
 
 from __future__ import annotations
 
+import copy
 import json
 import os
 import sys
@@ -47,43 +51,179 @@ def parse_levels(text: str) -> tuple[str, ...]:
     return levels
 
 
-def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels=("clear",),
-        overwrite: bool = False, progress: Callable[[str], None] = print) -> tuple[list[dict], str]:
-    """Run every (task, seed, level) episode of ``method``; returns the rows written to ``out/episodes.jsonl``
-    and the SR / SPL / GCR table written to ``out/table.md``."""
-    fn = METHODS.get(method)
-    out = Path(out)
-    path = out / "episodes.jsonl"
-    if path.exists() and not overwrite:
-        raise HitmemError(f"{path}: exists; choose another --out or pass --overwrite")
-    out.mkdir(parents=True, exist_ok=True)
-    (out / "config.json").write_text(json.dumps({
-        "method": method, "tasks": [t.id for t in tasks], "seeds": seeds, "levels": list(levels),
-        "benchmark_version": sorted({t.benchmark_version for t in tasks}), "command": sys.argv,
-    }, indent=2))
+def parse_sets(items: list[str]) -> dict:
+    """``--set key=value`` pairs as a dict; values parsed as YAML scalars (numbers, booleans, strings)."""
+    import yaml
+
+    from ..yamlio import YamlLoader
+
+    out = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise HitmemError(f"--set: '{item}' must be key=value")
+        out[key.strip()] = yaml.load(value, Loader=YamlLoader) if value.strip() else ""
+    return out
+
+
+def episode_key(row: dict) -> tuple[str, int, str]:
+    return row["task"], int(row["seed"]), row["instruction_level"]
+
+
+def read_rows(path: Path, warn: Callable[[str], None] = print) -> list[dict]:
+    """The rows of an episodes.jsonl; a torn last line (a run killed mid-write) is dropped with a warning, a
+    broken line elsewhere is an error naming the line."""
+    rows = []
+    lines = path.read_text().splitlines(keepends=True)
+    for n, line in enumerate(lines, 1):
+        try:
+            rows.append(json.loads(line))
+        except json.JSONDecodeError:
+            if n == len(lines) and not line.endswith("\n"):
+                warn(f"warning: {path}: line {n}: torn last line (killed mid-write), dropped; its episode reruns")
+                break
+            raise HitmemError(f"{path}: line {n}: not a JSON row") from None
+    return rows
+
+
+def _config(method: str, tasks: list[TaskSpec], seeds: int, levels, options: dict) -> dict:
+    return {"method": method, "tasks": [t.id for t in tasks], "seeds": seeds, "levels": list(levels),
+            "benchmark_version": sorted({t.benchmark_version for t in tasks}), "options": options}
+
+
+# one environment per scene per process, kept for the next episode on that scene
+_ENVS: dict = {}
+
+
+def _episode(method: str, task: TaskSpec, seed: int, level: str, options: dict) -> dict:
+    """Run one episode in this process; an exception becomes an error row."""
     from ..sim.env import DynaEnv
 
-    rows: list[dict] = []
-    envs: dict[str, DynaEnv] = {}
-    keys = [(t, s, lv) for t in tasks for s in range(seeds) for lv in levels]
-    with path.open("w") as f:
-        for n, (task, seed, level) in enumerate(keys, 1):
-            env = envs.get(task.scene) or envs.setdefault(task.scene, DynaEnv(task.scene, render_rgb=False))
-            try:
-                row = fn(env, task, seed=seed, level=level).to_json()
-            except Exception as e:  # one broken episode must not lose the run
-                row = EpisodeResult(task.id, task.scene, task.category, method, seed, level,
-                                    goal_total=len(task.goal), error=f"{type(e).__name__}: {e}",
-                                    failure="error").to_json()
-                row["traceback"] = traceback.format_exc(limit=4)
-            f.write(json.dumps(row, sort_keys=True) + "\n")
-            f.flush()
-            os.fsync(f.fileno())
-            rows.append(row)
-            verdict = "ok  " if row["success"] else ("ERR " if row["error"] else "fail")
-            progress(f"[{n}/{len(keys)}] {verdict} {task.id:<22} seed {seed} {level:<6} steps {row['steps']:>4} "
-                     f"(expert {row['expert_steps']}) spl {row['spl']:.2f}")
-    for env in envs.values():
-        env.close()
+    fn = METHODS.get(method)
+    try:
+        env = _ENVS.get(task.scene)
+        if env is None:
+            while len(_ENVS) >= 2:  # bound the memory a long run holds: two scenes' environments
+                _ENVS.pop(next(iter(_ENVS))).close()
+            env = _ENVS[task.scene] = DynaEnv(task.scene, render_rgb=False)
+        return fn(env, task, seed=seed, level=level, **copy.deepcopy(options)).to_json()
+    except Exception as e:  # one broken episode must not lose the run
+        row = EpisodeResult(task.id, task.scene, task.category, method, seed, level, goal_total=len(task.goal),
+                            error=f"{type(e).__name__}: {e}", failure="error").to_json()
+        row["traceback"] = traceback.format_exc(limit=4)
+        return row
+
+
+def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels=("clear",),
+        overwrite: bool = False, resume: bool = False, workers: int = 1, progress: Callable[[str], None] = print,
+        options: dict | None = None) -> tuple[list[dict], str]:
+    """Run every (task, seed, level) episode of ``method``; returns the rows written to ``out/episodes.jsonl``
+    (in key order, whatever the number of workers) and the SR / SPL / GCR table written to ``out/table.md``.
+    ``options`` go to the method's episode function (planner, params, noise). ``resume`` keeps the rows already
+    in ``out`` (the run's config must be the same) and runs only the missing episodes."""
+    METHODS.get(method)
+    options = dict(options or {})
+    out = Path(out)
+    path = out / "episodes.jsonl"
+    config = _config(method, tasks, seeds, levels, options)
+    done: dict[tuple, dict] = {}
+    if path.exists() and resume:
+        old = json.loads((out / "config.json").read_text()) if (out / "config.json").exists() else {}
+        diff = [k for k in config if old.get(k) != config[k]]
+        if diff:
+            raise HitmemError(f"{out}/config.json: {diff[0]}: the run there was made with "
+                              f"{old.get(diff[0])!r}, this one asks for {config[diff[0]]!r}; "
+                              f"resume with the same options or choose another --out")
+        done = {episode_key(r): r for r in read_rows(path, warn=progress)}
+    elif path.exists() and not overwrite:
+        raise HitmemError(f"{path}: exists; choose another --out, pass --resume or --overwrite")
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "config.json").write_text(json.dumps({**config, "command": sys.argv}, indent=2))
+
+    keys = [(t.id, s, lv) for t in tasks for s in range(seeds) for lv in levels]
+    by_id = {t.id: t for t in tasks}
+    done = {k: r for k, r in done.items() if k in set(keys)}
+    todo = [k for k in keys if k not in done]
+    ticker = _Progress(len(keys), len(done), progress)
+    for r in done.values():
+        ticker.count(r)
+    if done:  # the kept rows, torn line gone, before anything new is appended
+        _write_atomic(path, [done[k] for k in keys if k in done])
+    pending: dict[tuple, dict] = {}
+    with path.open("a" if done else "w") as f:  # new rows in key order, each whole, flushed and fsynced
+        nxt = 0
+        for row in _execute(method, [(by_id[k[0]], k[1], k[2]) for k in todo], options, workers):
+            pending[episode_key(row)] = row
+            ticker.done(row)
+            while nxt < len(todo) and todo[nxt] in pending:
+                f.write(json.dumps(pending[todo[nxt]], sort_keys=True) + "\n")
+                f.flush()
+                os.fsync(f.fileno())
+                nxt += 1
+    pending.update(done)
+    rows = [pending[k] for k in keys]
+    if done and todo:  # a resumed run ends in key order too
+        _write_atomic(path, rows)
+    if workers <= 1:
+        for env in _ENVS.values():
+            env.close()
+        _ENVS.clear()
     _, _, table = write_summary(rows, out)
     return rows, table
+
+
+def _write_atomic(path: Path, rows: list[dict]) -> None:
+    tmp = path.with_suffix(".jsonl.tmp")
+    with tmp.open("w") as f:
+        for r in rows:
+            f.write(json.dumps(r, sort_keys=True) + "\n")
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def _execute(method: str, jobs: list, options: dict, workers: int):
+    """Yield finished rows: serially in order, or from a process pool as they finish."""
+    if workers <= 1 or len(jobs) <= 1:
+        for task, seed, level in jobs:
+            yield _episode(method, task, seed, level, options)
+        return
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    # spawn: a forked child would inherit the parent's GL context and MuJoCo state
+    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn")) as pool:
+        futs = [pool.submit(_episode, method, t, s, lv, options) for t, s, lv in jobs]
+        for fut in as_completed(futs):
+            yield fut.result()
+
+
+class _Progress:
+    """One line per finished episode: n/N, verdict, steps, running SR, ETA."""
+
+    def __init__(self, total: int, resumed: int, echo: Callable[[str], None]):
+        import time
+
+        self.total, self.n, self.echo = total, resumed, echo
+        self.ok = 0
+        self.fresh = 0
+        self.t0 = time.perf_counter()
+        if resumed:
+            echo(f"resuming: {resumed} of {total} episodes already done")
+
+    def count(self, row: dict) -> None:
+        self.ok += bool(row["success"])
+
+    def done(self, row: dict) -> None:
+        import time
+
+        self.n += 1
+        self.fresh += 1
+        self.count(row)
+        el = time.perf_counter() - self.t0
+        eta = el / self.fresh * (self.total - self.n)
+        verdict = "ok  " if row["success"] else ("ERR " if row["error"] else "fail")
+        self.echo(f"[{self.n}/{self.total}] {verdict} {row['task']:<22} seed {row['seed']} "
+                  f"{row['instruction_level']:<6} steps {row['steps']:>4} (expert {row['expert_steps']}) "
+                  f"spl {row['spl']:.2f} | SR {100 * self.ok / self.n:.1f}% ETA {int(eta // 60)}m{int(eta % 60):02d}s"
+                  + (f" | {row['failure']}" if not row["success"] else ""))

@@ -18,7 +18,8 @@ from .frontier import (
     coverage,
     frontiers,
     nav_coverage,
+    step_field,
 )
 
 __all__ = ["EgoMap", "ExplorationResult", "Frontier", "FrontierExplorer", "coverage", "frontiers", "nav_coverage",
-           "UNKNOWN", "FREE", "OCCUPIED"]
+           "step_field", "UNKNOWN", "FREE", "OCCUPIED"]

@@ -646,7 +646,7 @@ class FrontierExplorer:
             return None
         grid = self._map.nav_grid()
         x, y, h = self._pose[0], self._pose[1], _heading_index(self._pose[2])
-        dist = _step_field(grid, grid.cell_of(x, y), h)
+        dist = step_field(grid, grid.cell_of(x, y), h)
         reach = np.isfinite(dist.min(axis=2))
         for key in attempted:
             c = grid.cell_of(key[0] * AGENT_STEP_M, key[1] * AGENT_STEP_M)
@@ -686,7 +686,7 @@ class FrontierExplorer:
         return max(range(4), key=lambda a: (gains[a], a == toward, -a))
 
 
-def _step_field(grid: OccupancyGrid, start: tuple[int, int], heading: int) -> np.ndarray:
+def step_field(grid: OccupancyGrid, start: tuple[int, int], heading: int) -> np.ndarray:
     """Fewest low-level steps (MoveAhead / RotateLeft / RotateRight) from (start, heading) to every (i, j, heading
     index) over the grid's free points (the start always passable); inf where unreachable."""
     nx, ny = grid.free.shape

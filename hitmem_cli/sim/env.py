@@ -125,6 +125,15 @@ class DynaEnv:
     def last_observation(self) -> Observation | None:
         return self._last
 
+    def advance_clock(self, ego_steps: int) -> Observation:
+        """Replay a cached ego-only stretch (a pre-exploration that returned to its start pose): the world is as
+        it was, so only the clock and the ego's step count move on. Returns the observation at the new tick."""
+        if ego_steps < 0:
+            raise ValueError(f"ego_steps must be >= 0, got {ego_steps}")
+        self.log.ego_steps += ego_steps
+        self.log.ticks += ego_steps
+        return self._observe(self._last.last_action if self._last else "Reset", ActionResult(True))
+
     # ---- internals ------------------------------------------------------------------------------------------
 
     def _place_agent(self, agent: str, pose) -> None:

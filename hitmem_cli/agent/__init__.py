@@ -1,0 +1,60 @@
+"""The ego's body for memory methods: pre-exploration, perception, planning, finding, verifying, manipulating.
+
+``run_episode`` is what ``hitmem run`` calls for every memory method (registry entries in ``hitmem_cli.registry``):
+it builds the method from its factory and options, and drives one episode with :class:`Controller`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+from ..bench.episode import EpisodeResult
+from ..bench.spec import TaskSpec
+from .cache import ExplorationCache
+from .controller import Controller, ControllerConfig
+
+_CACHE = ExplorationCache()  # shared by every method run in this process
+
+
+def run_episode(factory: Callable[..., Any], env, task: TaskSpec, *, seed: int = 0, level: str = "clear",
+                planner: str | Any = "rule", params: dict | None = None, noise: str = "default",
+                cache: ExplorationCache | None = _CACHE) -> EpisodeResult:
+    """One episode of the method ``factory(encoder, params)`` builds, with a planner name or instance."""
+    from ..perception import get_encoder
+    from ..planning import make_planner
+
+    params = dict(params or {})
+    noise_cfg = noise_config(noise, params)
+    method = factory(get_encoder(), params)
+    if isinstance(planner, str):
+        planner = make_planner(planner)
+    return Controller(env, task, method, planner, seed=seed, level=level, noise=noise_cfg, cache=cache).run()
+
+
+def hitmem(env, task: TaskSpec, **options) -> EpisodeResult:
+    """The ``hitmem`` method of ``hitmem run``."""
+    from ..methods.hitmem import HitMem
+
+    return run_episode(HitMem, env, task, **options)
+
+
+NOISE_KEYS = ("agent_dropout", "agent_pos_sigma", "confusion_p")
+
+
+def noise_config(noise: str, params: dict):
+    """The perception noise for an episode: "default" or "none", with the ``--set`` overrides of NOISE_KEYS
+    (removed from ``params``: they belong to perception, not to the method)."""
+    import dataclasses
+
+    from ..errors import HitmemError
+    from ..perception import NoiseConfig
+
+    if noise not in ("default", "none"):
+        raise HitmemError(f"--noise: '{noise}' must be none or default")
+    cfg = NoiseConfig.default() if noise == "default" else NoiseConfig.none()
+    over = {k: float(params.pop(k)) for k in NOISE_KEYS if k in params}
+    return dataclasses.replace(cfg, **over) if over else cfg
+
+
+__all__ = ["Controller", "ControllerConfig", "ExplorationCache", "run_episode", "noise_config", "hitmem"]

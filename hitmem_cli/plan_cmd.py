@@ -1,0 +1,77 @@
+"""Helpers behind the planning commands: plan one instruction, score a planner on task files. Pure functions that
+return plain data (dicts, lists, strings); the CLI layer formats and prints them."""
+
+from __future__ import annotations
+
+from .bench.spec import LEVELS, load_task_file, resolve_tasks, task_files
+from .planning import make_planner, parser_accuracy, plan_instruction
+from .planning.types import PlannerError
+
+
+def _planner(planner, options: dict):
+    return make_planner(planner, **options) if isinstance(planner, str) else planner
+
+
+def _load_tasks(selector: str) -> list:
+    """Tasks for a selector: 'dyna', 'smoke', 'houses' (folders), 'all' (every task file), ids, globs, files."""
+    paths = list(task_files().values()) if selector == "all" else resolve_tasks(selector)
+    return [load_task_file(p) for p in paths]
+
+
+def plan_text(instruction: str, planner="rule", *, task=None, repair: bool = True, **options) -> dict:
+    """Plan one instruction: ``{"instruction", "planner", "subgoals" (gold format), "described", "hints",
+    "repairs", "error"}``.
+
+    ``planner``: a registered name (``rule``, ``llm``, ``oracle``) or a planner object; ``options`` go to its
+    constructor (``base_url=``, ``model=``, ``fallback="rule"`` for ``llm``). ``task``: a ``TaskSpec`` or a task
+    id (the oracle needs one). ``hints`` lists each sub-goal's ``source`` / ``near`` where the instruction gave them.
+    Configuration errors raise ``PlannerError``; a plan the checker rejects comes back with ``error`` set.
+    """
+    if isinstance(task, str):
+        found = _load_tasks(task)
+        if len(found) != 1:
+            raise PlannerError(f"--task: '{task}' selects {len(found)} tasks, expected one")
+        task = found[0]
+    plan = plan_instruction(_planner(planner, options), instruction, task=task, repair=repair)
+    return {
+        "instruction": instruction,
+        "planner": plan.planner,
+        "subgoals": [sg.gold() for sg in plan.subgoals],
+        "described": [sg.describe() for sg in plan.subgoals],
+        "hints": [{k: v for k, v in (("source", sg.source), ("near", sg.near)) if v} for sg in plan.subgoals],
+        "repairs": list(plan.repairs),
+        "error": plan.error,
+    }
+
+
+def parse_accuracy_report(selector: str = "dyna", planner="rule", *, levels=LEVELS, repair: bool = True,
+                          **options) -> dict:
+    """Parser accuracy of a planner on the tasks a selector names: ``{"selector", "planner", "tasks", "levels":
+    {level: {"exact", "subgoal_acc", "n", "misses": [{"task", "instruction", "predicted", "gold"}], "errors"}}}``.
+    """
+    bad = [lv for lv in levels if lv not in LEVELS]
+    if bad:
+        raise PlannerError(f"--levels: unknown level '{bad[0]}' (known: {', '.join(LEVELS)})")
+    tasks = _load_tasks(selector)
+    p = _planner(planner, options)
+    scores = parser_accuracy(tasks, p, levels=tuple(levels), repair=repair)
+    return {
+        "selector": selector,
+        "planner": getattr(p, "name", str(planner)),
+        "tasks": len(tasks),
+        "levels": {
+            lv: {"exact": s["exact"], "subgoal_acc": s["subgoal_acc"], "n": s["n"],
+                 "misses": [{"task": t, "instruction": i, "predicted": pr, "gold": g} for t, i, pr, g in s["misses"]],
+                 "errors": [{"task": t, "error": e} for t, e in s["errors"]]}
+            for lv, s in scores.items()
+        },
+    }
+
+
+def accuracy_lines(report: dict) -> list[str]:
+    """A small text table of a ``parse_accuracy_report`` (one line per level), for printing."""
+    lines = [f"planner {report['planner']} on {report['selector']} ({report['tasks']} tasks)",
+             f"{'level':<8} {'exact':>7} {'subgoal':>8} {'n':>4}"]
+    for lv, s in report["levels"].items():
+        lines.append(f"{lv:<8} {s['exact']:>7.3f} {s['subgoal_acc']:>8.3f} {s['n']:>4}")
+    return lines

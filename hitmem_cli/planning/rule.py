@@ -1,0 +1,683 @@
+"""The rule planner: an offline, deterministic parser from an English instruction to Pick / Put / Open / Close.
+
+It stands in for the paper's LLM planner when no model is at hand, and gives the LLM a baseline. Noun phrases
+are resolved by ``lexicon`` (longest match over category labels and common synonyms, the "towel for my hands" ->
+"hand towel" compound rule, and an embedding fallback for descriptions such as "the thing I wear on my wrist").
+The output goes through ``checker.check_plan`` afterwards (``parser_accuracy`` and ``plan_cmd`` do that), which
+places the ``Open`` sub-goals the gold convention wants.
+
+What the grammar covers
+-----------------------
+1. Normalisation: lower case, contractions expanded ("don't" -> "do not", "I'd" -> "i would", "it's" -> "it is",
+   "let's" -> "let us"), possessive 's dropped, hyphens split.
+2. Noun phrases are tagged first (so "kitchen sink" stays a sink), then fillers are removed: politeness ("please",
+   "for me", "thanks"), time ("later", "for now", "afterwards", "in the evening", "when you're done", "first" -
+   order comes from the plan checker, which moves an ``Open`` up when a step needs it), "somewhere", "all over
+   the place", "behind you", "too", "any more", idioms that only point back ("could you take care of that"), and
+   room phrases ("in the kitchen", "in the living room": a room is never a receptacle).
+3. Clauses are split at , ; : . ? ! and at "and", "then", "so", "but", "after that", "next" (not "next to"),
+   "finally", "lastly". Leading connectives and politeness are stripped from each clause: "first", "once",
+   "before", "when", "could you", "would you mind", "I'd like you to", "you'll have to", "go ahead and",
+   "make sure (that)", "let's", "help me", "just" ...
+4. Each clause is read in the first of these forms that fits:
+
+   - imperative, verb first: pick (up) / grab / fetch / lift / collect / retrieve X [from S] -> Pick;
+     take / get / bring / carry X -> Pick, or Put with "to / over to / into / onto / inside" R ("take X from S
+     to R", "bring X to R", "carry X over to R", "get X out of C"); hold (on to) X / keep holding X / keep X
+     in hand -> Pick; put / place / set / move / drop / store / stash / return / hang / toss / throw / lay /
+     pop / transfer X (away / back / down / over) on / in / into / onto / to / over to / inside R -> Put (a
+     Pick first when the hand does not hold X); "put X inside" / "put X in there" -> R is the last receptacle
+     mentioned; keep X in R / leave X on R / leave X there -> Put; leave / keep C open -> C must be open
+     (an ``Open`` unless the plan already opened it); open C -> Open; close / shut C -> Close; leave / keep C
+     closed -> Close; remove X from S -> Pick from S; go to / find / look for X -> a mention only.
+   - negated: "don't leave C open" -> Close; "don't close C" -> C must stay open; other negated commands
+     are dropped.
+   - speaker's wish: "I'd like / I want / I need / I'll need X on R" -> Put; the same without R -> Pick (hold
+     it); "I'd like to <command>" -> the command; "I don't want X in S (any more)" -> Pick from S.
+   - speaker's remark: "I'm done with X", "I left / lost X ...", "I can never find X ..." -> a mention of X
+     (a later "it" can refer to it).
+   - statement: "X should be / goes / belongs / needs to go / can go / should live / is / ends up ... on / in
+     R" -> Put, including "should be kept in", "never seems to end up on"; "there is X on R" (also after
+     "make sure") -> Put; "X is / should be shut / closed" -> Close; "... open" -> must be open.
+   - "... time to <command>" / "... to <command>": the embedded command.
+   - no verb at all, after a clause with one: "(and) the spray bottle on the counter", "(after that) the
+     pot to the dining table" -> the same kind of Put; "the cup" after a Pick -> Pick.
+
+5. Inside a clause, the words after the verb (or a statement's subject and predicate) are cut into an object
+   phrase and prepositional phrases: target (on, onto, on top of, in, into, inside, to, over to, at), source
+   (from, out of, off), landmark (next to, close to, near, beside, by, in front of, behind). A landmark
+   attaches to the receptacle when it follows one (``near`` of a Put), otherwise to the object. A prepositional
+   phrase that does not resolve to something that can hold objects is part of the object's description
+   ("the thing I wear on my wrist", "something to make calls with"), not a receptacle. With pick verbs an
+   "on / in" phrase is where the object is (source), not a target.
+6. Pronouns: "it / them / this / that" in an object slot -> the last pickupable thing mentioned; with open /
+   close / shut / "leave ... open" -> the last openable thing; "in it", "inside", "there", "in there" -> the last
+   receptacle mentioned other than the object; "itself" after a noun is emphasis. The head of a phrase is its
+   first resolved noun unless another follows at once ("glass vase" -> vase).
+7. The parser keeps the hand state: "put X on R" emits Pick X first unless X is already in the hand, and a
+   repeated "hold on to it" is not emitted twice. Where an object was said to be ("X from the shelf"), the Pick
+   gets that ``source``.
+
+Not covered: quantities and plurals as sets ("put all the apples away"), conditionals, self-corrections ("on
+the desk... no, on the bed"), ordering words that contradict clause order ("before you put X, open C": the
+checker only moves ``Open``), and descriptions the embedding cannot place (see ``lexicon``).
+
+How far to trust the benchmark figures: the grammar's phrase lists were written while reading the task files'
+instructions (not the generator's phrase tables), so its accuracy there is an optimistic, in-sample figure.
+``tests/test_planning.py`` also runs a held-out set of instructions written independently of the task files.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from hitmem_cli.vocabulary import CATEGORIES, can_place
+
+from .lexicon import EmbeddingMatcher, Ent, candidates, match_at
+from .types import Plan, PlannerError, SubGoal
+
+# ---- verbs -------------------------------------------------------------------------------------------------------
+
+PICK, TAKE, HOLD, PLACE, KEEP, LEAVE, OPEN, CLOSE, REMOVE, MENTION = (
+    "pick", "take", "hold", "place", "keep", "leave", "open", "close", "remove", "mention")
+_PICKING = (PICK, HOLD, REMOVE)
+
+_VERB_BASES = {
+    PICK: "pick grab fetch lift collect retrieve",
+    TAKE: "take get bring carry",
+    HOLD: "hold",
+    PLACE: "put place set move drop store stash return hang toss throw lay pop transfer relocate position tuck "
+           "stick",
+    KEEP: "keep",
+    LEAVE: "leave",
+    OPEN: "open",
+    CLOSE: "close shut",
+    REMOVE: "remove",
+    MENTION: "find locate look search go head walk",
+}
+_DOUBLED = {"put", "set", "drop", "shut", "grab", "get", "pop"}  # putting, setting, ...
+
+
+def _inflections(base: str) -> set[str]:
+    forms = {base, base + ("es" if base.endswith(("s", "sh", "ch", "x")) else "s")}
+    if base in _DOUBLED:
+        forms.add(base + base[-1] + "ing")
+    elif base.endswith("e") and not base.endswith("ee"):
+        forms.add(base[:-1] + "ing")
+    else:
+        forms.add(base + "ing")
+    return forms
+
+
+VERBS: dict[str, str] = {form: cls for cls, bases in _VERB_BASES.items() for b in bases.split()
+                         for form in _inflections(b)}
+VERBS.update({"took": TAKE, "brought": TAKE, "carried": TAKE, "grabbed": PICK, "picked": PICK, "placed": PLACE,
+              "moved": PLACE, "dropped": PLACE, "stored": PLACE})
+
+# ---- fixed phrases -----------------------------------------------------------------------------------------------
+
+
+def _seqs(text: str) -> list[tuple[str, ...]]:
+    """'a b | c' -> [('a', 'b'), ('c',)], longest first."""
+    out = [tuple(p.split()) for p in text.split("|") if p.strip()]
+    return sorted(out, key=len, reverse=True)
+
+
+_ROOMS = "kitchen|bathroom|bedroom|living room|dining room|hallway|hall|house|lounge|office|garage|laundry room|" \
+         "nursery|den|guest room|master bedroom"
+_ROOM_PHRASES = _seqs("|".join(f"{p} {d} {r}" for p in ("in", "of", "from") for d in ("the", "my", "our")
+                               for r in _ROOMS.split("|")) + "|at home|in here")
+_FILLERS = _seqs(
+    "please|kindly|for me|for us|too|as well|for now|for a while|for later|later|afterwards|afterward|again|"
+    "right away|right now|now|soon|any more|anymore|when you are done|when you are finished|once you are done|"
+    "when you have a moment|when you get a chance|behind you|if you can|if you could|if possible|thanks|thank you|"
+    "first|firstly|at once|somewhere|all over the place|in the morning|in the evening|in the afternoon|"
+    "at night|tonight|today|tomorrow|for me please|by yourself|yourself|for good|anyway|though|actually|"
+    "take care of that|take care of it|take care of this|take care of them|see to that|see to it|"
+    "deal with that|deal with it|handle that|handle it|sort that out|sort it out")
+_PREFIXES = _seqs(
+    "and|then|next|finally|lastly|also|so|after that|now|once|before|when|after|while|first|second|third|"
+    "could you|can you|would you|will you|would you mind|do you mind|could you please|can you please|"
+    "i would like you to|i want you to|i need you to|i would love you to|i would like for you to|"
+    "i would appreciate it if you could|i would appreciate it if you would|"
+    "you can|you could|you should|you will have to|you will need to|you have to|you need to|you must|you may|"
+    "go ahead and|remember to|be sure to|make sure to|try to|do not forget to|help me|let us|just|simply|"
+    "make sure that|make sure|ensure that|ensure|see that|check that|please|kindly|okay|ok|alright|well|hey")
+_WANT = _seqs("i would like|i would love|i would prefer|i want|i need|i will need|i would need|i would want|"
+              "we need|we want|i am going to need|i will want|i will be needing|i wish|let us have")
+_UNWANT = _seqs("i do not want|i would not want|i no longer want|i do not need|i do not like|i would rather not have")
+_REMARK = _seqs("i am done with|i am finished with|i have finished with|i am done using|i left|i have left|"
+                "i lost|i have lost|i misplaced|i have misplaced|i can not find|i can never find|i never find|"
+                "i can not seem to find|i could not find|i dropped|where is|where are|have you seen|"
+                "i am looking for|i was using|i used")
+_EXIST = _seqs("there is|there are|there is always|there should be|there will be|there is a|there is an")
+_MODALS = ("should", "must", "can", "could", "will", "would", "may", "might", "ought to", "needs to", "need to",
+           "has to", "have to", "is to", "is going to", "seems to", "seem to", "never seems to", "always seems to",
+           "is supposed to", "are supposed to", "should always", "must always", "should really", "should probably")
+_PRED_BASES = ("be", "be kept", "be put", "be placed", "be stored", "be left", "be moved", "be set", "be returned",
+               "be back", "go", "go back", "live", "stay", "sit", "rest", "end up", "belong", "remain")
+_PREDICATES = _seqs("|".join(f"{m} {b}" for m in _MODALS for b in _PRED_BASES)
+                    + "|goes|belongs|lives|stays|sits|rests|ends up|remains|is|are|is kept|are kept|goes back")
+_PREPS: list[tuple[tuple[str, ...], str]] = sorted(
+    [(tuple(p.split()), kind) for kind, ps in (
+        ("target", "on top of|over to|onto|into|inside of|inside|in|on|to|at|upon|within"),
+        ("source", "out of|off of|from|off"),
+        ("near", "next to|close to|in front of|beside|besides|near|nearby|by|alongside|behind"),
+    ) for p in ps.split("|")], key=lambda x: len(x[0]), reverse=True)
+_IN_HAND = _seqs("in hand|in your hand|in your hands|in hands|in my hand|in the hand|on hand")
+_STATES = {"open": "open", "opened": "open", "closed": "closed", "shut": "closed"}
+_PARTICLES = {"up", "down", "away", "back", "over", "out", "around"}
+_PRONOUNS = {"it", "them", "this", "that", "one"}
+_PLACE_PRONOUNS = {"there", "here"}
+_SPLIT_WORDS = _seqs("and|then|so|but|after that|finally|lastly|next|afterwards")
+_PUNCT = set(",.;:!?")
+_SUBORDINATE = {"when", "where", "because", "so", "if", "while", "since", "until", "whenever", "as"}
+
+_CONTRACTIONS = [(r"\bwon't\b", "will not"), (r"\bcan't\b", "can not"), (r"\bcannot\b", "can not"),
+                 (r"\bshan't\b", "shall not"), (r"n't\b", " not"), (r"\blet's\b", "let us"),
+                 (r"\b(it|there|that|what|where|here|he|she|who)'s\b", r"\1 is"), (r"'d\b", " would"),
+                 (r"'ll\b", " will"), (r"'re\b", " are"), (r"'m\b", " am"), (r"'ve\b", " have"), (r"'s\b", "")]
+_TOKEN = re.compile(r"[a-z0-9]+|[,.;:!?]")
+
+
+def normalize(text: str) -> list[str]:
+    """Lower-case words and punctuation marks, contractions expanded."""
+    t = text.lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
+    t = re.sub(r"(\w)-(\w)", r"\1 \2", t)
+    for pat, rep in _CONTRACTIONS:
+        t = re.sub(pat, rep, t)
+    return _TOKEN.findall(t.replace("'", " "))
+
+
+def tag(words: list[str]) -> list:
+    """Words with category phrases replaced by ``Ent`` (longest match and the compound rule)."""
+    out: list = []
+    i = 0
+    while i < len(words):
+        m = match_at(words, i) if words[i] not in _PUNCT else None
+        if m is not None:
+            out.append(Ent(m[0], " ".join(words[i:m[1]]), "lexicon"))
+            i = m[1]
+        else:
+            out.append(words[i])
+            i += 1
+    return out
+
+
+def _starts(items: list, i: int, seq: tuple[str, ...]) -> bool:
+    return (i + len(seq) <= len(items)
+            and all(isinstance(items[i + k], str) and items[i + k] == w for k, w in enumerate(seq)))
+
+
+def _remove(items: list, seqs: list[tuple[str, ...]]) -> list:
+    out, i = [], 0
+    while i < len(items):
+        hit = next((s for s in seqs if _starts(items, i, s)), None)
+        if hit is not None:
+            i += len(hit)
+        else:
+            out.append(items[i])
+            i += 1
+    return out
+
+
+def _strip_prefixes(items: list) -> list:
+    changed = True
+    while changed and items:
+        changed = False
+        for s in _PREFIXES:
+            if _starts(items, 0, s) and len(items) > len(s):
+                items = items[len(s):]
+                changed = True
+                break
+    return items
+
+
+def _text(items: list) -> str:
+    return " ".join(x.text if isinstance(x, Ent) else x for x in items)
+
+
+def split_clauses(items: list) -> list[list]:
+    clauses, cur, i = [], [], 0
+    while i < len(items):
+        x = items[i]
+        if isinstance(x, str) and x in _PUNCT:
+            clauses.append(cur)
+            cur, i = [], i + 1
+            continue
+        hit = next((s for s in _SPLIT_WORDS if _starts(items, i, s)), None)
+        if hit == ("next",) and _starts(items, i + 1, ("to",)):
+            hit = None
+        if hit is not None:
+            clauses.append(cur)
+            cur, i = [], i + len(hit)
+            continue
+        cur.append(x)
+        i += 1
+    clauses.append(cur)
+    return [c for c in clauses if c]
+
+
+# ---- clause analysis ---------------------------------------------------------------------------------------------
+
+
+@dataclass
+class _Seg:
+    kind: str | None  # None (the object phrase), target, source, near
+    prep: tuple[str, ...]
+    items: list = field(default_factory=list)
+
+
+def _segments(items: list) -> list[_Seg]:
+    segs = [_Seg(None, ())]
+    i = 0
+    while i < len(items):
+        x = items[i]
+        hit = None
+        if isinstance(x, str):
+            hit = next(((p, k) for p, k in _PREPS if _starts(items, i, p)), None)
+        if hit is not None:
+            segs.append(_Seg(hit[1], hit[0]))
+            i += len(hit[0])
+            continue
+        if isinstance(x, str) and x in _PARTICLES:
+            i += 1
+            continue
+        segs[-1].items.append(x)
+        i += 1
+    return segs
+
+
+def _head(items: list, ok=None) -> Ent | None:
+    """The phrase's head noun: the first entity (of the wanted kind), or the next one when two are adjacent."""
+    for k, x in enumerate(items):
+        if isinstance(x, Ent) and (ok is None or ok(x.cat)):
+            while k + 1 < len(items) and isinstance(items[k + 1], Ent) and (ok is None or ok(items[k + 1].cat)):
+                k += 1
+            return items[k]
+    return None
+
+
+def _cut_subordinate(items: list) -> list:
+    for k, x in enumerate(items):
+        if isinstance(x, str) and x in _SUBORDINATE and k:
+            return items[:k]
+    return items
+
+
+def _is_pickupable(c: str) -> bool:
+    return CATEGORIES[c].pickupable
+
+
+def _is_openable(c: str) -> bool:
+    return CATEGORIES[c].openable
+
+
+def _holds(c: str) -> bool:
+    return bool(CATEGORIES[c].receptacle)
+
+
+@dataclass
+class Reading:
+    """What one clause asks for, before pronouns and the hand state turn it into sub-goals."""
+
+    act: str  # pick, put, open, close, ensure_open, mention
+    obj: Ent | str | None = None  # an Ent, a pronoun string, or None
+    obj_text: str = ""  # the unresolved object phrase, for the embedding fallback
+    target: Ent | str | None = None
+    source: Ent | None = None
+    obj_near: Ent | None = None
+    target_near: Ent | None = None
+    others: list = field(default_factory=list)  # entities mentioned in passing
+
+
+class RulePlanner:
+    """Offline, deterministic instruction parser (module docstring: the grammar). ``plan(text) -> Plan``.
+
+    ``encoder``: the text encoder for the embedding fallback (the shared MiniLM when None, loaded on first use);
+    ``use_embeddings=False`` turns the fallback off (lexicon only).
+    """
+
+    name = "rule"
+
+    def __init__(self, encoder=None, *, use_embeddings: bool = True):
+        self.use_embeddings = use_embeddings
+        self.matcher = EmbeddingMatcher(encoder)
+
+    # -- public ------------------------------------------------------------------------------------------------
+
+    def plan(self, instruction: str, *, task=None) -> Plan:
+        """Parse ``instruction`` into sub-goals (unchecked; ``checker.check_plan`` places Opens and validates)."""
+        if not isinstance(instruction, str) or not instruction.strip():
+            raise PlannerError("rule planner: empty instruction")
+        readings = self.readings(instruction)
+        return Plan(self._emit(readings), planner=self.name,
+                    raw=" | ".join(self._describe(r) for r in readings))
+
+    def readings(self, instruction: str) -> list[Reading]:
+        """The clause-level reading of an instruction (what ``plan`` turns into sub-goals)."""
+        items = tag(normalize(instruction))
+        items = _remove(items, _ROOM_PHRASES)
+        items = _remove(items, _FILLERS)
+        out: list[Reading] = []
+        prev: str | None = None
+        for clause in split_clauses(items):
+            clause = _strip_prefixes(clause)
+            clause = [x for k, x in enumerate(clause)  # "the box itself": emphasis
+                      if not (x == "itself" and k and isinstance(clause[k - 1], Ent))]
+            got = self._clause(clause, prev)
+            for r in got:
+                out.append(r)
+                if r.act != "mention":
+                    prev = r.act
+        return out
+
+    # -- clause forms ------------------------------------------------------------------------------------------
+
+    def _clause(self, c: list, prev: str | None) -> list[Reading]:
+        if not c:
+            return []
+        first = c[0] if isinstance(c[0], str) else None
+        if first in VERBS:
+            return self._imperative(VERBS[first], c[1:])
+        if _starts(c, 0, ("do", "not")) or first in ("never", "not"):
+            rest = c[2:] if first == "do" else c[1:]
+            rest = _strip_prefixes(rest)
+            if rest and isinstance(rest[0], str) and rest[0] in VERBS:
+                return self._negated(VERBS[rest[0]], rest[1:])
+            return self._mention(c)
+        for seqs, kind in ((_UNWANT, "unwant"), (_WANT, "want"), (_REMARK, "remark"), (_EXIST, "exist")):
+            hit = next((s for s in seqs if _starts(c, 0, s)), None)
+            if hit is None:
+                continue
+            rest = c[len(hit):]
+            if kind == "unwant":
+                return self._roles(REMOVE, rest)
+            if kind == "want":
+                if rest and rest[0] == "to":  # "I'd like to <command>"; anything else is only a mention
+                    sub = _strip_prefixes(rest[1:])
+                    if sub and isinstance(sub[0], str) and sub[0] in VERBS:
+                        return self._imperative(VERBS[sub[0]], sub[1:]) or self._mention(rest)
+                    return self._mention(rest)
+                return self._roles(PLACE, rest, hold_if_no_target=True)
+            if kind == "remark":
+                return self._mention(_cut_subordinate(rest), embed=True)
+            return self._roles(PLACE, rest)
+        stmt = self._statement(c)
+        if stmt is not None:
+            return stmt
+        for k in range(len(c) - 1):
+            if c[k] == "to" and isinstance(c[k + 1], str) and c[k + 1] in VERBS:
+                sub = self._imperative(VERBS[c[k + 1]], c[k + 2:])
+                if sub:
+                    return sub
+        return self._verbless(c, prev)
+
+    def _imperative(self, cls: str, rest: list) -> list[Reading]:
+        if cls == KEEP and rest and rest[0] in ("holding", "hold"):
+            cls, rest = HOLD, rest[1:]
+        if cls == HOLD:
+            for s in (("on", "to"), ("onto",), ("on",)):
+                if _starts(rest, 0, s):
+                    rest = rest[len(s):]
+                    break
+        if cls == PICK and rest and rest[0] == "up":
+            rest = rest[1:]
+        if cls == MENTION:
+            if rest and rest[0] in ("to", "for", "at"):  # go to X, look for X, look at X
+                rest = rest[1:]
+            return self._mention(_cut_subordinate(rest), embed=True)
+        if cls in (OPEN, CLOSE):
+            return [self._state_reading(cls, rest)]
+        return self._roles(cls, rest)
+
+    def _negated(self, cls: str, rest: list) -> list[Reading]:
+        if cls in (LEAVE, KEEP):
+            state = self._state_of(rest)
+            if state == "open":
+                return [self._state_reading(CLOSE, rest)]
+            if state == "closed":
+                return [self._state_reading("ensure_open", rest)]
+        if cls == CLOSE:
+            return [self._state_reading("ensure_open", rest)]
+        return self._mention(rest)
+
+    def _statement(self, c: list) -> list[Reading] | None:
+        for k in range(1, len(c)):
+            hit = next((s for s in _PREDICATES if _starts(c, k, s)), None)
+            if hit is None:
+                continue
+            subject, pred = c[:k], c[k + len(hit):]
+            if pred and isinstance(pred[0], str) and pred[0] in _STATES:  # "it is shut", "the box should be open"
+                return [self._state_reading(CLOSE if _STATES[pred[0]] == "closed" else "ensure_open", subject)]
+            segs = _segments(pred)
+            if (not segs[0].items or all(isinstance(x, str) and x in _PLACE_PRONOUNS for x in segs[0].items)) \
+                    and (len(segs) > 1 or segs[0].items):
+                return self._roles(PLACE, subject + pred)
+        return None
+
+    def _verbless(self, c: list, prev: str | None) -> list[Reading]:
+        """A clause without a verb. A continuation ("and the spray bottle on the counter") borrows the previous
+        clause's verb; without one, only lexicon nouns count ("make a few calls on the bed" is not a placement)."""
+        got = self._roles(PLACE, c, only_if_target=True, embed_object=prev is not None)
+        if got:
+            return got
+        if prev == "pick":
+            ent = _head(c, _is_pickupable)
+            if ent is not None and len([x for x in c if isinstance(x, Ent)]) == 1:
+                return [Reading("pick", obj=ent)]
+        return self._mention(c)
+
+    def _mention(self, items: list, embed: bool = False) -> list[Reading]:
+        items = [x for x in items if not (isinstance(x, str) and x in _PUNCT)]
+        ents = [x for x in items if isinstance(x, Ent)]
+        if ents:
+            return [Reading("mention", others=ents)]
+        if embed:
+            ent = self._embed(_text(items), "object")
+            if ent is not None:
+                return [Reading("mention", others=[ent])]
+        return []
+
+    # -- roles -------------------------------------------------------------------------------------------------
+
+    @staticmethod
+    def _state_of(items: list) -> str | None:
+        for x in items:
+            if isinstance(x, str) and x in _STATES:
+                return _STATES[x]
+        return None
+
+    def _state_reading(self, act: str, items: list) -> Reading:
+        items = [x for x in items if not (isinstance(x, str) and x in _STATES)]
+        ent = _head(items, _is_openable)
+        if ent is None:
+            segs = _segments(items)
+            pron = next((x for x in segs[0].items if isinstance(x, str) and x in _PRONOUNS), None)
+            text = _text(segs[0].items)
+            obj = pron if pron is not None else self._embed(text, "openable")
+            return Reading(act, obj=obj, obj_text=text)
+        return Reading(act, obj=ent)
+
+    def _roles(self, cls: str, items: list, *, hold_if_no_target: bool = False, only_if_target: bool = False,
+               embed_object: bool = True) -> list[Reading]:
+        """Read object / target / source / landmarks from a clause's words (see the module docstring, point 5).
+
+        A receptacle or source found only by the embedding must be able to hold the object; when it cannot
+        ("the thing I wear on my wrist" -> wrist ~ Mug), that phrase is re-read as part of the object's
+        description and the clause is read again.
+        """
+        items = list(items)
+        hold = False
+        if any(_starts(items, k, s) for k in range(len(items)) for s in _IN_HAND):
+            items, hold = _remove(items, _IN_HAND), True
+        place_pron = None
+        while items and isinstance(items[-1], str) and items[-1] in _PLACE_PRONOUNS | {"in", "inside"}:
+            place_pron = items.pop()
+        state = self._state_of(items) if cls in (LEAVE, KEEP) else None
+        if state is not None:
+            return [self._state_reading(CLOSE if state == "closed" else "ensure_open", items)]
+        segs = _segments(items)
+        describe: set[int] = set()
+        while True:
+            r, doubtful = self._read_roles(cls, segs, describe, place_pron, embed_object)
+            if doubtful is None:
+                break
+            describe.add(doubtful)
+        if r is None:
+            return [] if only_if_target else self._mention(items)
+        if only_if_target and r.target is None:
+            return []
+        if cls in (PLACE, KEEP, LEAVE, TAKE) and r.target is not None and not hold:
+            r.act = "put"
+        elif cls in (PLACE, KEEP, LEAVE) and not hold and not hold_if_no_target:
+            r.act = "put"  # "put the book away": a placement whose receptacle is not said (only the Pick is emitted)
+        else:
+            r.act = "pick"
+        if cls == REMOVE and r.source is None and isinstance(r.target, Ent):
+            r.source = r.target
+        if r.act != "put":
+            r.target = None
+        return [r]
+
+    def _read_roles(self, cls: str, segs: list[_Seg], describe: set[int], place_pron: str | None,
+                    embed_object: bool) -> tuple[Reading | None, int | None]:
+        """One reading: (Reading, or None without an object; index of a doubtful embedded role, or None)."""
+        obj_items = list(segs[0].items)
+        target = source = obj_near = target_near = None
+        embedded: dict[str, int] = {}  # role -> segment index, for roles the embedding found
+        last_role = "object"
+        for k, seg in enumerate(segs[1:], start=1):
+            kind = seg.kind
+            if kind == "target" and (cls in _PICKING or (cls == TAKE and seg.prep in (("in",), ("on",), ("at",)))):
+                kind = "source"
+            if k in describe:
+                kind = "describe"
+            head = _head(seg.items)
+            pron = next((x for x in seg.items if isinstance(x, str) and x in _PRONOUNS | _PLACE_PRONOUNS), None)
+            if kind in ("target", "source"):
+                res = None
+                if head is not None and _holds(head.cat):
+                    res = head
+                elif head is None and pron is not None:
+                    res = "it-place"
+                elif head is None and not seg.items and seg.prep == ("inside",) and k == len(segs) - 1:
+                    res = "it-place"
+                elif head is None and seg.items:
+                    res = self._embed(_text(seg.items), "receptacle" if kind == "target" else "source")
+                    if res is not None:
+                        embedded[kind] = k
+                if res is not None and kind == "target" and target is None:
+                    target, last_role = res, "target"
+                    continue
+                if res is not None and kind == "source" and source is None:
+                    source, last_role = (res if isinstance(res, Ent) else None), "source"
+                    continue
+            elif kind == "near":
+                near = head or (self._embed(_text(seg.items), "landmark") if seg.items else None)
+                if near is not None:
+                    if last_role == "target":
+                        target_near = target_near or near
+                    elif last_role == "object":
+                        obj_near = obj_near or near
+                    continue
+            if target is None and source is None:  # not a role: part of the object's description
+                obj_items += [*seg.prep, *seg.items]
+        if target is None and place_pron is not None and (cls not in _PICKING and cls != TAKE
+                                                          or place_pron == "inside"):
+            target = "it-place"
+        obj_items = _cut_subordinate(obj_items)
+        obj: Ent | str | None = _head(obj_items, _is_pickupable)
+        others = [x for x in obj_items if isinstance(x, Ent) and x is not obj]
+        text = _text(obj_items)
+        if obj is None:
+            obj = next((x for x in obj_items if isinstance(x, str) and x in _PRONOUNS), None)
+        if obj is None and embed_object:
+            obj = self._embed(text, "object")
+        for role, res in (("target", target), ("source", source)):
+            if role in embedded and (obj is None or isinstance(obj, Ent) and not can_place(obj.cat, res.cat)):
+                return None, embedded[role]
+        if obj is None:
+            return None, None
+        return Reading("put", obj=obj, obj_text=text, target=target, source=source, obj_near=obj_near,
+                       target_near=target_near, others=others), None
+
+    def _embed(self, text: str, slot: str) -> Ent | None:
+        if not self.use_embeddings or not text.strip():
+            return None
+        return self.matcher.match(text, candidates(slot))
+
+    # -- emission ----------------------------------------------------------------------------------------------
+
+    def _emit(self, readings: list[Reading]) -> list[SubGoal]:
+        mentions: list[str] = []
+        sources: dict[str, str] = {}
+        plan: list[SubGoal] = []
+        state = {"hand": None}
+        opened: set[str] = set()
+
+        def last(ok, exclude=None) -> str | None:
+            return next((m for m in reversed(mentions) if ok(m) and m != exclude), None)
+
+        def pick(obj: str, source: str | None, near: str | None) -> None:
+            if state["hand"] == obj:
+                return
+            plan.append(SubGoal("Pick", obj, source=source or sources.get(obj), near=near))
+            state["hand"] = obj
+
+        for f in readings:
+            if f.act == "mention":
+                mentions.extend(e.cat for e in f.others)
+                continue
+            if f.act in ("open", "close", "ensure_open"):
+                cat = f.obj.cat if isinstance(f.obj, Ent) else last(_is_openable) if f.obj else None
+                if cat is None:
+                    continue
+                mentions.append(cat)
+                if f.act == "close":
+                    plan.append(SubGoal("Close", cat))
+                    opened.discard(cat)
+                elif cat not in opened:
+                    plan.append(SubGoal("Open", cat))
+                    opened.add(cat)
+                continue
+            obj = f.obj.cat if isinstance(f.obj, Ent) else last(_is_pickupable)
+            if obj is None:
+                continue
+            mentions.append(obj)
+            src = f.source.cat if isinstance(f.source, Ent) else None
+            if src:
+                sources[obj] = src
+                mentions.append(src)
+            mentions.extend(e.cat for e in f.others)
+            if f.act == "pick":
+                pick(obj, src, f.obj_near.cat if f.obj_near else None)
+                continue
+            if isinstance(f.target, Ent):
+                rec = f.target.cat
+            elif f.target == "it-place":
+                rec = last(_holds, exclude=obj)
+            else:
+                rec = None
+            pick(obj, src, f.obj_near.cat if f.obj_near else None)
+            if rec is None:
+                continue
+            mentions.append(rec)
+            plan.append(SubGoal("Put", obj, rec, near=f.target_near.cat if f.target_near else None))
+            if f.target_near:
+                mentions.append(f.target_near.cat)
+            state["hand"] = None
+        return plan
+
+    @staticmethod
+    def _describe(f: Reading) -> str:
+        def show(x):
+            return x.cat if isinstance(x, Ent) else (x or "")
+
+        parts = [f.act, show(f.obj)]
+        if f.target is not None:
+            parts.append("-> " + show(f.target))
+        if f.source is not None:
+            parts.append("from " + show(f.source))
+        return " ".join(p for p in parts if p)

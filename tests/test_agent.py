@@ -1,0 +1,113 @@
+"""The episode controller and HitMem end to end on smoke tasks; the runner's order, resume and options."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from hitmem_cli.agent import ExplorationCache, hitmem, noise_config
+from hitmem_cli.bench.runner import load_tasks, parse_sets, read_rows
+from hitmem_cli.bench.runner import run as run_all
+from hitmem_cli.errors import HitmemError
+from hitmem_cli.sim.env import DynaEnv
+
+PHASES = ("exploration", "navigation", "search", "manipulation")
+
+
+@pytest.fixture(scope="module")
+def smoke():
+    return {t.id: t for t in load_tasks("smoke")}
+
+
+@pytest.fixture(scope="module")
+def kitchen_env():
+    with DynaEnv("kitchen_1", render_rgb=False) as env:
+        yield env
+
+
+def _comparable(row: dict) -> dict:
+    return {k: v for k, v in row.items() if k not in ("wall_s", "timing")}
+
+
+def test_hitmem_smoke_episode_end_to_end(smoke, kitchen_env):
+    cache = ExplorationCache()
+    row = hitmem(kitchen_env, smoke["smoke_kitchen"], seed=0, level="clear", planner="rule", cache=cache).to_json()
+    info = row["method_info"]
+    assert row["method"] == "hitmem" and not row["error"]
+    assert row["steps"] <= 500
+    assert row["exploration_steps"] > 0 and info["steps_by_phase"]["exploration"] == row["exploration_steps"]
+    assert sum(info["steps_by_phase"][p] for p in PHASES) == row["steps"]  # every step belongs to a phase
+    assert info["plan"] == ["<Pick, Pot>", "<Put, Pot, Shelf>"] and info["plan_exact"]
+    assert info["memory_nodes"] > 10 and info["trajectory_len"] > 0  # the human was seen carrying the pot
+    # the human moved the pot before the start: the memory's pot node is a ghost, the search relocates it
+    pick = info["searches"][0]
+    assert pick["category"] == "Pot" and pick["attempts"]
+    assert row["success"], row["failure"]
+    assert row["spl"] == pytest.approx(row["expert_steps"] / row["steps"], abs=1e-6)
+    # the same episode again replays the cached exploration and gives the same row
+    again = hitmem(kitchen_env, smoke["smoke_kitchen"], seed=0, level="clear", planner="rule", cache=cache).to_json()
+    assert cache.hits == 1
+    assert _comparable(again) == _comparable(row)
+
+
+def test_oracle_planner_and_step_limit(smoke, kitchen_env):
+    from hitmem_cli.agent import Controller
+    from hitmem_cli.methods.hitmem import HitMem
+    from hitmem_cli.perception import get_encoder
+    from hitmem_cli.planning import make_planner
+
+    task = smoke["smoke_kitchen"]
+    ctl = Controller(kitchen_env, task, HitMem(get_encoder()), make_planner("oracle"), max_steps=60, cache=None)
+    row = ctl.run().to_json()
+    assert row["steps"] <= 60 and not row["success"]
+    assert row["failure"] == "step limit"
+    assert row["method_info"]["plan_exact"]
+
+
+def test_set_params_route_and_reject(smoke, kitchen_env):
+    from hitmem_cli.methods.hitmem import HitMem, split_params
+    from hitmem_cli.perception import get_encoder
+
+    mem, ret, other = split_params({"lambda_base": 0.05, "alpha1": 2.0, "hierarchy": False}, extra=("hierarchy",))
+    assert mem == {"lambda_base": 0.05} and ret == {"alpha1": 2.0} and other == {"hierarchy": False}
+    with pytest.raises(HitmemError, match="unknown parameter 'lamda_base'"):
+        HitMem(get_encoder(), {"lamda_base": 0.05})
+    assert parse_sets(["theta_sem=0.3", "hierarchy=false", "name=x"]) == {"theta_sem": 0.3, "hierarchy": False,
+                                                                          "name": "x"}
+    with pytest.raises(HitmemError, match="key=value"):
+        parse_sets(["theta_sem"])
+    params = {"agent_dropout": 0.3, "lambda_base": 0.1}
+    cfg = noise_config("default", params)
+    assert cfg.agent_dropout == 0.3 and params == {"lambda_base": 0.1}
+    with pytest.raises(HitmemError, match="--noise"):
+        noise_config("loud", {})
+
+
+def test_runner_resume_drops_torn_line_and_keeps_key_order(tmp_path, smoke):
+    tasks = [smoke["smoke_bathroom"], smoke["smoke_kitchen"]]
+    out = tmp_path / "run"
+    rows, _ = run_all("expert", tasks, out, seeds=2, progress=lambda s: None)
+    full = (out / "episodes.jsonl").read_text().splitlines()
+    assert [(r["task"], r["seed"]) for r in rows] == [("smoke_bathroom", 0), ("smoke_bathroom", 1),
+                                                      ("smoke_kitchen", 0), ("smoke_kitchen", 1)]
+    # a killed run: two whole rows and half of the third
+    (out / "episodes.jsonl").write_text("\n".join(full[:2]) + "\n" + full[2][: len(full[2]) // 2])
+    said = []
+    rows2, _ = run_all("expert", tasks, out, seeds=2, resume=True, progress=said.append)
+    assert any("torn last line" in s for s in said) and any("2 of 4" in s for s in said)
+    again = read_rows(out / "episodes.jsonl")
+    assert [_comparable(r) for r in again] == [_comparable(json.loads(x)) for x in full]
+    # resuming with another config is refused, naming the field
+    with pytest.raises(HitmemError, match="config.json: seeds"):
+        run_all("expert", tasks, out, seeds=3, resume=True, progress=lambda s: None)
+    with pytest.raises(HitmemError, match="exists"):
+        run_all("expert", tasks, out, seeds=2, progress=lambda s: None)
+
+
+def test_runner_two_workers_give_the_same_rows(tmp_path, smoke):
+    tasks = [smoke["smoke_bathroom"], smoke["smoke_bedroom"]]
+    one, _ = run_all("expert", tasks, tmp_path / "w1", progress=lambda s: None)
+    two, _ = run_all("expert", tasks, tmp_path / "w2", workers=2, progress=lambda s: None)
+    assert [_comparable(r) for r in one] == [_comparable(r) for r in two]
+    assert (tmp_path / "w2" / "table.md").read_text() == (tmp_path / "w1" / "table.md").read_text()

@@ -1,0 +1,519 @@
+"""Planning: the rule parser on every task instruction, the plan checker, the oracle, the LLM planner against a
+local fake endpoint, the CLI helpers, and the no-simulator import boundary."""
+
+from __future__ import annotations
+
+import ast
+import json
+import os
+import subprocess
+import sys
+import threading
+import time
+from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from pathlib import Path
+
+import pytest
+
+from hitmem_cli.bench.spec import load_task_file, task_files
+from hitmem_cli.errors import HitmemError
+from hitmem_cli.perception.embeddings import get_encoder
+from hitmem_cli.planning import (
+    PLANNERS,
+    Plan,
+    PlannerError,
+    SubGoal,
+    accuracy,
+    check_plan,
+    lcs_length,
+    make_planner,
+    parser_accuracy,
+    plan_instruction,
+)
+from hitmem_cli.planning.llm import FEW_SHOT, LLMPlanner, build_messages, parse_reply
+from hitmem_cli.planning.oracle import OraclePlanner
+from hitmem_cli.planning.rule import RulePlanner
+
+PLANNING = Path(__file__).resolve().parent.parent / "hitmem_cli" / "planning"
+LEVELS = ("clear", "medium", "vague")
+
+# Measured with the rule planner after repair (exact, subgoal_acc) on all 70 task files (dyna 60 + smoke 4 +
+# houses 6): clear 1.000 / 1.000, medium 1.000 / 1.000, vague 0.971 / 0.990 (dyna alone: vague 0.967 / 0.989).
+VAGUE_EXACT, VAGUE_SUBGOAL, MARGIN = 68 / 70, 0.990, 0.04
+
+
+# ---- fixtures --------------------------------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def encoder():
+    enc = get_encoder()
+    enc.encode(["a photo of a candle"])  # load once for the module (a few seconds)
+    return enc
+
+
+@pytest.fixture(scope="module")
+def rule(encoder):
+    return RulePlanner(encoder)
+
+
+@pytest.fixture(scope="module")
+def tasks():
+    return [load_task_file(p) for p in task_files().values()]
+
+
+@pytest.fixture(scope="module")
+def scores(tasks, rule):
+    return parser_accuracy(tasks, rule)
+
+
+def _plan(rule, text):
+    return [sg.gold() for sg in plan_instruction(rule, text).subgoals]
+
+
+# ---- the rule parser on the task files -------------------------------------------------------------------------
+
+def test_every_task_file_is_scored(tasks, scores):
+    assert len(tasks) == 70  # dyna 60, smoke 4, houses 6
+    for level in LEVELS:
+        assert scores[level]["n"] == len(tasks)
+    print("\nrule planner, all task files:",
+          {lv: (round(s["exact"], 3), round(s["subgoal_acc"], 3)) for lv, s in scores.items()})
+
+
+def test_clear_instructions_parse_exactly_for_every_task(scores):
+    assert scores["clear"]["misses"] == [], scores["clear"]["misses"]
+    assert scores["clear"]["exact"] == 1.0 and scores["clear"]["errors"] == []
+
+
+def test_medium_instructions(scores):
+    assert scores["medium"]["exact"] >= 0.9, scores["medium"]["misses"]
+    assert scores["medium"]["subgoal_acc"] >= 0.95
+
+
+def test_vague_instructions_at_the_measured_level(scores):
+    s = scores["vague"]
+    print(f"\nvague: exact {s['exact']:.3f}, subgoal_acc {s['subgoal_acc']:.3f}; misses:")
+    for m in s["misses"]:
+        print("  ", m)
+    assert s["exact"] >= VAGUE_EXACT - MARGIN
+    assert s["subgoal_acc"] >= VAGUE_SUBGOAL - MARGIN
+
+
+def test_dyna_figures(tasks, rule):
+    dyna = [t for t in tasks if not t.id.startswith(("smoke_", "house_"))]
+    got = parser_accuracy(dyna, rule, levels=("vague",))
+    assert got["vague"]["n"] == 60 and got["vague"]["exact"] >= 0.9
+
+
+# Phrasings written for this test (not from the task files): how the grammar does on wording it was not built on.
+HELD_OUT = [
+    ("Grab the apple from the counter and drop it in the bowl.", [["Pick", "Apple"], ["Put", "Apple", "Bowl"]]),
+    ("Put the book back on the shelf.", [["Pick", "Book"], ["Put", "Book", "Shelf"]]),
+    ("Could you bring me the remote?", [["Pick", "RemoteControl"]]),
+    ("Take the mug out of the microwave and put it in the sink.", [["Pick", "Mug"], ["Put", "Mug", "Sink"]]),
+    ("Please throw the newspaper on the couch.", [["Pick", "Newspaper"], ["Put", "Newspaper", "Sofa"]]),
+    ("Move the laptop from the bed to the desk.", [["Pick", "Laptop"], ["Put", "Laptop", "Desk"]]),
+    ("Open the fridge and put the lettuce inside, then close it.",
+     [["Open", "Fridge"], ["Pick", "Lettuce"], ["Put", "Lettuce", "Fridge"], ["Close", "Fridge"]]),
+    ("Shut the microwave.", [["Close", "Microwave"]]),
+    ("I want my alarm clock on the nightstand.", [["Pick", "AlarmClock"], ["Put", "AlarmClock", "SideTable"]]),
+    ("The potato goes in the pot.", [["Pick", "Potato"], ["Put", "Potato", "Pot"]]),
+    ("Hang the towel on the towel rack.", [["Pick", "Towel"], ["Put", "Towel", "TowelHolder"]]),
+    ("Could you set the vase on the coffee table and the candle on the side table?",
+     [["Pick", "Vase"], ["Put", "Vase", "CoffeeTable"], ["Pick", "Candle"], ["Put", "Candle", "SideTable"]]),
+    ("Put the plate in the cupboard and close the cupboard.",
+     [["Open", "Cabinet"], ["Pick", "Plate"], ["Put", "Plate", "Cabinet"], ["Close", "Cabinet"]]),
+    ("Pick up the teddy bear, then put it on the armchair.", [["Pick", "TeddyBear"], ["Put", "TeddyBear", "ArmChair"]]),
+    ("My pillow should be on the bed.", [["Pick", "Pillow"], ["Put", "Pillow", "Bed"]]),
+    ("Please get the pepper shaker and keep it in your hand.", [["Pick", "PepperShaker"]]),
+    ("Store the frying pan in the cabinet.", [["Pick", "Pan"], ["Put", "Pan", "Cabinet"]]),
+    ("Can you take the egg out of the fridge and put it on the plate? Don't leave the fridge open.",
+     [["Open", "Fridge"], ["Pick", "Egg"], ["Put", "Egg", "Plate"], ["Close", "Fridge"]]),
+    ("Leave the phone on the ottoman.", [["Pick", "CellPhone"], ["Put", "CellPhone", "Ottoman"]]),
+    ("Place the basketball on the chair, then hold the baseball bat.",
+     [["Pick", "BasketBall"], ["Put", "BasketBall", "Chair"], ["Pick", "BaseballBat"]]),
+    ("Put the cd into the box and put the box on the tv stand.",
+     [["Pick", "CD"], ["Put", "CD", "Box"], ["Pick", "Box"], ["Put", "Box", "TVStand"]]),
+    ("Could you move the soap to the bathtub?", [["Pick", "SoapBar"], ["Put", "SoapBar", "Bathtub"]]),
+    ("The rag belongs in the laundry hamper.", [["Pick", "Cloth"], ["Put", "Cloth", "LaundryHamper"]]),
+    ("Put the watch in the drawer and leave the drawer open.",
+     [["Open", "Drawer"], ["Pick", "Watch"], ["Put", "Watch", "Drawer"]]),
+    ("I left my glasses case somewhere; put my keys on the dresser.",
+     [["Pick", "KeyChain"], ["Put", "KeyChain", "Dresser"]]),
+    ("Put the knife in the sink, please, and then put the fork in the sink too.",
+     [["Pick", "Knife"], ["Put", "Knife", "Sink"], ["Pick", "Fork"], ["Put", "Fork", "Sink"]]),
+    ("Carry the kettle to the stove.", [["Pick", "Kettle"], ["Put", "Kettle", "StoveBurner"]]),
+    ("Take the salt from the shelf to the counter, and after that bring the pepper to the counter too.",
+     [["Pick", "SaltShaker"], ["Put", "SaltShaker", "CounterTop"], ["Pick", "PepperShaker"],
+      ["Put", "PepperShaker", "CounterTop"]]),
+    ("Get the tomato out of the fridge and close the fridge door.",
+     [["Open", "Fridge"], ["Pick", "Tomato"], ["Close", "Fridge"]]),
+    ("Could you grab my mobile and put it on the desk?", [["Pick", "CellPhone"], ["Put", "CellPhone", "Desk"]]),
+    ("Something to read should be on the coffee table.", [["Pick", "Book"], ["Put", "Book", "CoffeeTable"]]),
+]
+
+
+def test_held_out_phrasings(rule):
+    misses = [(text, _plan(rule, text), gold) for text, gold in HELD_OUT if _plan(rule, text) != gold]
+    assert len(misses) <= 1, misses
+
+
+def test_hints_pronouns_and_state_words(rule):
+    p = plan_instruction(rule, "Pick up the toilet paper from the shelf and put it on the side table next to the bed.")
+    assert p.subgoals == [SubGoal("Pick", "ToiletPaper", source="Shelf"),
+                          SubGoal("Put", "ToiletPaper", "SideTable", near="Bed")]
+    p = plan_instruction(rule, "Could you open the drawer and put my pen inside? You can leave it open.")
+    assert p.gold() == [["Open", "Drawer"], ["Pick", "Pen"], ["Put", "Pen", "Drawer"]]
+    p = plan_instruction(rule, "Please take my credit card from the drawer to the shelf, and shut the drawer.")
+    assert p.gold() == [["Open", "Drawer"], ["Pick", "CreditCard"], ["Put", "CreditCard", "Shelf"],
+                        ["Close", "Drawer"]]
+    assert p.subgoals[1].source == "Drawer" and any("inserted <Open, Drawer>" in r for r in p.repairs)
+    # "the box itself", "it" after a remark, compounds ("towel for my hands"), rooms are not receptacles
+    assert _plan(rule, "My phone should be kept in the box, and the box itself belongs on the dresser.") == [
+        ["Pick", "CellPhone"], ["Put", "CellPhone", "Box"], ["Pick", "Box"], ["Put", "Box", "Dresser"]]
+    assert _plan(rule, "I'm done with my watch. Keep it in the box.") == [["Pick", "Watch"], ["Put", "Watch", "Box"]]
+    assert _plan(rule, "The towel for my hands goes on the towel rack.") == [
+        ["Pick", "HandTowel"], ["Put", "HandTowel", "TowelHolder"]]
+    assert _plan(rule, "Put the sponge on the counter in the kitchen.") == [
+        ["Pick", "DishSponge"], ["Put", "DishSponge", "CounterTop"]]
+
+
+def test_lexicon_only_mode_still_reads_every_clear_instruction(tasks):
+    lex = RulePlanner(use_embeddings=False)
+    got = parser_accuracy(tasks, lex, levels=("clear",))
+    assert got["clear"]["exact"] == 1.0, got["clear"]["misses"]
+    assert not lex.matcher._tables  # the encoder was never asked
+
+
+def test_embedding_fallback_resolves_descriptions_and_rejects_filler(rule):
+    assert _plan(rule, "Hold on to the thing I wear on my wrist.") == [["Pick", "Watch"]]
+    assert _plan(rule, "Things are all over the place.") == []
+    assert _plan(rule, "Put stuff on the shelf.") == []
+
+
+def test_rule_planner_rejects_an_empty_instruction(rule):
+    with pytest.raises(PlannerError):
+        rule.plan("   ")
+
+
+# ---- the checker -----------------------------------------------------------------------------------------------
+
+def test_every_gold_plan_passes_the_checker_unchanged(tasks):
+    for t in tasks:
+        out, repairs = check_plan(t.subgoals)
+        assert [sg.gold() for sg in out] == t.subgoals and repairs == [], (t.id, repairs)
+
+
+def test_checker_inserts_a_missing_pick_and_a_missing_open():
+    out, repairs = check_plan([["Put", "Tomato", "Fridge"], ["Close", "Fridge"]])
+    assert [s.gold() for s in out] == [["Open", "Fridge"], ["Pick", "Tomato"], ["Put", "Tomato", "Fridge"],
+                                       ["Close", "Fridge"]]
+    assert len(repairs) == 2 and any("Pick" in r for r in repairs) and any("Open" in r for r in repairs)
+    # the Put's source hint goes to the inserted Pick
+    out, _ = check_plan([SubGoal("Put", "Book", "Shelf", source="Desk")])
+    assert out[0] == SubGoal("Pick", "Book", source="Desk")
+
+
+def test_checker_open_state_rules():
+    # an Open said late moves up in front of the Pick of the object that goes in
+    out, repairs = check_plan([["Pick", "KeyChain"], ["Put", "KeyChain", "Box"], ["Open", "Box"]])
+    assert [s.gold() for s in out] == [["Open", "Box"], ["Pick", "KeyChain"], ["Put", "KeyChain", "Box"]]
+    assert repairs and repairs[0].startswith("moved <Open, Box>")
+    # a Pick from a source the plan closes later
+    out, _ = check_plan([SubGoal("Pick", "Egg", source="Fridge"), SubGoal("Put", "Egg", "Sink"),
+                         SubGoal("Close", "Fridge")])
+    assert [s.gold() for s in out] == [["Open", "Fridge"], ["Pick", "Egg"], ["Put", "Egg", "Sink"],
+                                       ["Close", "Fridge"]]
+    # implicit open (the gold convention) vs explicit opens of carriers
+    plan = [["Pick", "Kettle"], ["Put", "Kettle", "Cabinet"], ["Pick", "Pen"], ["Put", "Pen", "Box"]]
+    assert check_plan(plan)[1] == []
+    out, repairs = check_plan(plan, implicit_open=False)
+    assert [s.gold() for s in out] == [["Open", "Cabinet"], *plan]  # Box, a carried container, is not forced open
+    # duplicates are dropped
+    out, repairs = check_plan([["Open", "Drawer"], ["Open", "Drawer"], ["Pick", "Pen"], ["Pick", "Pen"]])
+    assert [s.gold() for s in out] == [["Open", "Drawer"], ["Pick", "Pen"]] and len(repairs) == 2
+
+
+@pytest.mark.parametrize("plan, words", [
+    ([["Grab", "Book"]], ["unknown verb 'Grab'", "Pick"]),
+    ([["Pick", "Boook"]], ["unknown object category 'Boook'", "Did you mean: Book?"]),
+    ([["Pick", "Book"], ["Put", "Book", "Sink"]], ["Book", "Sink", "cannot be placed"]),
+    ([["Pick", "Book"], ["Pick", "Pen"]], ["while holding Book"]),
+    ([["Pick", "Book"], ["Put", "Pen", "Shelf"]], ["while holding Book"]),
+    ([["Pick", "Fridge"]], ["cannot be picked up"]),
+    ([["Open", "Book"]], ["cannot be opened"]),
+    ([["Put", "Book"]], ["Put takes 2 arguments"]),
+    ([["Pick", "Book", "Shelf"]], ["Pick takes 1 argument"]),
+    ([SubGoal("Pick", "Book", source="Pen")], ["source Pen holds nothing"]),
+])
+def test_checker_errors_are_one_line(plan, words):
+    with pytest.raises(PlannerError) as e:
+        check_plan(plan)
+    msg = str(e.value)
+    assert "\n" not in msg and isinstance(e.value, HitmemError)
+    for w in words:
+        assert w in msg, msg
+
+
+def test_subgoal_and_plan_formats():
+    sg = SubGoal("Put", "Book", "Sofa", source="Desk", near="Television")
+    assert sg.gold() == ["Put", "Book", "Sofa"] and sg.describe() == "<Put, Book, Sofa>"
+    assert SubGoal.from_gold(["Pick", "Book"]) == SubGoal("Pick", "Book")
+    p = Plan([SubGoal("Pick", "Book"), sg], planner="x")
+    assert p.gold() == [["Pick", "Book"], ["Put", "Book", "Sofa"]] and p.repairs == [] and p.error == ""
+    assert p.describe() == "<Pick, Book> <Put, Book, Sofa>"
+
+
+def test_accuracy_figures():
+    gold = [["Pick", "Book"], ["Put", "Book", "Sofa"]]
+    assert accuracy([SubGoal("Pick", "Book"), SubGoal("Put", "Book", "Sofa")], gold) == {"exact": True,
+                                                                                       "subgoal_acc": 1.0}
+    got = accuracy([SubGoal("Pick", "Book"), SubGoal("Put", "Book", "Bed"), SubGoal("Pick", "Pen")], gold)
+    assert got == {"exact": False, "subgoal_acc": pytest.approx(1 / 3)}
+    assert accuracy([], gold)["subgoal_acc"] == 0.0
+    assert lcs_length("abcde", "ace") == 3 and lcs_length([], [1]) == 0
+
+
+# ---- oracle and registry ---------------------------------------------------------------------------------------
+
+def test_oracle_returns_the_gold_plan(tasks):
+    oracle = make_planner("oracle")
+    assert isinstance(oracle, OraclePlanner)
+    for t in tasks[:5]:
+        assert oracle.plan("whatever", task=t).gold() == t.subgoals
+    assert parser_accuracy(tasks, oracle)["vague"]["exact"] == 1.0
+    with pytest.raises(PlannerError, match="needs the task"):
+        oracle.plan("put the book on the sofa")
+
+
+def test_planner_registry():
+    assert PLANNERS.names() == ["llm", "oracle", "rule"]
+    with pytest.raises(HitmemError, match="Did you mean: rule"):
+        make_planner("rul")
+    with pytest.raises(PlannerError, match="planner 'oracle'"):
+        make_planner("oracle", bogus=1)
+
+
+# ---- the LLM planner -------------------------------------------------------------------------------------------
+
+def _completion(content: str) -> bytes:
+    return json.dumps({"choices": [{"index": 0, "message": {"role": "assistant", "content": content}}]}).encode()
+
+
+class _FakeLLM:
+    """A local OpenAI-compatible endpoint: each request takes the next step of ``script`` (the last repeats).
+
+    Steps: ("reply", text) -> 200 with a chat completion; ("status", code) -> that HTTP error; ("sleep", s, text)
+    -> answer after s seconds; ("raw", bytes) -> 200 with that body.
+    """
+
+    def __init__(self):
+        self.script: list[tuple] = [("reply", "{}")]
+        self.requests: list[tuple[str, dict, dict]] = []
+        fake = self
+
+        class Handler(BaseHTTPRequestHandler):
+            def log_message(self, *args):  # quiet
+                pass
+
+            def do_POST(self):
+                n = int(self.headers.get("Content-Length", 0))
+                body = json.loads(self.rfile.read(n) or b"{}")
+                fake.requests.append((self.path, dict(self.headers), body))
+                step = fake.script[min(len(fake.requests), len(fake.script)) - 1]
+                try:
+                    if step[0] == "sleep":
+                        time.sleep(step[1])
+                        step = ("reply", step[2])
+                    if step[0] == "status":
+                        payload, code = b'{"error": {"message": "boom"}}', step[1]
+                    else:
+                        payload, code = (_completion(step[1]) if step[0] == "reply" else step[1]), 200
+                    self.send_response(code)
+                    self.send_header("Content-Type", "application/json")
+                    self.send_header("Content-Length", str(len(payload)))
+                    self.end_headers()
+                    self.wfile.write(payload)
+                except (BrokenPipeError, ConnectionResetError):  # the client gave up (timeout test)
+                    pass
+
+        self.server = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
+        self.url = f"http://127.0.0.1:{self.server.server_address[1]}/v1"
+        self.thread = threading.Thread(target=self.server.serve_forever, kwargs={"poll_interval": 0.02}, daemon=True)
+        self.thread.start()
+
+    def close(self):
+        self.server.shutdown()
+        self.server.server_close()
+
+
+@pytest.fixture()
+def fake_llm():
+    srv = _FakeLLM()
+    yield srv
+    srv.close()
+
+
+GOOD = json.dumps({"subgoals": [["Pick", "Book"], ["Put", "Book", "Sofa"]]})
+
+
+def _llm(srv, **kw):
+    kw.setdefault("retries", 2)
+    return LLMPlanner(srv.url, "test-model", "sk-test", timeout_s=kw.pop("timeout_s", 5.0), retry_delay_s=0, **kw)
+
+
+def test_llm_good_reply_and_request(fake_llm):
+    fake_llm.script = [("reply", GOOD)]
+    plan = _llm(fake_llm).plan("Put the book on the couch.")
+    assert plan.gold() == [["Pick", "Book"], ["Put", "Book", "Sofa"]] and plan.planner == "llm"
+    assert plan.error == "" and plan.raw == GOOD
+    path, headers, body = fake_llm.requests[0]
+    assert path == "/v1/chat/completions"
+    assert headers.get("Authorization") == "Bearer sk-test"
+    assert body["model"] == "test-model" and body["temperature"] == 0
+    assert body["messages"][0]["role"] == "system" and "Pick" in body["messages"][0]["content"]
+    assert body["messages"][-1] == {"role": "user", "content": "Put the book on the couch."}
+
+
+def test_llm_reply_in_code_fences_with_text_around(fake_llm):
+    fake_llm.script = [("reply", "Sure! Here is the plan:\n```json\n" + GOOD + "\n```\nLet me know.")]
+    assert _llm(fake_llm).plan("x").gold() == [["Pick", "Book"], ["Put", "Book", "Sofa"]]
+
+
+def test_llm_malformed_then_good_is_retried_with_feedback(fake_llm):
+    fake_llm.script = [("reply", '{"subgoals": [["Pick", "Book"'), ("reply", GOOD)]
+    plan = _llm(fake_llm).plan("x")
+    assert plan.gold() == [["Pick", "Book"], ["Put", "Book", "Sofa"]] and len(fake_llm.requests) == 2
+    retry_msgs = fake_llm.requests[1][2]["messages"]
+    assert retry_msgs[-1]["role"] == "user" and "not valid" in retry_msgs[-1]["content"]
+
+
+def test_llm_always_malformed_uses_the_fallback_or_raises(fake_llm, rule):
+    fake_llm.script = [("reply", "I cannot help with that.")]
+    plan = _llm(fake_llm, fallback=rule).plan("Put the book on the couch.")
+    assert plan.planner == "rule" and plan.gold() == [["Pick", "Book"], ["Put", "Book", "Sofa"]]
+    assert "no JSON plan" in plan.error and "after 3 attempts" in plan.error and len(fake_llm.requests) == 3
+    with pytest.raises(PlannerError) as e:
+        _llm(fake_llm, retries=0).plan("x")
+    assert "\n" not in str(e.value) and "after 1 attempt" in str(e.value)
+
+
+def test_llm_unknown_category_gets_a_did_you_mean(fake_llm):
+    fake_llm.script = [("reply", '{"subgoals": [["Pick", "Bok"]]}')]
+    with pytest.raises(PlannerError, match="unknown category 'Bok'. Did you mean: Book?"):
+        _llm(fake_llm, retries=0).plan("x")
+    # names are matched loosely, and the paper's <Pick, X, Where> keeps the place as the source hint
+    fake_llm.script = [("reply", '[["pick", "apple", "dining table"], ["Put", "Apple", "refrigerator"]]')]
+    plan = _llm(fake_llm).plan("x")
+    assert plan.subgoals == [SubGoal("Pick", "Apple", source="DiningTable"), SubGoal("Put", "Apple", "Fridge")]
+
+
+def test_llm_timeout_is_handled(fake_llm, rule):
+    fake_llm.script = [("sleep", 1.0, GOOD)]
+    t0 = time.monotonic()
+    plan = _llm(fake_llm, timeout_s=0.2, retries=1, fallback=rule).plan("Take the book.")
+    assert time.monotonic() - t0 < 1.5
+    assert "no answer within 0.2 s" in plan.error and plan.gold() == [["Pick", "Book"]]
+
+
+def test_llm_http_500_is_retried_then_reported(fake_llm):
+    fake_llm.script = [("status", 500)]
+    with pytest.raises(PlannerError, match="HTTP 500") as e:
+        _llm(fake_llm, retries=1).plan("x")
+    assert "\n" not in str(e.value) and len(fake_llm.requests) == 2
+    fake_llm.script = [("status", 500), ("reply", GOOD)]
+    fake_llm.requests.clear()
+    assert _llm(fake_llm).plan("x").gold()[0] == ["Pick", "Book"]
+
+
+def test_llm_client_errors_are_not_retried(fake_llm):
+    fake_llm.script = [("status", 401)]
+    with pytest.raises(PlannerError, match="HTTP 401"):
+        _llm(fake_llm).plan("x")
+    assert len(fake_llm.requests) == 1
+
+
+def test_llm_connection_refused(rule):
+    srv = _FakeLLM()
+    url = srv.url
+    srv.close()  # nothing listens there any more
+    planner = LLMPlanner(url, "m", timeout_s=1.0, retries=1, retry_delay_s=0, fallback=rule)
+    plan = planner.plan("Take the book.")
+    assert "cannot connect" in plan.error and plan.gold() == [["Pick", "Book"]]
+
+
+def test_llm_configuration(monkeypatch):
+    for var in ("HITMEM_LLM_BASE_URL", "OPENAI_BASE_URL", "HITMEM_LLM_MODEL", "HITMEM_LLM_API_KEY", "OPENAI_API_KEY"):
+        monkeypatch.delenv(var, raising=False)
+    with pytest.raises(PlannerError, match="HITMEM_LLM_BASE_URL"):
+        LLMPlanner()
+    with pytest.raises(PlannerError, match="HITMEM_LLM_MODEL"):
+        LLMPlanner("http://localhost:1/v1")
+    with pytest.raises(PlannerError, match="not an http"):
+        LLMPlanner("localhost:1", "m")
+    monkeypatch.setenv("OPENAI_BASE_URL", "http://example.invalid/v1/")
+    monkeypatch.setenv("HITMEM_LLM_MODEL", "m1")
+    monkeypatch.setenv("OPENAI_API_KEY", "k1")
+    p = make_planner("llm", fallback="rule")
+    assert (p.url, p.model, p.api_key) == ("http://example.invalid/v1/chat/completions", "m1", "k1")
+    assert isinstance(p.fallback, RulePlanner)
+    monkeypatch.setenv("HITMEM_LLM_BASE_URL", "http://other.invalid/v1")
+    assert LLMPlanner().base_url == "http://other.invalid/v1"
+
+
+def test_few_shot_examples_are_valid_plans_and_not_benchmark_text(tasks):
+    texts = {getattr(t.instructions, lv).lower() for t in tasks for lv in LEVELS}
+    for text, plan in FEW_SHOT:
+        assert text.lower() not in texts
+        assert [s.gold() for s in check_plan(plan)[0]] == plan  # already checked plans
+        assert [s.gold() for s in parse_reply(json.dumps({"subgoals": plan}))] == plan
+    msgs = build_messages("hello")
+    assert len(msgs) == 2 + 2 * len(FEW_SHOT) and msgs[-1]["content"] == "hello"
+
+
+# ---- CLI helpers -----------------------------------------------------------------------------------------------
+
+def test_plan_cmd_helpers(rule):
+    from hitmem_cli.plan_cmd import accuracy_lines, parse_accuracy_report, plan_text
+
+    got = plan_text("Put the kettle away in the cabinet and close it afterwards.", rule)
+    assert got["subgoals"] == [["Open", "Cabinet"], ["Pick", "Kettle"], ["Put", "Kettle", "Cabinet"],
+                               ["Close", "Cabinet"]]
+    assert got["described"][0] == "<Open, Cabinet>" and len(got["repairs"]) == 1 and got["error"] == ""
+    gold = plan_text("ignored", "oracle", task="kitchen_3_t1")
+    assert gold["subgoals"][0] == ["Open", "Fridge"] and gold["planner"] == "oracle"
+    rep = parse_accuracy_report("smoke", rule)
+    assert rep["tasks"] == 4 and set(rep["levels"]) == set(LEVELS)
+    assert rep["levels"]["clear"]["exact"] == 1.0 and rep["levels"]["clear"]["misses"] == []
+    assert len(accuracy_lines(rep)) == 2 + len(LEVELS)
+    with pytest.raises(PlannerError, match="unknown level"):
+        parse_accuracy_report("smoke", rule, levels=("fuzzy",))
+
+
+# ---- honesty: planning never sees the simulator ----------------------------------------------------------------
+
+ALLOWED = ("hitmem_cli.vocabulary", "hitmem_cli.perception.embeddings", "hitmem_cli.errors", "hitmem_cli.registry")
+
+
+def test_planning_imports_only_vocabulary_encoder_and_plumbing():
+    files = sorted(PLANNING.glob("*.py"))
+    assert {f.name for f in files} >= {"__init__.py", "types.py", "rule.py", "oracle.py", "llm.py", "checker.py"}
+    for path in files:
+        for node in ast.walk(ast.parse(path.read_text())):
+            mods = []
+            if isinstance(node, ast.ImportFrom):
+                if node.level:  # relative: must stay inside the package
+                    assert node.level == 1, f"{path.name}: relative import leaves planning"
+                    continue
+                mods = [node.module or ""]
+            elif isinstance(node, ast.Import):
+                mods = [a.name for a in node.names]
+            for m in mods:
+                assert "sim" not in m.split("."), f"{path.name} imports {m}"
+                if m.startswith("hitmem_cli"):
+                    assert m in ALLOWED or m.startswith("hitmem_cli.planning"), f"{path.name} imports {m}"
+    code = ("import sys, hitmem_cli.planning, hitmem_cli.planning.rule, hitmem_cli.planning.llm\n"
+            "heavy = [m for m in ('mujoco', 'torch', 'sentence_transformers', 'hitmem_cli.sim', 'hitmem_cli.bench')"
+            " if m in sys.modules]\n"
+            "assert not heavy, heavy")
+    subprocess.run([sys.executable, "-c", code], check=True, env={**os.environ, "PYTHONWARNINGS": "ignore"})

@@ -156,6 +156,45 @@ def run(method: Annotated[str, typer.Option(help="method to evaluate (expert, ..
         raise typer.Exit(1)
 
 
+@app.command("plan")
+def plan(instruction: Annotated[str, typer.Argument(help="the instruction, quoted")],
+         planner: Annotated[str, typer.Option(help="rule, llm or oracle")] = "rule",
+         task: Annotated[str | None, typer.Option(help="task id (the oracle needs one)")] = None,
+         as_json: Annotated[bool, typer.Option("--json", help="print JSON")] = False):
+    """Turn an instruction into sub-goals (after the plan checker's repairs)."""
+    from .plan_cmd import plan_text
+
+    r = plan_text(instruction, planner, task=task)
+    if as_json:
+        typer.echo(json.dumps(r))
+        return
+    for d, h in zip(r["described"], r["hints"], strict=True):
+        typer.echo(d + (f"   ({', '.join(f'{k}: {v}' for k, v in h.items())})" if h else ""))
+    for rep in r["repairs"]:
+        typer.echo(f"repair: {rep}")
+    if r["error"]:
+        typer.echo(f"error: {r['error']}", err=True)
+        raise typer.Exit(2)
+
+
+@app.command("plan-accuracy")
+def plan_accuracy(tasks: Annotated[str, typer.Option(help="dyna, smoke, houses, all, ids, a glob")] = "dyna",
+                  planner: Annotated[str, typer.Option(help="rule, llm or oracle")] = "rule",
+                  as_json: Annotated[bool, typer.Option("--json", help="print JSON (with the misses)")] = False):
+    """A planner's accuracy against the gold sub-goals, per wording level (exact plans and sub-goal LCS)."""
+    from .plan_cmd import accuracy_lines, parse_accuracy_report
+
+    r = parse_accuracy_report(tasks, planner)
+    if as_json:
+        typer.echo(json.dumps(r))
+        return
+    for line in accuracy_lines(r):
+        typer.echo(line)
+    for lv, s in r["levels"].items():
+        for m in s["misses"]:
+            typer.echo(f"miss [{lv}] {m['task']}: {m['instruction']!r} -> {m['predicted']} (gold {m['gold']})")
+
+
 @app.command("demo")
 def demo(out: Annotated[Path, typer.Option("--out", help="output folder")] = Path("demo"),
          scene: Annotated[str, typer.Option(help="scene to use")] = "kitchen_1"):

@@ -27,7 +27,9 @@ and perception output; it never calls the simulator with an object id.
 
 from __future__ import annotations
 
+import dataclasses
 import math
+from collections import Counter, deque
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -42,10 +44,11 @@ from ..perception.types import Detection, Percept
 from ..planning import PlannerError, accuracy, check_plan
 from ..planning.types import SubGoal
 from ..sim.actions import INTERACT_M, LOOK_STEP_DEG, Action
-from ..vocabulary import CATEGORIES
+from ..vocabulary import CATEGORIES, LOOKALIKES
 from .cache import ExplorationCache
 
 HEADINGS = (0, 90, 180, 270)
+HELD_RADIUS_M = 0.8  # a held object rides about 0.45 m in front of the ego's axis
 
 
 @dataclass(frozen=True)
@@ -103,7 +106,9 @@ class Controller:
         self.percept: Percept | None = None
         self.obs = None
         self.ego_map: EgoMap | None = None
-        self._cat_text = {}
+        self.held: str | None = None  # the category the ego picked up
+        self._picking: str | None = None  # the category of a PickupObject under way
+        self._votes = LabelVotes()
 
     # ---- the episode ---------------------------------------------------------------------------------------
 
@@ -168,14 +173,29 @@ class Controller:
         return result.steps
 
     def _on_frame(self, obs) -> None:
-        """Every execution frame (the ego's and the external agent's ticks): perceive, map, remember."""
+        """Every execution frame (the ego's and the external agent's ticks): perceive, map, remember. What the
+        ego holds is in front of its own camera: its detection is dropped and its pixels do not map obstacles."""
         if obs is None:
             return
         self.obs = obs
-        self.percept = self.observer.observe(Frame.from_observation(obs))
+        percept = self.observer.observe(Frame.from_observation(obs))
+        held = [d for d in percept.detections if self._is_held(d)] if obs.holding else []
+        if held:
+            percept = dataclasses.replace(percept, detections=tuple(d for d in percept.detections if d not in held))
+            mask = np.logical_or.reduce([d.mask for d in held])
+            obs = dataclasses.replace(obs, depth=np.where(mask, 0.0, obs.depth).astype(obs.depth.dtype))
+        self.percept = percept
+        self._votes.add(percept)
         self.ego_map.update(obs)
         self.ego_map.mark_free_disc(obs.ego_pose[0], obs.ego_pose[1], 0.2)
-        self.method.observe(self.percept, "manipulate" if self.phase == "manipulation" else "execute")
+        self.method.observe(percept, "manipulate" if self.phase == "manipulation" else "execute")
+
+    def _is_held(self, det: Detection) -> bool:
+        """A detection of the object in the ego's hand: its category (or a look-alike), next to the camera."""
+        held = self.held or self._picking
+        if held is None or (det.label != held and det.label not in LOOKALIKES.get(held, ())):
+            return False
+        return float(np.hypot(*(det.centroid[:2] - np.asarray(self.obs.ego_pose[:2])))) <= HELD_RADIUS_M
 
     def _act(self, action: Action, phase: str) -> dict:
         if self.ep.out_of_steps:
@@ -256,43 +276,76 @@ class Controller:
     # ---- looking ------------------------------------------------------------------------------------------
 
     def _visit(self, cand: Candidate, category: str) -> Detection | None:
-        """Go where ``cand`` can be seen and look; the target's detection in the current frame, or None."""
+        """Go where ``cand`` can be seen and look; the target's detection in the current frame, or None. When
+        the place itself is not in view from a pose (something in the way), the next pose is tried."""
         phase = "search" if cand.stage in ("trajectory", "affinity", "explore") else "navigation"
         lo, hi = np.asarray(cand.bbox_min, float), np.asarray(cand.bbox_max, float)
-        if not self._view(lo, hi, phase):
+        r = self.cfg.verify_radius_m
+        for pose in self._view_poses(lo, hi)[: self.cfg.max_view_tries]:
+            if not self._go(pose, phase):
+                continue
+            det = self._visible(category, lo - r, hi + r)
+            if det is not None:
+                return det
+            if self._in_view(lo, hi, cand.label) if cand.kind == "carrier" else self._sees_point(cand.position):
+                break
+        else:
             return None
-        radius = self.cfg.verify_radius_m
-        det = self._visible(category, lo - radius, hi + radius)
-        if det is not None or cand.kind != "carrier":
-            return det
+        if cand.kind != "carrier":
+            return None
         # a carrier: a second tilt for tall ones, and a look inside the ones that open
         if hi[2] - lo[2] > self.cfg.tall_m:
             h = self.obs.ego_pose[3]
-            other = h + LOOK_STEP_DEG if h < 30 else h - LOOK_STEP_DEG
-            self._tilt(other, phase)
-            det = self._visible(category, lo - radius, hi + radius)
+            self._tilt(h + LOOK_STEP_DEG if h < 30 else h - LOOK_STEP_DEG, phase)
+            det = self._visible(category, lo - r, hi + r)
             if det is not None:
                 return det
         info = CATEGORIES.get(cand.label)
         if self.cfg.open_to_search and info is not None and info.openable:
-            carrier = self._visible(cand.label, lo - radius, hi + radius)
+            carrier = self._visible(cand.label, lo - r, hi + r)
             if carrier is not None and self._act(self._pixel_action("OpenObject", carrier), "search")["success"]:
-                det = self._visible(category, lo - radius, hi + radius)
+                det = self._visible(category, lo - r, hi + r)
                 if det is None and self.obs.ego_pose[3] < 60:  # look down into it
                     self._tilt(self.obs.ego_pose[3] + LOOK_STEP_DEG, "search")
-                    det = self._visible(category, lo - radius, hi + radius)
+                    det = self._visible(category, lo - r, hi + r)
+                if det is None:  # and from close by, over its walls
+                    for pose in self._view_poses(lo, hi, close=True)[:1]:
+                        if self._go(pose, "search"):
+                            self._tilt(min(60.0, pose[3] + LOOK_STEP_DEG), "search")
+                            det = self._visible(category, lo - r, hi + r)
                 if det is None:
-                    carrier = self._visible(cand.label, lo - radius, hi + radius)
+                    carrier = self._visible(cand.label, lo - r, hi + r)
                     if carrier is not None:
                         self._act(self._pixel_action("CloseObject", carrier), "search")
                 return det
         return None
 
+    def _in_view(self, lo: np.ndarray, hi: np.ndarray, label: str) -> bool:
+        """Whether this frame shows a detection of ``label`` (a carrier) in the place lo..hi."""
+        r = self.cfg.verify_radius_m
+        return any(d.label == label and np.all(d.centroid >= lo - r) and np.all(d.centroid <= hi + r)
+                   for d in (self.percept.detections if self.percept is not None else ()))
+
+    def _sees_point(self, p: np.ndarray, tol_m: float = 0.15) -> bool:
+        """Whether the world point ``p`` is in this frame and not hidden (depth there reaches it)."""
+        o = self.obs
+        q = np.asarray(o.cam_rot, float).T @ (np.asarray(p, float) - np.asarray(o.cam_pos, float))
+        if q[2] >= -1e-6:  # behind the camera (it looks along -z)
+            return False
+        K = np.asarray(o.intrinsics, float)
+        u = int(K[0, 0] * q[0] / -q[2] + K[0, 2])
+        v = int(-K[1, 1] * q[1] / -q[2] + K[1, 2])
+        h, w = o.depth.shape
+        if not (0 <= u < w and 0 <= v < h):
+            return False
+        d = float(o.depth[v, u])
+        return d <= 0 or d >= -q[2] - tol_m
+
     def _visible(self, category: str, lo=None, hi=None) -> Detection | None:
         """The target's detection in the current percept (inside the box lo..hi when given), the nearest."""
         if self.percept is None:
             return None
-        dets = [d for d in self.percept.detections if d.label == category]
+        dets = [d for d in self.percept.detections if d.label == category and self._votes.agrees(d)]
         if lo is not None:
             dets = [d for d in dets if np.all(d.centroid >= lo) and np.all(d.centroid <= hi)]
         if not dets:
@@ -305,43 +358,56 @@ class Controller:
         p = np.array([x, y])
         return float(np.hypot(*(p - np.clip(p, lo[:2], hi[:2])))) <= INTERACT_M - 0.1
 
-    def _view(self, lo: np.ndarray, hi: np.ndarray, phase: str) -> bool:
-        """Walk to a free cell of the ego map from which the box lo..hi is in reach and face it."""
-        grid = self.ego_map.nav_grid()
+    def _view_poses(self, lo: np.ndarray, hi: np.ndarray, *,
+                    close: bool = False) -> list[tuple[float, float, int, float]]:
+        """Standing poses (x, y, heading, horizon) on the ego map from which the box lo..hi is in reach, best
+        first: fewest steps from here plus ``far_penalty`` per metre beyond ``view_near_m``. Each faces the
+        box's nearest point, the camera tilted at its top (where things rest) for low boxes, its middle else.
+        ``close``: only poses within view_near_m (to look into an open container)."""
+        grid = self.ego_map.nav_grid(unknown_is_free=True)  # the walk itself is planned by the navigation stack
         x, y, heading, _ = self.obs.ego_pose
         start = grid.cell_of(x, y)
-        dist = step_field(grid, start, HEADINGS.index(int(heading) % 360))
-        best = dist.min(axis=2)
-        cells = np.argwhere(np.isfinite(best))
-        if len(cells) == 0:
-            return False
+        if not grid.in_bounds(*start):
+            return []
+        best = step_field(grid, start, HEADINGS.index(int(heading) % 360)).min(axis=2)
+        # cells the map cannot connect (a gap in what the ego has seen) stay candidates at a guessed cost: the
+        # navigation stack plans the real walk and says when a goal is unreachable
+        cells = np.argwhere(grid.free | np.isfinite(best))
+        guess = (np.abs(cells[:, 0] - start[0]) + np.abs(cells[:, 1] - start[1])) * 1.5 + 4.0
+        best = best.copy()
+        best[tuple(cells.T)] = np.where(np.isfinite(best[tuple(cells.T)]), best[tuple(cells.T)], guess)
         pts = np.column_stack([grid.x0 + cells[:, 0] * grid.step_m, grid.y0 + cells[:, 1] * grid.step_m])
         near = np.clip(pts, lo[:2], hi[:2])
         d = np.hypot(*(pts - near).T)
-        ok = (d >= self.cfg.view_min_m) & (d <= self.cfg.view_max_m)
-        if not ok.any():
+        ok = (d >= self.cfg.view_min_m) & (d <= (self.cfg.view_near_m if close else self.cfg.view_max_m))
+        if not ok.any() and not close:
             ok = d <= INTERACT_M - 0.1
-        if not ok.any():
-            return False
-        # fewest steps, with a penalty for standing further than view_near_m (small things and the inside of a
-        # container are seen better from close by)
         cost = best[tuple(cells[ok].T)] + self.cfg.far_penalty * np.maximum(0.0, d[ok] - self.cfg.view_near_m)
-        order = np.lexsort((pts[ok, 1], pts[ok, 0], np.round(cost, 6)))
-        target = (lo + hi) / 2
+        pts, near = pts[ok], near[ok]
+        z = hi[2] if hi[2] - lo[2] < self.cfg.tall_m else (lo[2] + hi[2]) / 2
         cam_z = float(self.obs.cam_pos[2])
-        for k in order[: self.cfg.max_view_tries]:
-            px, py = pts[ok][k]
-            dx, dy = target[0] - px, target[1] - py
+        poses = []
+        for k in np.lexsort((pts[:, 1], pts[:, 0], np.round(cost, 6))):
+            px, py = pts[k]
+            aim = near[k] if np.hypot(*(near[k] - pts[k])) > 1e-6 else (lo[:2] + hi[:2]) / 2
+            dx, dy = aim[0] - px, aim[1] - py
             h = int(round(math.degrees(math.atan2(dy, dx)) / 90.0)) % 4 * 90
-            pitch = math.degrees(math.atan2(cam_z - target[2], max(math.hypot(dx, dy), 1e-6)))
+            pitch = math.degrees(math.atan2(cam_z - z, max(math.hypot(dx, dy), 0.3)))
             horizon = float(np.clip(round(pitch / LOOK_STEP_DEG) * LOOK_STEP_DEG, -30, 60))
-            if self._same_pose(px, py, h, horizon):
-                return True
-            info = self._act(Action("GoToPosition", position=(float(px), float(py)), heading_deg=h,
-                                    horizon_deg=horizon), phase)
-            if info["success"]:
-                return True
-        return False
+            poses.append((float(px), float(py), h, horizon))
+        return poses
+
+    def _go(self, pose, phase: str) -> bool:
+        """GoToPosition to a pose (nothing when already there)."""
+        if self._same_pose(*pose):
+            return True
+        px, py, h, horizon = pose
+        return bool(self._act(Action("GoToPosition", position=(px, py), heading_deg=h, horizon_deg=horizon),
+                              phase)["success"])
+
+    def _view(self, lo: np.ndarray, hi: np.ndarray, phase: str) -> bool:
+        """Walk to the best standing pose for the box lo..hi (the next ones if a walk fails)."""
+        return any(self._go(p, phase) for p in self._view_poses(lo, hi)[: self.cfg.max_view_tries])
 
     def _same_pose(self, x, y, h, horizon) -> bool:
         ex, ey, eh, ehz = self.obs.ego_pose
@@ -370,8 +436,12 @@ class Controller:
             det = self._visible(category, lo - 0.3, hi + 0.3)
             if det is None:
                 return "lost from view"
+        self._picking = category if verb == "PickupObject" else None
         info = self._act(self._pixel_action(verb, det), "manipulation")
+        self._picking = None
         reason = info["reason"]
+        if info["success"]:
+            self.held = category if verb == "PickupObject" else (None if verb == "PutObject" else self.held)
         if info["success"] or (verb, reason) in (("OpenObject", "already open"), ("CloseObject", "already closed")):
             return ""
         if verb == "PutObject" and reason == "receptacle closed":
@@ -379,6 +449,31 @@ class Controller:
                 det = self._visible(category, det.points.min(axis=0) - 0.3, det.points.max(axis=0) + 0.3) or det
                 info = self._act(self._pixel_action(verb, det), "manipulation")
                 if info["success"]:
+                    self.held = None
                     return ""
                 reason = info["reason"]
         return f"{verb} failed: {reason}"
+
+
+class LabelVotes:
+    """Labels of the last ``frames`` percepts by place, against look-alike confusion: a detection labelled L is
+    trusted unless, among the detections of L and its look-alikes (``vocabulary.LOOKALIKES``) in the recent frames
+    whose centroids lie within ``radius_m`` of it, a look-alike was reported more often than L. One frame's cup
+    reported as a mug is outvoted by the frames before it."""
+
+    def __init__(self, frames: int = 12, radius_m: float = 0.12):
+        self.radius_m = radius_m
+        self._recent: deque = deque(maxlen=frames)
+
+    def add(self, percept: Percept) -> None:
+        if percept.detections:
+            self._recent.append([(d.centroid, d.label) for d in percept.detections])
+
+    def agrees(self, det: Detection) -> bool:
+        rivals = LOOKALIKES.get(det.label, ())
+        if not rivals:
+            return True
+        votes = Counter(label for frame in self._recent for c, label in frame
+                        if (label == det.label or label in rivals)
+                        and float(np.linalg.norm(c - det.centroid)) <= self.radius_m)
+        return votes.get(det.label, 0) >= max(votes.values(), default=0)

@@ -180,9 +180,10 @@ class EgoMap:
             return 0.0
         return float(np.mean(st[i0:i1 + 1, j0:j1 + 1] == OCCUPIED))
 
-    def nav_grid(self) -> OccupancyGrid:
+    def nav_grid(self, unknown_is_free: bool = False) -> OccupancyGrid:
         """The agent grid as the ego knows it: a point is free iff every cell centred nearer than the agent
-        radius is known free (unknown counts as blocked). Points every agent_step_m, x0/y0 as the map's."""
+        radius is known free (unknown counts as blocked; with ``unknown_is_free``, only occupied cells block).
+        Points every agent_step_m, x0/y0 as the map's."""
         st = self.state
         if st.size == 0:
             return OccupancyGrid(np.zeros((1, 1), bool), self.x0, self.y0, self.agent_step_m)
@@ -190,7 +191,8 @@ class EgoMap:
         k = math.ceil(rc)
         di, dj = np.mgrid[-k:k + 1, -k:k + 1]
         disc = di * di + dj * dj < rc * rc - 1e-6
-        blocked = ndimage.binary_dilation(st != FREE, structure=disc, border_value=1)
+        blocked = ndimage.binary_dilation(st == OCCUPIED if unknown_is_free else st != FREE, structure=disc,
+                                          border_value=1)
         return OccupancyGrid(~blocked[::self.ratio, ::self.ratio], self.x0, self.y0, self.agent_step_m)
 
     # ---- updates ------------------------------------------------------------------------------------------

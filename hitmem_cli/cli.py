@@ -123,7 +123,9 @@ def tasks_compose(paths: Annotated[list[Path], typer.Argument(help="task files t
 
 
 @app.command("run")
-def run(method: Annotated[str, typer.Option(help="method to evaluate (expert, ...)")] = "expert",
+def run(method: Annotated[str, typer.Option(help="expert, hitmem, delta, conceptgraphs, dovsg, dynamem, all (the "
+                                                 "five memory methods, each in OUT/<method>), or package.module:Class")]
+        = "expert",
         tasks: Annotated[str, typer.Option(help="dyna, smoke, houses, a glob, a file, or ids a,b")] = "smoke",
         out: Annotated[Path, typer.Option(help="run folder: episodes.jsonl, summary.csv, table.md")] = RUN_DIR,
         seeds: Annotated[int, typer.Option(min=1, help="seeds per task")] = 1,
@@ -136,23 +138,31 @@ def run(method: Annotated[str, typer.Option(help="method to evaluate (expert, ..
         set_: Annotated[list[str] | None, typer.Option("--set", help="method parameter key=value (repeatable)")]
         = None):
     """Run a method on tasks; prints one line per episode and the SR / SPL / GCR table."""
-    from .bench.runner import load_tasks, parse_levels, parse_sets
+    from .bench.runner import check_method_options, load_tasks, parse_levels, parse_sets
     from .bench.runner import run as run_all
     from .planning import PLANNERS
-    from .registry import METHODS
+    from .registry import MEMORY_METHODS
 
-    METHODS.get(method)  # unknown method or planner: fail before loading anything
+    methods = list(MEMORY_METHODS) if method == "all" else [method]
     PLANNERS.get(planner)
     levels = parse_levels(instructions)
     options = {"planner": planner, "noise": noise, "params": parse_sets(set_ or [])}
+    for m in methods:  # unknown method, planner or parameter: fail before loading anything
+        check_method_options(m, options)
     selected = load_tasks(tasks)
-    rows, table = run_all(method, selected, out, seeds=seeds, levels=levels, overwrite=overwrite, resume=resume,
-                          workers=workers, progress=typer.echo, options=options)
-    typer.echo("")
-    typer.echo(table, nl=False)
-    errors = sum(bool(r["error"]) for r in rows)
-    typer.echo(f"{len(rows)} episodes, {errors} errors -> {out}/episodes.jsonl, summary.csv, table.md")
-    if errors:
+    failed = 0
+    for m in methods:
+        folder = out / m if method == "all" else out
+        if len(methods) > 1:
+            typer.echo(f"--- {m} -> {folder}")
+        rows, table = run_all(m, selected, folder, seeds=seeds, levels=levels, overwrite=overwrite, resume=resume,
+                              workers=workers, progress=typer.echo, options=options)
+        typer.echo("")
+        typer.echo(table, nl=False)
+        errors = sum(bool(r["error"]) for r in rows)
+        failed += errors
+        typer.echo(f"{len(rows)} episodes, {errors} errors -> {folder}/episodes.jsonl, summary.csv, table.md")
+    if failed:
         raise typer.Exit(1)
 
 

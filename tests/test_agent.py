@@ -6,10 +6,11 @@ import json
 
 import pytest
 
-from hitmem_cli.agent import ExplorationCache, hitmem, noise_config
+from hitmem_cli.agent import ExplorationCache, noise_config
 from hitmem_cli.bench.runner import load_tasks, parse_sets, read_rows
 from hitmem_cli.bench.runner import run as run_all
 from hitmem_cli.errors import HitmemError
+from hitmem_cli.registry import method_episode
 from hitmem_cli.sim.env import DynaEnv
 
 PHASES = ("exploration", "navigation", "search", "manipulation")
@@ -31,6 +32,7 @@ def _comparable(row: dict) -> dict:
 
 
 def test_hitmem_smoke_episode_end_to_end(smoke, kitchen_env):
+    hitmem = method_episode("hitmem")
     cache = ExplorationCache()
     row = hitmem(kitchen_env, smoke["smoke_kitchen"], seed=0, level="clear", planner="rule", cache=cache).to_json()
     info = row["method_info"]

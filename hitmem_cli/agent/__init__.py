@@ -1,7 +1,7 @@
 """The ego's body for memory methods: pre-exploration, perception, planning, finding, verifying, manipulating.
 
-``run_episode`` is what ``hitmem run`` calls for every memory method (registry entries in ``hitmem_cli.registry``):
-it builds the method from its factory and options, and drives one episode with :class:`Controller`.
+``run_episode`` is what ``hitmem run`` calls for every memory method (``hitmem_cli.registry.MemoryMethodEpisode``):
+it builds the method from its class and options, and drives one episode with :class:`Controller`.
 """
 
 from __future__ import annotations
@@ -32,13 +32,6 @@ def run_episode(factory: Callable[..., Any], env, task: TaskSpec, *, seed: int =
     return Controller(env, task, method, planner, seed=seed, level=level, noise=noise_cfg, cache=cache).run()
 
 
-def hitmem(env, task: TaskSpec, **options) -> EpisodeResult:
-    """The ``hitmem`` method of ``hitmem run``."""
-    from ..methods.hitmem import HitMem
-
-    return run_episode(HitMem, env, task, **options)
-
-
 NOISE_KEYS = ("agent_dropout", "agent_pos_sigma", "confusion_p")
 
 
@@ -57,4 +50,4 @@ def noise_config(noise: str, params: dict):
     return dataclasses.replace(cfg, **over) if over else cfg
 
 
-__all__ = ["Controller", "ControllerConfig", "ExplorationCache", "run_episode", "noise_config", "hitmem"]
+__all__ = ["Controller", "ControllerConfig", "ExplorationCache", "run_episode", "noise_config"]

@@ -19,7 +19,7 @@ from ..perception.types import Percept
 class ExplorationCache:
     """A small LRU of pre-explorations (``size`` entries)."""
 
-    def __init__(self, size: int = 8):
+    def __init__(self, size: int = 4):
         self.size = size
         self._store: OrderedDict = OrderedDict()
         self.hits = self.misses = 0

@@ -276,16 +276,18 @@ class Controller:
     # ---- looking ------------------------------------------------------------------------------------------
 
     def _visit(self, cand: Candidate, category: str) -> Detection | None:
-        """Go where ``cand`` can be seen and look; the target's detection in the current frame, or None. When
-        the place itself is not in view from a pose (something in the way), the next pose is tried."""
+        """Go where ``cand`` can be seen and look; the target's detection in the current frame, or None. Kinds:
+        "object" (the target should be in the candidate's box), "carrier" (scanned, opened if it opens),
+        "place" (a location to look at: the target anywhere in view counts). When the candidate's place is not
+        in view from a pose (something in the way), the next pose is tried."""
         phase = "search" if cand.stage in ("trajectory", "affinity", "explore") else "navigation"
         lo, hi = np.asarray(cand.bbox_min, float), np.asarray(cand.bbox_max, float)
         r = self.cfg.verify_radius_m
         for pose in self._view_poses(lo, hi)[: self.cfg.max_view_tries]:
             if not self._go(pose, phase):
                 continue
-            det = self._visible(category, lo - r, hi + r)
-            if det is not None:
+            det = self._visible(category) if cand.kind == "place" else self._visible(category, lo - r, hi + r)
+            if det is not None or cand.kind == "place":  # a place to look from: the target anywhere in view
                 return det
             if self._in_view(lo, hi, cand.label) if cand.kind == "carrier" else self._sees_point(cand.position):
                 break

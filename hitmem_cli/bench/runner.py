@@ -21,7 +21,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from ..errors import HitmemError
-from ..registry import METHODS
+from ..registry import method_episode
 from .episode import EpisodeResult
 from .metrics import write_summary
 from .spec import LEVELS, TaskSpec, check_against_scene, load_task_file, resolve_tasks
@@ -66,6 +66,24 @@ def parse_sets(items: list[str]) -> dict:
     return out
 
 
+def check_method_options(method: str, options: dict) -> None:
+    """Fail early (one line) on an unknown method or a ``--set`` parameter the method does not have."""
+    from ..registry import MemoryMethodEpisode
+
+    fn = method_episode(method)
+    if isinstance(fn, MemoryMethodEpisode):
+        cls = fn.method_class()
+        if options.get("params"):
+            from ..agent import noise_config
+            from ..perception import get_encoder
+
+            params = dict(options["params"])
+            noise_config(options.get("noise", "default"), params)
+            cls(get_encoder(), params)
+    elif options.get("params"):
+        raise HitmemError(f"--set: the {method} method takes no parameters")
+
+
 def episode_key(row: dict) -> tuple[str, int, str]:
     return row["task"], int(row["seed"]), row["instruction_level"]
 
@@ -99,7 +117,7 @@ def _episode(method: str, task: TaskSpec, seed: int, level: str, options: dict) 
     """Run one episode in this process; an exception becomes an error row."""
     from ..sim.env import DynaEnv
 
-    fn = METHODS.get(method)
+    fn = method_episode(method)
     try:
         env = _ENVS.get(task.scene)
         if env is None:
@@ -121,7 +139,7 @@ def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels
     (in key order, whatever the number of workers) and the SR / SPL / GCR table written to ``out/table.md``.
     ``options`` go to the method's episode function (planner, params, noise). ``resume`` keeps the rows already
     in ``out`` (the run's config must be the same) and runs only the missing episodes."""
-    METHODS.get(method)
+    method_episode(method)
     options = dict(options or {})
     out = Path(out)
     path = out / "episodes.jsonl"

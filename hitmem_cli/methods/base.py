@@ -11,7 +11,9 @@ body: it moves, looks, verifies and manipulates, and asks the method where to lo
   ``next()`` gives the next place to look (a :class:`~hitmem_cli.methods.retrieval.Candidate`) given the memory
   *now*, or None when the method has nothing left; ``report(candidate, found)`` tells it what the ego saw there.
   ``kind="carrier"`` asks for a piece of furniture (the receptacle of a Put, the fridge of an Open), which the
-  method ranks among its carriers.
+  method ranks among its carriers. Candidates are "object" (a remembered instance: verified near its box),
+  "carrier" (furniture to scan, opened when it opens) or "place" (a location to look at, for searches beyond
+  the memory: the target anywhere in view counts).
 - ``stats()``: memory size and whatever the method wants in the episode row; ``timing()``: its wall-clock
   figures, which the row keeps apart (``timing``) so that rows of two runs compare equal without them.
 

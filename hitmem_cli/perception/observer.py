@@ -117,7 +117,8 @@ class Observer:
         cam_pos = np.asarray(frame.cam_pos, np.float64).copy()
         cam_rot = np.asarray(frame.cam_rot, np.float64).copy()
         tick = int(frame.tick)
-        empty = Percept(tick, cam_pos, cam_rot, (), ())
+        K = np.asarray(frame.intrinsics, np.float64)
+        empty = Percept(tick, cam_pos, cam_rot, (), (), depth, K)
 
         # 1. instance sizes and the 2-D filters (one bincount over the image)
         kinds = self._kinds(labels)
@@ -213,7 +214,7 @@ class Observer:
             if pos is not None:
                 agents.append(AgentSighting(position=pos, tick=tick))
 
-        return Percept(tick, cam_pos, cam_rot, tuple(detections), tuple(agents))
+        return Percept(tick, cam_pos, cam_rot, tuple(detections), tuple(agents), depth, K)
 
     def _voxel_sort(self, pts: list[np.ndarray], g: np.ndarray, valid: np.ndarray, n_grp: int):
         """Sort pixels by (group, voxel) and average each voxel (open3d's voxel_down_sample, per group).

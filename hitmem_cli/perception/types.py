@@ -71,10 +71,15 @@ class AgentSighting:
 
 @dataclass(frozen=True)
 class Percept:
-    """Everything perception made of one frame."""
+    """Everything perception made of one frame, with the frame's geometry: ``depth`` (H, W) float32 z-depth in
+    metres (0 = no hit) and ``intrinsics`` (3x3 K), so a memory can tell
+    what it should see from here (visibility tests, free space). The depth image is the sensor's (the depth noise
+    of ``NoiseConfig`` applies to the detections' points). Either may be None (synthetic percepts)."""
 
     tick: int
     cam_pos: np.ndarray
     cam_rot: np.ndarray
     detections: tuple[Detection, ...]
     agents: tuple[AgentSighting, ...]
+    depth: np.ndarray | None = None
+    intrinsics: np.ndarray | None = None

@@ -16,9 +16,9 @@ test: setup
 	$(PY) -m pytest
 
 demo: setup
-	$(VENV)/bin/hitmem scenes list
 	$(VENV)/bin/hitmem scenes render kitchen_1 --out $(OUT)/kitchen_1
-	$(VENV)/bin/hitmem demo --out $(OUT)/episode
+	$(VENV)/bin/hitmem run --method expert --tasks smoke --out $(OUT)/expert --overwrite
+	$(VENV)/bin/hitmem run --method hitmem --tasks smoke --out $(OUT)/hitmem --overwrite
 
 bench: setup
 	$(PY) benchmarks/bench_sim.py

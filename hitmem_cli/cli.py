@@ -166,6 +166,34 @@ def run(method: Annotated[str, typer.Option(help="expert, hitmem, delta, concept
         raise typer.Exit(1)
 
 
+@app.command("ablate")
+def ablate(suite: Annotated[str, typer.Argument(help="components, tracking, decay-scale, descriptions, or a YAML")],
+           tasks: Annotated[str | None, typer.Option(help="replace the suite's task selector")] = None,
+           seeds: Annotated[int, typer.Option(min=1, help="seeds per task")] = 1,
+           out: Annotated[Path, typer.Option(help="OUT/<suite>/<variant>/ run folders")] = Path("runs/ablate"),
+           workers: Annotated[int, typer.Option(min=1, help="episodes in parallel (local processes)")] = 1,
+           resume: Annotated[bool, typer.Option(help="keep finished episodes, run the rest")] = False,
+           overwrite: Annotated[bool, typer.Option(help="replace existing variant runs")] = False):
+    """Run an ablation suite (variants of a method as config overrides) and print its table."""
+    from .bench.suites import load_suite, run_suite
+
+    table = run_suite(load_suite(suite), out, tasks=tasks, seeds=seeds, workers=workers, resume=resume,
+                      overwrite=overwrite, progress=typer.echo)
+    typer.echo("")
+    typer.echo(table, nl=False)
+
+
+@app.command("report")
+def report_cmd(dirs: Annotated[list[Path], typer.Argument(help="run or suite folders (searched recursively)")],
+               out: Annotated[Path, typer.Option(help="folder for the tables and figures")] = Path("runs/report"),
+               fmt: Annotated[str, typer.Option("--format", help="comma list of md, csv, tex")] = "md,csv,tex"):
+    """Rebuild the paper's tables (Table 2, the suites) and figures from episodes.jsonl files alone."""
+    from .report import report
+
+    for p in report(dirs, out, formats=tuple(f.strip() for f in fmt.split(",") if f.strip())):
+        typer.echo(str(p))
+
+
 @app.command("plan")
 def plan(instruction: Annotated[str, typer.Argument(help="the instruction, quoted")],
          planner: Annotated[str, typer.Option(help="rule, llm or oracle")] = "rule",

@@ -3,7 +3,7 @@ return plain data (dicts, lists, strings); the CLI layer formats and prints them
 
 from __future__ import annotations
 
-from .bench.spec import LEVELS, load_task_file, resolve_tasks, task_files
+from .bench.spec import LEVELS, load_task_file, resolve_tasks
 from .planning import make_planner, parser_accuracy, plan_instruction
 from .planning.types import PlannerError
 
@@ -13,8 +13,8 @@ def _planner(planner, options: dict):
 
 
 def _load_tasks(selector: str) -> list:
-    """Tasks for a selector: 'dyna', 'smoke', 'houses' (folders), 'all' (every task file), ids, globs, files."""
-    paths = list(task_files().values()) if selector == "all" else resolve_tasks(selector)
+    """Tasks for a selector (``bench.spec.resolve_tasks``: 'dyna', 'all', ids, globs, files, comma lists)."""
+    paths = resolve_tasks(selector)
     return [load_task_file(p) for p in paths]
 
 

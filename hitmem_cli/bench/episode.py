@@ -52,6 +52,7 @@ class EpisodeResult:
     method: str
     seed: int
     instruction_level: str
+    rooms: int = 1  # rooms in the scene (the scalability study groups by it)
     success: bool = False
     goal_met: int = 0
     goal_total: int = 0
@@ -195,7 +196,8 @@ class Episode:
         expert = self.task.expert_steps or 0
         return EpisodeResult(
             task=self.task.id, scene=self.task.scene, category=self.task.category, method=method, seed=seed,
-            instruction_level=level, success=success, goal_met=int(sum(status)), goal_total=len(status),
+            instruction_level=level, rooms=len(self.env.scene.spec.rooms), success=success,
+            goal_met=int(sum(status)), goal_total=len(status),
             steps=steps, exploration_steps=exploration_steps, expert_steps=expert,
             spl=round(spl(success, expert, steps), 6),
             wall_s=round(wall_s, 3), error=error, failure="" if success else (failure or "goal not reached"),

@@ -32,6 +32,10 @@ class Cell:
     high: float
     episodes: int
 
+    def text(self) -> str:
+        """"51.67" with one seed, "51.67 [48.3, 55.0]" (the 95% interval) with several."""
+        return f"{self.value:.2f}" if self.low == self.high else f"{self.value:.2f} [{self.low:.1f}, {self.high:.1f}]"
+
 
 def _figures(rows: list[dict]) -> dict[str, float]:
     total = sum(r["goal_total"] for r in rows)
@@ -42,7 +46,11 @@ def _figures(rows: list[dict]) -> dict[str, float]:
     }
 
 
-def _cell(rows: list[dict], metric: str, n_boot: int = 1000) -> Cell:
+def cell(rows: list[dict], metric: str, n_boot: int = 1000) -> Cell:
+    """One metric over rows: the mean over seeds of the per-seed figure, with a 95% bootstrap interval over seeds
+    (fixed bootstrap seed: the same rows give the same interval)."""
+    if not rows:
+        return Cell(0.0, 0.0, 0.0, 0)
     seeds = sorted({r["seed"] for r in rows})
     per_seed = np.array([_figures([r for r in rows if r["seed"] == s])[metric] for s in seeds])
     mean = float(per_seed.mean())
@@ -63,26 +71,58 @@ def aggregate(rows: list[dict]) -> dict[tuple[str, str, str], dict[str, Cell]]:
         groups = {c: g for c, g in groups.items() if g}
         groups["overall"] = [r for r in mine if r["category"] in CATEGORIES] or mine
         for cat, g in groups.items():
-            out[(method, level, cat)] = {m: _cell(g, m) for m in METRICS}
+            out[(method, level, cat)] = {m: cell(g, m) for m in METRICS}
     return out
 
 
-def _fmt(c: Cell) -> str:
-    return f"{c.value:.2f}" if c.low == c.high else f"{c.value:.2f} [{c.low:.1f}, {c.high:.1f}]"
+@dataclass(frozen=True)
+class Table:
+    """A titled table of strings, rendered as markdown, CSV or LaTeX (``hitmem report --format``)."""
+
+    title: str
+    header: list[str]
+    rows: list[list[str]]
+
+    def markdown(self, with_title: bool = False) -> str:
+        lines = [f"**{self.title}**", ""] if with_title and self.title else []
+        lines += ["| " + " | ".join(self.header) + " |", "|---|" + "---:|" * (len(self.header) - 1)]
+        lines += ["| " + " | ".join(r) + " |" for r in self.rows]
+        return "\n".join(lines) + "\n"
+
+    def csv(self) -> str:
+        import io
+
+        buf = io.StringIO()
+        w = csv.writer(buf, lineterminator="\n")
+        w.writerow(self.header)
+        w.writerows(self.rows)
+        return buf.getvalue()
+
+    def latex(self) -> str:
+        def esc(t: str) -> str:
+            return t.replace("\\", "\\textbackslash{}").replace("&", "\\&").replace("%", "\\%").replace("_", "\\_")
+
+        lines = ["% " + self.title, "\\begin{tabular}{l" + "r" * (len(self.header) - 1) + "}", "\\toprule",
+                 " & ".join(esc(h) for h in self.header) + " \\\\", "\\midrule"]
+        lines += [" & ".join(esc(c) for c in r) + " \\\\" for r in self.rows]
+        lines += ["\\bottomrule", "\\end{tabular}"]
+        return "\n".join(lines) + "\n"
+
+
+def main_table(agg, title: str = "") -> Table:
+    """Rows: method (and instruction level); columns: SR / SPL / GCR per room category, then overall (Table 2)."""
+    cats = [c for c in (*CATEGORIES, "house", "overall") if any(k[2] == c for k in agg)]
+    header = ["Method"] + [f"{CATEGORY_TITLES[c]} {m}" for c in cats for m in METRICS]
+    rows = []
+    for method, level in sorted({(k[0], k[1]) for k in agg}):
+        cells = [agg[(method, level, c)][m].text() if (method, level, c) in agg else "-" for c in cats
+                 for m in METRICS]
+        rows.append([method if level == "clear" else f"{method} ({level})", *cells])
+    return Table(title, header, rows)
 
 
 def table_markdown(agg) -> str:
-    """Rows: method (and instruction level); columns: SR / SPL / GCR per room category, then overall."""
-    cats = [c for c in (*CATEGORIES, "house", "overall") if any(k[2] == c for k in agg)]
-    head = "| Method | " + " | ".join(f"{CATEGORY_TITLES[c]} {m}" for c in cats for m in METRICS) + " |"
-    sep = "|---|" + "---:|" * (len(cats) * len(METRICS))
-    lines = [head, sep]
-    for method, level in sorted({(k[0], k[1]) for k in agg}):
-        cells = [_fmt(agg[(method, level, c)][m]) if (method, level, c) in agg else "-" for c in cats
-                 for m in METRICS]
-        name = method if level == "clear" else f"{method} ({level})"
-        lines.append(f"| {name} | " + " | ".join(cells) + " |")
-    return "\n".join(lines) + "\n"
+    return main_table(agg).markdown()
 
 
 def write_summary(rows: list[dict], out: Path) -> tuple[Path, Path, str]:

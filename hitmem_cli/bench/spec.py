@@ -268,28 +268,36 @@ def task_files(root: Path = TASK_ROOT) -> dict[str, Path]:
 
 
 def resolve_tasks(selector: str, root: Path = TASK_ROOT) -> list[Path]:
-    """'dyna', 'smoke' (a folder under tasks/), a glob over ids ('kitchen_1_*'), a file, or ids joined by commas."""
-    folder = root / selector
+    """Task files for a selector: 'all', a folder under tasks/ ('dyna', 'smoke', 'houses'), a folder or file path,
+    a glob over ids ('kitchen_1_*'), an id, or several of these joined by commas (in order, without repeats)."""
+    out: dict[Path, None] = {}
+    for part in (s.strip() for s in selector.split(",")):
+        if part:
+            out.update(dict.fromkeys(_resolve_one(part, root)))
+    if not out:
+        raise TaskError("--tasks: nothing selected")
+    return list(out)
+
+
+def _resolve_one(part: str, root: Path) -> list[Path]:
+    if part == "all":
+        return list(task_files(root).values())
+    folder = root / part
     if folder.is_dir():
         return list(task_files(folder).values())
-    p = Path(selector)
+    p = Path(part)
     if p.suffix in (".yaml", ".yml") and p.exists():
         return [p]
     if p.is_dir():
         return list(task_files(p).values())
     files = task_files(root)
-    if any(ch in selector for ch in "*?["):
+    if any(ch in part for ch in "*?["):
         import fnmatch
 
-        hits = [f for tid, f in files.items() if fnmatch.fnmatch(tid, selector)]
+        hits = [f for tid, f in files.items() if fnmatch.fnmatch(tid, part)]
         if not hits:
-            raise TaskError(f"--tasks: no task id matches '{selector}'")
+            raise TaskError(f"--tasks: no task id matches '{part}'")
         return hits
-    out = []
-    for tid in (s.strip() for s in selector.split(",") if s.strip()):
-        if tid not in files:
-            raise TaskError(f"--tasks: unknown task '{tid}'.{suggest(tid, files)}")
-        out.append(files[tid])
-    if not out:
-        raise TaskError("--tasks: nothing selected")
-    return out
+    if part not in files:
+        raise TaskError(f"--tasks: unknown task '{part}'.{suggest(part, files)}")
+    return [files[part]]

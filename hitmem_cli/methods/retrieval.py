@@ -132,6 +132,11 @@ class RetrievalConfig:
     carrier_filter_min_sim: float = 0.93  # named-carrier filter and carrier-node targets; (4), (5)
     carriers_as_targets: bool = True  # score carrier nodes when no object qualifies; (5)
     verify_all_top: bool = False  # Algorithm 1 breaks to relocation after the first failed verification
+    # ablation switches (DESIGN.md suites): affinity=False orders carriers by distance from pos_last instead of
+    # class affinity ("trajectory only"); trajectory=False ignores the external agent's trajectory (no sector);
+    # both False is "w/o retrieval strategy": after a conflict, the carriers nearest the last known position first
+    affinity: bool = True
+    trajectory: bool = True
 
     def __post_init__(self) -> None:
         if self.top_k < 1:
@@ -402,10 +407,15 @@ def relocation_candidates(memory: HierarchicalMemory, target_category: str, *, p
     carriers = memory.carriers()
     if not [c for c in carriers if c.id not in excl]:
         return []
-    F = np.stack([np.asarray(c.feature, np.float64) for c in carriers])
-    aff = class_affinity(encoder, target_category, F, center=config.affinity_center)
+    if config.affinity:
+        F = np.stack([np.asarray(c.feature, np.float64) for c in carriers])
+        aff = class_affinity(encoder, target_category, F, center=config.affinity_center)
+    elif pos_last is not None:  # nearest the last known position first (softmax of minus the distance)
+        aff = -np.linalg.norm(np.stack([c.position[:2] for c in carriers]) - np.asarray(pos_last)[:2], axis=1)
+    else:
+        aff = np.zeros(len(carriers))
     T = config.affinity_temperature
-    D = displacement_vector(memory, pos_last, k=config.k_next)
+    D = displacement_vector(memory, pos_last, k=config.k_next) if config.trajectory else None
     if D is None:
         return _ranked(carriers, aff, STAGE_AFFINITY, T, excl)
     inside = sector_mask(D, np.asarray(pos_last), np.stack([c.position for c in carriers]), config.theta_R)

@@ -1,0 +1,145 @@
+"""Ablation suites (``hitmem ablate``): YAML files under ``suites/`` naming variants of a method as config overrides.
+
+A suite file::
+
+    name: components
+    title: "Component ablation (paper Table 3)"
+    method: hitmem
+    tasks: dyna            # any --tasks selector; --tasks on the command line replaces it
+    group_by: rooms        # optional: the table's columns are this row field (decay-scale: rooms per scene)
+    variants:
+      - {name: full}
+      - {name: w/o decay, set: {lambda_base: 0.0}}
+      - {name: rule / vague, planner: rule, instructions: vague}
+      - {name: llm / clear, planner: llm, needs: llm}   # skipped unless the LLM endpoint is configured
+
+Each variant runs as one ``hitmem run`` into ``OUT/<suite>/<variant slug>/`` (resumable); ``OUT/<suite>/suite.json``
+records the suite and its folders, and the suite table (rows: variants) is rebuilt from the folders' rows alone,
+here and by ``hitmem report``.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from ..errors import HitmemError
+from ..yamlio import read_yaml, validate_model
+from .metrics import METRICS, Table, cell
+
+SUITE_ROOT = Path(__file__).resolve().parents[2] / "suites"
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Variant(_Strict):
+    name: str = Field(min_length=1)
+    set: dict[str, Any] = Field(default_factory=dict, description="method parameter overrides (as --set)")
+    planner: str = "rule"
+    instructions: Literal["clear", "medium", "vague"] = "clear"
+    noise: Literal["default", "none"] = "default"
+    needs: Literal["llm"] | None = Field(None, description="skip unless this backend is configured")
+
+    @property
+    def slug(self) -> str:
+        return re.sub(r"[^a-z0-9]+", "_", self.name.lower()).strip("_")
+
+    def options(self) -> dict:
+        return {"planner": self.planner, "noise": self.noise, "params": dict(self.set)}
+
+
+class Suite(_Strict):
+    name: str
+    title: str = ""
+    method: str = "hitmem"
+    tasks: str = "dyna"
+    group_by: Literal["rooms", "category", "instruction_level"] | None = None
+    variants: list[Variant] = Field(min_length=1)
+
+
+def suite_names() -> list[str]:
+    return sorted(p.stem for p in SUITE_ROOT.glob("*.yaml"))
+
+
+def load_suite(name_or_path: str) -> Suite:
+    """A suite by name (``suites/<name>.yaml``) or by path; one-line errors naming the file and field."""
+    p = Path(name_or_path)
+    if not (p.suffix in (".yaml", ".yml") and p.exists()):
+        p = SUITE_ROOT / f"{name_or_path}.yaml"
+        if not p.exists():
+            from ..vocabulary import suggest
+
+            raise HitmemError(f"Unknown suite '{name_or_path}'.{suggest(name_or_path, suite_names())} "
+                              f"Known: {', '.join(suite_names())}")
+    suite = validate_model(Suite, read_yaml(p, HitmemError), str(p), HitmemError, "suite")
+    slugs = [v.slug for v in suite.variants]
+    dup = next((s for s in slugs if slugs.count(s) > 1), None)
+    if dup:
+        raise HitmemError(f"{p}: variants: two variants share the folder name '{dup}'")
+    return suite
+
+
+def _available(v: Variant) -> bool:
+    return v.needs != "llm" or bool(os.environ.get("HITMEM_LLM_BASE_URL") or os.environ.get("OPENAI_BASE_URL"))
+
+
+def run_suite(suite: Suite, out: Path, *, tasks: str | None = None, seeds: int = 1, workers: int = 1,
+              resume: bool = False, overwrite: bool = False, progress=print) -> str:
+    """Run every available variant; returns the suite table (markdown)."""
+    from .runner import check_method_options, load_tasks, run
+
+    variants = [v for v in suite.variants if _available(v)]
+    for v in suite.variants:
+        if not _available(v):
+            progress(f"skipping '{v.name}': set HITMEM_LLM_BASE_URL and HITMEM_LLM_MODEL to run it")
+    for v in variants:
+        check_method_options(suite.method, v.options())
+    selected = load_tasks(tasks or suite.tasks)
+    root = Path(out) / suite.name
+    root.mkdir(parents=True, exist_ok=True)
+    record = {"suite": suite.model_dump(), "tasks": tasks or suite.tasks, "seeds": seeds,
+              "variants": [{"name": v.name, "folder": v.slug} for v in variants]}
+    (root / "suite.json").write_text(json.dumps(record, indent=2))
+    for i, v in enumerate(variants, 1):
+        progress(f"--- [{i}/{len(variants)}] {v.name} -> {root / v.slug}")
+        run(suite.method, selected, root / v.slug, seeds=seeds, levels=(v.instructions,), overwrite=overwrite,
+            resume=resume, workers=workers, progress=progress, options=v.options())
+    table = suite_table(root).markdown(with_title=True)
+    (root / "table.md").write_text(table)
+    return table
+
+
+def suite_rows(root: Path) -> tuple[Suite, dict[str, list[dict]]]:
+    """The suite recorded in ``root/suite.json`` and each variant's rows (empty when not run yet)."""
+    from .runner import read_rows
+
+    record = json.loads((Path(root) / "suite.json").read_text())
+    rows_by = {}
+    for v in record["variants"]:
+        path = Path(root) / v["folder"] / "episodes.jsonl"
+        rows_by[v["name"]] = read_rows(path, warn=lambda s: None) if path.exists() else []
+    return Suite.model_validate(record["suite"]), rows_by
+
+
+def suite_table(root: Path) -> Table:
+    """The suite's table from its folders' episodes.jsonl alone: one row per variant; columns SR / SPL / GCR
+    overall, or SR per group (``group_by``) when the suite has one."""
+    suite, rows_by = suite_rows(root)
+    g = suite.group_by
+    groups = sorted({r[g] for rows in rows_by.values() for r in rows if g in r}) if g else []
+    header = ["Variant"] + ([f"{g} {x} SR" for x in groups] if g else [*METRICS, "episodes"])
+    body = []
+    for name, rows in rows_by.items():
+        if g:
+            cells = [cell([r for r in rows if r.get(g) == x], "SR") for x in groups]
+            body.append([name, *(c.text() if c.episodes else "-" for c in cells)])
+        else:
+            body.append([name, *(cell(rows, m).text() if rows else "-" for m in METRICS), str(len(rows))])
+    return Table(suite.title or suite.name, header, body)

@@ -1,0 +1,100 @@
+"""The Gymnasium environment, hitmem report on fixed rows (golden table), and ablation suites."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+
+from hitmem_cli.errors import HitmemError
+
+DATA = Path(__file__).parent / "data"
+
+
+def test_gym_env_passes_the_checker_and_finishes_a_task():
+    from gymnasium.utils.env_checker import check_env
+
+    from hitmem_cli.gym_env import VERBS, DynaGymEnv
+
+    env = DynaGymEnv("smoke_kitchen", size=64)
+    try:
+        check_env(env, skip_render_check=True)
+        obs, info = env.reset(options={"task": "smoke_kitchen"})
+        assert obs["depth"].shape == (64, 64) and obs["semantic"].dtype.name == "int32"
+        assert "pot" in info["instruction"] and info["goal_total"] == 1 and not info["success"]
+        _, reward, terminated, truncated, info = env.step({"verb": VERBS.index("Done"), "pixel": [0, 0]})
+        assert terminated and not truncated and reward == 0.0 and not info["success"]
+        with pytest.raises(ValueError, match="options.task"):
+            env.reset(options={"task": "nope"})
+    finally:
+        env.close()
+
+
+def test_report_matches_the_golden_tables(tmp_path):
+    from hitmem_cli.report import report
+
+    runs = tmp_path / "runs"
+    shutil.copytree(DATA / "report_runs", runs)
+    files = report([runs], tmp_path / "out")
+    names = sorted(p.name for p in files)
+    assert {"table2.md", "table2.csv", "table2.tex", "table2_sr.png", "failures.md"} <= set(names)
+    for name in ("table2.md", "table2.csv", "failures.md"):
+        assert (tmp_path / "out" / name).read_text() == (DATA / "report_golden" / name).read_text(), name
+    # re-running gives identical files, figures included
+    before = {p.name: p.read_bytes() for p in files}
+    again = report([runs], tmp_path / "out")
+    assert {p.name: p.read_bytes() for p in again} == before
+
+
+def test_report_bad_input(tmp_path):
+    from hitmem_cli.report import report
+
+    with pytest.raises(HitmemError, match="no episodes.jsonl"):
+        report([tmp_path], tmp_path / "out")
+    with pytest.raises(HitmemError, match="no such folder"):
+        report([tmp_path / "missing"], tmp_path / "out")
+    runs = tmp_path / "runs"
+    shutil.copytree(DATA / "report_runs", runs)
+    shutil.copytree(runs / "hitmem", runs / "hitmem_copy")
+    with pytest.raises(HitmemError, match="is also in"):
+        report([runs], tmp_path / "out")
+    (runs / "hitmem_copy").rename(tmp_path / "elsewhere")
+    with pytest.raises(HitmemError, match="--format"):
+        report([runs], tmp_path / "out", formats=("pdf",))
+
+
+def test_suites_load_and_reject_bad_files(tmp_path):
+    from hitmem_cli.bench.suites import load_suite, suite_names
+
+    assert {"components", "tracking", "decay-scale", "descriptions"} <= set(suite_names())
+    for name in suite_names():
+        assert load_suite(name).variants
+    with pytest.raises(HitmemError, match="Did you mean: components"):
+        load_suite("component")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\nvariants:\n  - {name: a, sett: {}}\n")
+    with pytest.raises(HitmemError, match=r"bad.yaml: .*variants.*sett"):
+        load_suite(str(bad))
+    bad.write_text("name: x\nvariants:\n  - {name: A b}\n  - {name: a-b}\n")
+    with pytest.raises(HitmemError, match="share the folder name 'a_b'"):
+        load_suite(str(bad))
+
+
+def test_ablate_runs_variants_and_report_builds_the_suite_table(tmp_path):
+    from hitmem_cli.bench.suites import load_suite, run_suite
+    from hitmem_cli.report import report
+
+    suite_file = tmp_path / "mini.yaml"
+    suite_file.write_text("name: mini\nmethod: hitmem\ntasks: smoke_bathroom\nvariants:\n"
+                          "  - {name: full}\n  - {name: no decay, set: {lambda_base: 0.0}}\n")
+    table = run_suite(load_suite(str(suite_file)), tmp_path / "abl", progress=lambda s: None)
+    assert "| full |" in table and "| no decay |" in table
+    rows = [json.loads(x) for x in (tmp_path / "abl" / "mini" / "no_decay" / "episodes.jsonl").read_text().splitlines()]
+    assert len(rows) == 1 and rows[0]["method"] == "hitmem"
+    cfg = json.loads((tmp_path / "abl" / "mini" / "no_decay" / "config.json").read_text())
+    assert cfg["options"]["params"] == {"lambda_base": 0.0}
+    files = report([tmp_path / "abl"], tmp_path / "rep")
+    assert (tmp_path / "rep" / "mini.md").read_text().splitlines()[4].startswith("| full |")
+    assert any(p.name == "mini.png" for p in files) and not any(p.name == "table2.md" for p in files)

@@ -26,6 +26,8 @@ bench: setup
 	$(VENV)/bin/hitmem explore kitchen_1 --noise default
 	@echo "--- memory update cost with 50 / 200 / 1000 nodes in memory (synthetic frames of 10 detections)"
 	$(PY) -m pytest -q -s -p no:cacheprovider tests/test_memory.py -k "update_cost or update_timing" | grep "\[memory\]"
+	@echo "--- full run: HitMem on the 60 Dyna tasks, 1 seed, 2 workers"
+	$(PY) benchmarks/bench_run.py --workers 2
 
 lint: setup
 	$(VENV)/bin/ruff check hitmem_cli tests benchmarks

@@ -113,3 +113,14 @@ def test_runner_two_workers_give_the_same_rows(tmp_path, smoke):
     two, _ = run_all("expert", tasks, tmp_path / "w2", workers=2, progress=lambda s: None)
     assert [_comparable(r) for r in one] == [_comparable(r) for r in two]
     assert (tmp_path / "w2" / "table.md").read_text() == (tmp_path / "w1" / "table.md").read_text()
+
+
+def test_a_users_method_class_runs_by_path(smoke, kitchen_env, monkeypatch):
+    from pathlib import Path
+
+    monkeypatch.syspath_prepend(str(Path(__file__).parents[1] / "examples"))
+    fn = method_episode("latest_sighting:LatestSighting")
+    row = fn(kitchen_env, smoke["smoke_kitchen"], seed=0, level="clear", planner="oracle").to_json()
+    assert row["method"] == "latest_sighting" and not row["error"] and row["method_info"]["labels"] > 5
+    with pytest.raises(HitmemError, match="cannot load 'latest_sighting:Nope'"):
+        method_episode("latest_sighting:Nope").method_class()

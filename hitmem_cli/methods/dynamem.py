@@ -1,0 +1,681 @@
+"""DynaMem as a baseline (hello-robot/stretch_ai, ``src/stretch/dynav``; REFERENCE.md section 4), on our perception.
+
+Kept from the public code
+-------------------------
+* A sparse voxel semantic memory at 0.05 m (``VoxelizedPointcloud``): per voxel the mean position, the mean
+  feature, the weight (points fused) and the tick of the latest frame that added to it (their ``obs_counts``);
+  only points at camera depth 0.25-2.5 m are added.
+* Removal on every frame, every phase (``VoxelizedPointcloud.clear_points``): every stored voxel near the camera is
+  projected into the new view with the frame's depth image and intrinsics; it is kept when it falls outside the
+  image, behind the camera, farther than 2.5 m, on a pixel without depth, or occluded (the depth image is nearer
+  than the voxel by more than 0.1 m); otherwise it should be visible, and it is deleted unless it is there.
+  Removal runs before the frame's points are added, as in the public code.
+* Query: cosine of each voxel's feature to the query's feature; the best voxel is the target if its similarity
+  passes a threshold, else the memory has nothing; the detector check in the latest image is the controller's
+  verification (it looks, and reports).
+* Lost-object search is not frontier based (``sample_exploration``): an obstacle map at 0.1 m (``get_2d_map``:
+  points in the height band 0.1-1.8 m are obstacles, any point marks its cell explored, so does the robot's own
+  footprint), navigable = explored and not obstacle, the reachable region = navigable cells 8-connected to where the
+  robot has been, candidate cells = cells just outside the reachable region (``get_edges(reachable) & ~reachable``),
+  history = the latest tick any obstacle-band point of a cell was seen, max-filtered over 7 x 7 cells,
+  score = sigmoid(0.1 * ((t_now - t_last_seen) - 10)), never seen = 1, rounded up to 0.01; the best one, nearest,
+  is where to look next; repeated after every failed look.
+
+Adapted, and why
+----------------
+1. Features. Their voxels carry per-pixel CLIP features of the whole image; ours carry the embedding of the
+   detection the point belongs to (perception hands out features per detection, DESIGN.md), so only detected things
+   are in the semantic memory, and "is it there" is decided per detection: a voxel that should be visible is kept
+   when a point of this frame's detections with a similar feature (cosine >= ``remove_feature_sim`` = 0.7, the same
+   floor as the query) lies within ``remove_radius_m`` = 0.1 m of it (two voxels: depth noise of the points is
+   ~1-2.5 cm at 1-2 m). Their code deletes every visible point and re-adds what the frame shows; ours keeps a voxel
+   that is re-observed, so its mean feature and weight survive (the same end state up to the averaging history).
+   Their random 10% point subsample (``point_update_threshold`` 0.9) is not applied: our detection points are
+   already voxel-downsampled at 2.5 cm.
+2. Query threshold. Their 0.21 is a CLIP image-text cosine. For MiniLM label embeddings: the same label ~1.0 (0.9998
+   with perception's embedding noise), look-alikes 0.42-0.92, unrelated pairs median 0.41 and 99th percentile 0.63
+   (measured for ``retrieval.RetrievalConfig.min_sim``). ``min_sim`` = 0.70 sits between unrelated and same-label,
+   admits the look-alikes perception confuses (Cup/Mug 0.81), as CLIP's 0.21 admits near-synonyms, and matches
+   HitMem's floor, so the two methods are compared at the same semantic gate. Furniture lookups (``kind="carrier"``)
+   use ``carrier_min_sim`` = 0.93, HitMem's named-carrier floor, so "table" does not select a side table.
+3. Instances. A candidate needs a box for the controller: the best voxel (ties: lowest voxel key) is grown over
+   26-connected voxels whose similarity to the query also passes the threshold; the box of that cluster (plus half
+   a voxel) and its weighted mean position make the candidate. After a failed look its box is excluded for the
+   rest of the search (usually removal has already deleted those voxels).
+4. Obstacle map. Built from the depth image on every frame, subsampled every ``depth_stride`` = 8th pixel in both
+   directions (2500 rays at 400 x 400; at 2.5 m neighbouring rays are 8 cm apart, under the 0.1 m cell), kept as a
+   0.1 m sparse voxel grid of obstacle-band points (weight, last tick) so that it can be cleared like theirs. It is
+   cleared where a depth ray passes more than 0.1 m beyond a stored obstacle voxel (the band points are too sparse
+   to re-add every voxel each frame the way their dense add does). Explored cells are sticky.
+5. Reachable region seeds: every cell the camera has been in (plus a 0.15 m disc, their ``local_radius``).
+   Ties of the rounded score are broken by the distance to the ego's current cell (the public code measures to the
+   map origin, which looks accidental; the brief asks for the nearest), then by cell coordinates.
+   t_now is the current tick (their code uses the newest history in the candidate region).
+6. Termination. The public loop repeats until it finds the object; ours stops after ``max_explore`` = 20 places per
+   search, and a place already tried excludes the candidate cells within ``explore_exclude_m`` = 0.5 m (cells that
+   can never be seen, e.g. under furniture, would otherwise be chosen forever). The controller's 500-step limit
+   applies as for every method.
+7. Every query goes through the same pipeline: the memory first (re-read on every ``next()``, so an object seen
+   while exploring is picked up at once), then exploration places (kind "place", stage "explore"). ``source`` and
+   ``near`` are not used (DynaMem has no object relations).
+
+Spatial hash: voxel keys are kept sorted with the 16 x 16-voxel xy chunk in the high bits, so the voxels near the
+camera are a few contiguous key ranges (``_SparseVoxels.near``); per-frame work is vectorised numpy. Imports:
+numpy, scipy, ``hitmem_cli.perception`` (types, label phrasing), ``hitmem_cli.methods``; never ``hitmem_cli.sim``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import statistics
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from scipy import ndimage
+from scipy.spatial import cKDTree
+
+from hitmem_cli.errors import HitmemError
+from hitmem_cli.methods.base import MemoryMethod, Search
+from hitmem_cli.methods.retrieval import Candidate
+from hitmem_cli.perception.embeddings import label_text
+from hitmem_cli.perception.types import Percept
+
+STAGE_SEMANTIC = "semantic"
+STAGE_EXPLORE = "explore"
+
+
+# ---------------------------------------------------------------------------------------------- shared helpers
+
+
+def config_from_params(config_cls, params: dict[str, Any] | None, method: str):
+    """A frozen config dataclass from ``--set`` overrides; unknown names and non-numbers raise HitmemError."""
+    fields = {f.name: f for f in dataclasses.fields(config_cls)}
+    values: dict[str, Any] = {}
+    for key, value in dict(params or {}).items():
+        if key not in fields:
+            raise HitmemError(f"--set: unknown parameter '{key}' for {method} (known: {', '.join(sorted(fields))})")
+        default = fields[key].default
+        try:
+            if isinstance(default, bool):
+                if not isinstance(value, bool):
+                    raise ValueError
+                values[key] = value
+            elif isinstance(default, int):
+                if isinstance(value, bool) or float(value) != int(float(value)):
+                    raise ValueError
+                values[key] = int(float(value))
+            else:
+                if isinstance(value, bool):
+                    raise ValueError
+                values[key] = float(value)
+        except (TypeError, ValueError):
+            kind = "true or false" if isinstance(default, bool) else "an integer" if isinstance(default, int) \
+                else "a number"
+            raise HitmemError(f"--set: parameter '{key}' for {method} must be {kind}, got {value!r}") from None
+    try:
+        return config_cls(**values)
+    except ValueError as e:
+        raise HitmemError(f"--set: {method}: {e}") from None
+
+
+def project_to_image(points: np.ndarray, percept: Percept) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """World points (N, 3) -> (u, v, z-depth, in_image) for the percept's camera and depth image.
+
+    Camera frame: x right, y up, looking along -z; pixel (u, v) is the one whose centre back-projects near the
+    point (``u = floor(fx x / d + cx)``, ``v = floor(cy - fy y / d)``). ``in_image``: in front (d > 0.01 m) and
+    inside the image; u and v are clipped to the image so they can index it either way."""
+    P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    R = np.asarray(percept.cam_rot, dtype=np.float64).reshape(3, 3)
+    q = (P - np.asarray(percept.cam_pos, dtype=np.float64).reshape(1, 3)) @ R  # rows: R^T (p - c)
+    d = -q[:, 2]
+    K = np.asarray(percept.intrinsics, dtype=np.float64)
+    h, w = percept.depth.shape
+    front = d > 0.01
+    with np.errstate(divide="ignore", invalid="ignore"):
+        uf = np.where(front, K[0, 0] * q[:, 0] / np.where(front, d, 1.0) + K[0, 2], -1.0)
+        vf = np.where(front, K[1, 2] - K[1, 1] * q[:, 1] / np.where(front, d, 1.0), -1.0)
+    inside = front & (uf >= 0) & (uf < w) & (vf >= 0) & (vf < h)
+    u = np.clip(np.floor(uf), 0, w - 1).astype(np.int64)
+    v = np.clip(np.floor(vf), 0, h - 1).astype(np.int64)
+    return u, v, d, inside
+
+
+def camera_depth(points: np.ndarray, percept: Percept) -> np.ndarray:
+    """z-depth (m, along the optical axis) of world points (N, 3) in the percept's camera."""
+    R = np.asarray(percept.cam_rot, dtype=np.float64).reshape(3, 3)
+    c = np.asarray(percept.cam_pos, dtype=np.float64).reshape(1, 3)
+    return -((np.asarray(points, dtype=np.float64).reshape(-1, 3) - c) @ R[:, 2])
+
+
+def _sigmoid(x):
+    with np.errstate(over="ignore"):
+        return 1.0 / (1.0 + np.exp(-np.asarray(x, dtype=np.float64)))
+
+
+# ---------------------------------------------------------------------------------------------- the voxel grid
+
+_OFF = 1 << 15  # voxel index offset: indices in [-32768, 32767] (1.6 km at 0.05 m)
+_MAXI = (1 << 16) - 1
+_CI, _CJ, _IL, _JL = 36, 24, 20, 16  # bit positions: chunk i, chunk j, i within chunk, j within chunk; k in 0-15
+_NEIGHBOURS = np.array([(a, b, c) for a in (-1, 0, 1) for b in (-1, 0, 1) for c in (-1, 0, 1)
+                        if (a, b, c) != (0, 0, 0)], dtype=np.int64)
+
+
+def _encode(ijk: np.ndarray) -> np.ndarray:
+    """Voxel indices (N, 3) -> int64 keys, chunk-major: (i >> 4, j >> 4) in the high bits (the spatial hash)."""
+    i = np.clip(ijk[:, 0] + _OFF, 0, _MAXI)
+    j = np.clip(ijk[:, 1] + _OFF, 0, _MAXI)
+    k = np.clip(ijk[:, 2] + _OFF, 0, _MAXI)
+    return ((i >> 4) << _CI) | ((j >> 4) << _CJ) | ((i & 15) << _IL) | ((j & 15) << _JL) | k
+
+
+class _SparseVoxels:
+    """A sparse voxel grid: per voxel mean position (3,), weight (points fused), latest tick, indices (3,) and
+    optionally a mean feature (D,). Keys are kept sorted (``keys``, with ``slot`` the row of each key in the
+    per-voxel arrays, which never move: deleting frees rows, adding reuses them)."""
+
+    def __init__(self, voxel_m: float, feature_dim: int = 0, capacity: int = 1024):
+        self.voxel_m = float(voxel_m)
+        self.dim = int(feature_dim)
+        self.keys = np.empty(0, np.int64)
+        self.slot = np.empty(0, np.int64)
+        self.pos = np.zeros((capacity, 3))
+        self.weight = np.zeros(capacity)
+        self.last = np.zeros(capacity, np.int64)
+        self.ijk = np.zeros((capacity, 3), np.int64)
+        self.feat = np.zeros((capacity, self.dim), np.float32) if self.dim else None
+        self._top = 0  # rows [0, _top) have been used
+        self._free = np.empty(0, np.int64)
+        self.removed = 0  # voxels deleted so far
+
+    def __len__(self) -> int:
+        return len(self.keys)
+
+    def _alloc(self, n: int) -> np.ndarray:
+        take = self._free[:n]
+        self._free = self._free[n:]
+        m = n - len(take)
+        if self._top + m > len(self.weight):
+            cap = max(2 * len(self.weight), self._top + m)
+            for name in ("pos", "weight", "last", "ijk") + (("feat",) if self.dim else ()):
+                old = getattr(self, name)
+                new = np.zeros((cap,) + old.shape[1:], old.dtype)
+                new[: self._top] = old[: self._top]
+                setattr(self, name, new)
+        fresh = np.arange(self._top, self._top + m, dtype=np.int64)
+        self._top += m
+        return np.concatenate([take, fresh])
+
+    def lookup(self, keys: np.ndarray) -> np.ndarray:
+        """Rows of the given keys (-1 where absent)."""
+        if len(self.keys) == 0:
+            return np.full(len(keys), -1, np.int64)
+        i = np.minimum(np.searchsorted(self.keys, keys), len(self.keys) - 1)
+        return np.where(self.keys[i] == keys, self.slot[i], -1)
+
+    def add(self, points: np.ndarray, tick: int, group: np.ndarray | None = None,
+            group_feats: np.ndarray | None = None) -> None:
+        """Fuse points (N, 3); with features, ``group[n]`` indexes the row of ``group_feats`` (G, D) point n carries.
+        Per voxel: mean position and mean feature weighted by point counts, weight += count, last = tick."""
+        if len(points) == 0:
+            return
+        ijk = np.floor(points / self.voxel_m).astype(np.int64)
+        uk, first, inv, cnt = np.unique(_encode(ijk), return_index=True, return_inverse=True, return_counts=True)
+        inv = inv.ravel()
+        psum = np.stack([np.bincount(inv, weights=points[:, d], minlength=len(uk)) for d in range(3)], axis=1)
+        fsum = None
+        if self.dim:
+            ng = len(group_feats)
+            C = np.bincount(inv * ng + group, minlength=len(uk) * ng).reshape(len(uk), ng)
+            fsum = C @ np.asarray(group_feats, dtype=np.float64)
+        rows = self.lookup(uk)
+        old = rows >= 0
+        if old.any():
+            r = rows[old]
+            w = self.weight[r]
+            n = cnt[old].astype(np.float64)
+            self.pos[r] = (w[:, None] * self.pos[r] + psum[old]) / (w + n)[:, None]
+            if self.dim:
+                self.feat[r] = ((w[:, None] * self.feat[r] + fsum[old]) / (w + n)[:, None]).astype(np.float32)
+            self.weight[r] = w + n
+            self.last[r] = tick
+        new = ~old
+        if new.any():
+            nk = uk[new]
+            r = self._alloc(len(nk))
+            self.pos[r] = psum[new] / cnt[new, None]
+            if self.dim:
+                self.feat[r] = (fsum[new] / cnt[new, None]).astype(np.float32)
+            self.weight[r] = cnt[new]
+            self.last[r] = tick
+            self.ijk[r] = ijk[first[new]]
+            at = np.searchsorted(self.keys, nk)
+            self.keys = np.insert(self.keys, at, nk)
+            self.slot = np.insert(self.slot, at, r)
+
+    def remove_at(self, idx: np.ndarray) -> None:
+        """Delete the voxels at sorted positions ``idx``."""
+        if len(idx) == 0:
+            return
+        keep = np.ones(len(self.keys), bool)
+        keep[idx] = False
+        rows = self.slot[~keep]
+        self.weight[rows] = 0.0
+        self._free = np.concatenate([self._free, rows])
+        self.keys, self.slot = self.keys[keep], self.slot[keep]
+        self.removed += int(len(rows))
+
+    def near(self, center: np.ndarray, radius_m: float) -> np.ndarray:
+        """Sorted positions of the voxels whose xy chunk meets the square of half-size radius around center."""
+        if len(self.keys) == 0:
+            return np.empty(0, np.int64)
+        lo = np.floor((np.asarray(center[:2], float) - radius_m) / self.voxel_m).astype(np.int64) + _OFF
+        hi = np.floor((np.asarray(center[:2], float) + radius_m) / self.voxel_m).astype(np.int64) + _OFF
+        (ci0, cj0), (ci1, cj1) = np.clip(lo, 0, _MAXI) >> 4, np.clip(hi, 0, _MAXI) >> 4
+        ci = np.arange(ci0, ci1 + 1, dtype=np.int64)
+        a = np.searchsorted(self.keys, (ci << _CI) | (cj0 << _CJ))
+        b = np.searchsorted(self.keys, (ci << _CI) | ((cj1 + 1) << _CJ))
+        return np.concatenate([np.arange(x, y) for x, y in zip(a, b, strict=True)]) if len(ci) else a[:0]
+
+    def neighbours(self, rows: np.ndarray) -> np.ndarray:
+        """Rows of the stored 26-neighbours of the given rows (unique, sorted)."""
+        nb = (self.ijk[rows][:, None, :] + _NEIGHBOURS[None]).reshape(-1, 3)
+        out = self.lookup(_encode(nb))
+        return np.unique(out[out >= 0])
+
+
+class _Grid2D:
+    """Dense, growing 2-D boolean layers over cells of ``cell_m`` (explored, visited)."""
+
+    def __init__(self, cell_m: float, pad: int = 16):
+        self.cell_m, self.pad = float(cell_m), int(pad)
+        self.origin = np.zeros(2, np.int64)  # cell index of [0, 0]
+        self.explored = np.zeros((0, 0), bool)
+        self.visited = np.zeros((0, 0), bool)
+
+    def cells(self, xy: np.ndarray) -> np.ndarray:
+        return np.floor(np.asarray(xy, float).reshape(-1, 2) / self.cell_m).astype(np.int64)
+
+    def _ensure(self, cells: np.ndarray) -> None:
+        lo, hi = cells.min(axis=0), cells.max(axis=0)
+        shape = np.array(self.explored.shape, np.int64)
+        if self.explored.size and np.all(lo >= self.origin) and np.all(hi < self.origin + shape):
+            return
+        new_lo = np.minimum(lo - self.pad, self.origin) if self.explored.size else lo - self.pad
+        new_hi = np.maximum(hi + self.pad + 1, self.origin + shape) if self.explored.size else hi + self.pad + 1
+        size = tuple(int(s) for s in new_hi - new_lo)
+        off = self.origin - new_lo
+        for name in ("explored", "visited"):
+            old = getattr(self, name)
+            new = np.zeros(size, bool)
+            if old.size:
+                new[off[0]: off[0] + old.shape[0], off[1]: off[1] + old.shape[1]] = old
+            setattr(self, name, new)
+        self.origin = new_lo
+
+    def mark(self, layer: str, cells: np.ndarray) -> None:
+        if len(cells) == 0:
+            return
+        self._ensure(cells)
+        getattr(self, layer)[cells[:, 0] - self.origin[0], cells[:, 1] - self.origin[1]] = True
+
+
+# ---------------------------------------------------------------------------------------------- the method
+
+
+@dataclass(frozen=True)
+class DynaMemConfig:
+    """DynaMem's knobs (``--set name=value``); the module docstring gives the reasons."""
+
+    voxel_m: float = 0.05  # semantic voxel size (public code: 0.05)
+    min_depth_m: float = 0.25  # only points at camera depth in [min, max] are added (public code: 0.25-2.5)
+    max_depth_m: float = 2.5
+    remove_max_depth_m: float = 2.5  # removal: voxels farther than this from the camera are kept
+    occlusion_tol_m: float = 0.1  # removal: occluded when the depth image is nearer than the voxel by more
+    remove_radius_m: float = 0.1  # removal: "there" = a detection point of a similar feature this close
+    remove_feature_sim: float = 0.7  # removal: cosine for "a similar feature"
+    min_sim: float = 0.7  # query: accept the best voxel if its cosine to the query is above this (CLIP's 0.21)
+    carrier_min_sim: float = 0.93  # furniture lookups: HitMem's named-carrier floor
+    cluster_max_voxels: int = 20000  # region growing of a candidate stops here
+    cell_m: float = 0.1  # obstacle map cell (public code: 0.1)
+    obs_min_height_m: float = 0.1  # obstacle band (public code: 0.1-1.8 m)
+    obs_max_height_m: float = 1.8
+    obs_min_points: int = 1  # a column with at least this weight of band points is an obstacle
+    depth_stride: int = 8  # obstacle map: every n-th depth pixel in u and v
+    history_filter: int = 7  # max filter over the last-seen map (public code: 7 cells)
+    time_smooth: float = 0.1  # score = sigmoid(time_smooth * ((t_now - t_last) - time_threshold))
+    time_threshold: float = 10.0
+    visited_radius_m: float = 0.15  # the robot's own footprint marks explored, reachable-seed cells
+    place_z_m: float = 0.5  # an exploration place is a box of +-place_half_m around (x, y, place_z_m)
+    place_half_m: float = 0.25
+    explore_exclude_m: float = 0.5  # candidate cells this close to a place already tried are skipped
+    max_explore: int = 20  # exploration places per search
+
+    def __post_init__(self):
+        for name in ("voxel_m", "cell_m", "max_depth_m", "remove_max_depth_m", "remove_radius_m", "place_half_m"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"{name} must be > 0, got {getattr(self, name)}")
+        if not 0 <= self.min_depth_m < self.max_depth_m:
+            raise ValueError("min_depth_m must be in [0, max_depth_m)")
+        if self.depth_stride < 1 or self.history_filter < 1 or self.max_explore < 0 or self.cluster_max_voxels < 1:
+            raise ValueError("depth_stride, history_filter, cluster_max_voxels must be >= 1, max_explore >= 0")
+
+
+class DynaMem(MemoryMethod):
+    """DynaMem: a voxel semantic memory cleared by every new view, with time-based lost-object exploration."""
+
+    name = "dynamem"
+
+    def __init__(self, encoder, params: dict[str, Any] | None = None):
+        self.encoder = encoder
+        self.config = cfg = config_from_params(DynaMemConfig, params, self.name)
+        self.semantic: _SparseVoxels | None = None  # created on the first detection (feature size from it)
+        self.obstacles = _SparseVoxels(cfg.cell_m)
+        self.grid = _Grid2D(cfg.cell_m)
+        self.now = 0
+        self.cam_xy = np.zeros(2)
+        self.frames = 0
+        self._ms: list[float] = []
+
+    # ---- per frame -------------------------------------------------------------------------------------------
+
+    def observe(self, percept: Percept, phase: str) -> None:
+        t0 = time.perf_counter()
+        cfg = self.config
+        self.frames += 1
+        self.now = max(self.now, int(percept.tick))
+        cam = np.asarray(percept.cam_pos, dtype=np.float64)
+        self.cam_xy = cam[:2].copy()
+        r = cfg.visited_radius_m
+        disc = np.array([(dx, dy) for dx in (-r, 0.0, r) for dy in (-r, 0.0, r) if math.hypot(dx, dy) <= r + 1e-9])
+        cells = np.unique(self.grid.cells(cam[:2] + disc), axis=0)
+        self.grid.mark("visited", cells)
+        self.grid.mark("explored", cells)
+        has_depth = percept.depth is not None and percept.intrinsics is not None
+        pts, grp, emb = self._detection_points(percept)
+        if has_depth and self.semantic is not None and len(self.semantic):
+            self._remove_unseen(percept, pts, grp, emb)
+        if len(pts):
+            d = camera_depth(pts, percept)
+            keep = (d >= cfg.min_depth_m) & (d <= cfg.max_depth_m)
+            if keep.any():
+                if self.semantic is None:
+                    self.semantic = _SparseVoxels(cfg.voxel_m, emb.shape[1])
+                self.semantic.add(pts[keep], self.now, grp[keep], emb)
+        if has_depth:
+            self._update_obstacles(percept)
+        self._ms.append((time.perf_counter() - t0) * 1000.0)
+
+    @staticmethod
+    def _detection_points(percept: Percept) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        dets = [d for d in percept.detections if len(d.points)]
+        if not dets:
+            return np.zeros((0, 3)), np.zeros(0, np.int64), np.zeros((0, 0))
+        pts = np.concatenate([np.asarray(d.points, dtype=np.float64).reshape(-1, 3) for d in dets])
+        grp = np.repeat(np.arange(len(dets)), [len(d.points) for d in dets])
+        emb = np.stack([np.asarray(d.embedding, dtype=np.float64) for d in dets])
+        return pts, grp, emb
+
+    def _remove_unseen(self, percept: Percept, pts: np.ndarray, grp: np.ndarray, emb: np.ndarray) -> None:
+        """clear_points: delete the voxels this view should see but does not (adaptation 1)."""
+        cfg, sem = self.config, self.semantic
+        idx = sem.near(percept.cam_pos, cfg.remove_max_depth_m + cfg.voxel_m)
+        if len(idx) == 0:
+            return
+        rows = sem.slot[idx]
+        u, v, d, ok = project_to_image(sem.pos[rows], percept)
+        ok &= d <= cfg.remove_max_depth_m
+        D = np.asarray(percept.depth, dtype=np.float64)[v, u]
+        ok &= (D >= 0.01) & (D >= d - cfg.occlusion_tol_m)
+        cand = np.flatnonzero(ok)
+        if len(cand) == 0:
+            return
+        present = np.zeros(len(cand), bool)
+        if len(pts):
+            near = camera_depth(pts, percept) <= cfg.remove_max_depth_m + cfg.remove_radius_m
+            if near.any():
+                p, g = pts[near], grp[near]
+                k = min(8, len(p))
+                dist, nn = cKDTree(p, balanced_tree=False, compact_nodes=False).query(
+                    sem.pos[rows[cand]], k=k, distance_upper_bound=cfg.remove_radius_m)
+                dist, nn = dist.reshape(len(cand), k), nn.reshape(len(cand), k)
+                found = np.isfinite(dist)
+                F = sem.feat[rows[cand]].astype(np.float64)
+                F /= np.maximum(np.linalg.norm(F, axis=1, keepdims=True), 1e-12)
+                S = F @ emb.T  # (candidates, detections)
+                gi = g[np.where(found, nn, 0)]
+                sim = np.take_along_axis(S, gi, axis=1)
+                present = (found & (sim >= cfg.remove_feature_sim)).any(axis=1)
+        sem.remove_at(idx[cand[~present]])
+
+    def _update_obstacles(self, percept: Percept) -> None:
+        """The 0.1 m obstacle map from a depth subsample: clear what rays pass through, add band points."""
+        cfg, obs = self.config, self.obstacles
+        depth = np.asarray(percept.depth, dtype=np.float64)
+        if len(obs):
+            idx = obs.near(percept.cam_pos, cfg.max_depth_m + cfg.cell_m)
+            if len(idx):
+                u, v, d, ok = project_to_image(obs.pos[obs.slot[idx]], percept)
+                D = depth[v, u]
+                through = ok & (d <= cfg.max_depth_m) & (D >= 0.01) & (D > d + cfg.occlusion_tol_m)
+                obs.remove_at(idx[through])
+        s = cfg.depth_stride
+        h, w = depth.shape
+        vv, uu = np.mgrid[s // 2: h: s, s // 2: w: s]
+        d = depth[vv, uu].ravel()
+        ok = (d >= cfg.min_depth_m) & (d <= cfg.max_depth_m)
+        if not ok.any():
+            return
+        K = np.asarray(percept.intrinsics, dtype=np.float64)
+        d, uu, vv = d[ok], uu.ravel()[ok], vv.ravel()[ok]
+        cam = np.stack([(uu + 0.5 - K[0, 2]) * d / K[0, 0], -(vv + 0.5 - K[1, 2]) * d / K[1, 1], -d], axis=1)
+        world = cam @ np.asarray(percept.cam_rot, dtype=np.float64).T + np.asarray(percept.cam_pos, float)
+        z = world[:, 2]
+        low = z < cfg.obs_max_height_m
+        self.grid.mark("explored", np.unique(self.grid.cells(world[low, :2]), axis=0))
+        band = (z >= cfg.obs_min_height_m) & low
+        obs.add(world[band], self.now)
+
+    # ---- the 2-D map and the exploration places ----------------------------------------------------------------
+
+    def exploration_map(self) -> dict[str, Any]:
+        """The lost-object search's view of the map: arrays over one window of cells (index [i, j] is cell
+        origin + (i, j)): obstacle, explored, reachable, edge (candidate cells), history (-1: never seen, after the
+        max filter), score (rounded up to 0.01; NaN off the edge)."""
+        cfg, grid, obs = self.config, self.grid, self.obstacles
+        rows = obs.slot
+        ij = obs.ijk[rows][:, :2]
+        lo = grid.origin.copy()
+        hi = grid.origin + np.array(grid.explored.shape)
+        if len(ij):
+            lo, hi = np.minimum(lo, ij.min(axis=0) - 2), np.maximum(hi, ij.max(axis=0) + 3)
+        shape = tuple(int(x) for x in hi - lo)
+        explored = np.zeros(shape, bool)
+        visited = np.zeros(shape, bool)
+        o = grid.origin - lo
+        gs = grid.explored.shape
+        explored[o[0]: o[0] + gs[0], o[1]: o[1] + gs[1]] = grid.explored
+        visited[o[0]: o[0] + gs[0], o[1]: o[1] + gs[1]] = grid.visited
+        weight = np.zeros(shape)
+        history = np.full(shape, -1, np.int64)
+        if len(ij):
+            ii, jj = ij[:, 0] - lo[0], ij[:, 1] - lo[1]
+            np.add.at(weight, (ii, jj), obs.weight[rows])
+            np.maximum.at(history, (ii, jj), obs.last[rows])
+        obstacle = weight >= max(cfg.obs_min_points, 1e-9)
+        explored |= obstacle
+        navigable = explored & ~obstacle
+        eight = np.ones((3, 3), bool)
+        labels, _ = ndimage.label(navigable, structure=eight)
+        seeds = np.unique(labels[visited & navigable])
+        seeds = seeds[seeds > 0]
+        if len(seeds) == 0 and navigable.any():  # the camera never stood on a free cell: the nearest free one
+            free = np.argwhere(navigable)
+            here = np.floor(self.cam_xy / cfg.cell_m).astype(np.int64) - lo
+            near = free[np.lexsort((free[:, 1], free[:, 0], np.hypot(*(free - here).T)))[0]]
+            seeds = np.array([labels[near[0], near[1]]])
+        reachable = np.isin(labels, seeds) & (labels > 0)
+        edge = ndimage.binary_dilation(reachable, structure=eight) & ~reachable
+        soft = ndimage.maximum_filter(history, size=cfg.history_filter, mode="constant", cval=-1)
+        age = (self.now - soft).astype(np.float64)
+        score = np.where(soft < 0, 1.0, _sigmoid(cfg.time_smooth * (age - cfg.time_threshold)))
+        score = np.ceil(np.round(score * 100.0, 9)) / 100.0
+        return {"origin": lo, "cell_m": cfg.cell_m, "obstacle": obstacle, "explored": explored,
+                "reachable": reachable, "edge": edge, "history": soft, "score": np.where(edge, score, np.nan)}
+
+    def exploration_places(self, exclude_xy: list[np.ndarray] | None = None, limit: int | None = None) -> list[dict]:
+        """Candidate cells best first: rounded score descending, then distance to the ego, then x, then y. Each:
+        {"xy": (2,), "score", "history" (-1 never seen), "distance_m"}. Cells within explore_exclude_m of an
+        ``exclude_xy`` point are left out."""
+        cfg = self.config
+        m = self.exploration_map()
+        cells = np.argwhere(m["edge"])
+        if len(cells) == 0:
+            return []
+        xy = (cells + m["origin"] + 0.5) * cfg.cell_m
+        if exclude_xy:
+            ex = np.asarray(exclude_xy, float).reshape(-1, 2)
+            far = np.min(np.linalg.norm(xy[:, None, :] - ex[None], axis=2), axis=1) > cfg.explore_exclude_m
+            cells, xy = cells[far], xy[far]
+        if len(cells) == 0:
+            return []
+        score = m["score"][cells[:, 0], cells[:, 1]]
+        dist = np.round(np.linalg.norm(xy - self.cam_xy, axis=1), 9)
+        order = np.lexsort((cells[:, 1], cells[:, 0], dist, -score))
+        if limit is not None:
+            order = order[:limit]
+        return [{"xy": xy[k], "score": float(score[k]), "history": int(m["history"][cells[k, 0], cells[k, 1]]),
+                 "distance_m": float(dist[k]), "cell": (int(cells[k, 0] + m["origin"][0]),
+                                                        int(cells[k, 1] + m["origin"][1]))} for k in order]
+
+    def place_candidate(self, place: dict, label: str) -> Candidate:
+        cfg = self.config
+        x, y = (float(c) for c in place["xy"])
+        c = np.array([x, y, cfg.place_z_m])
+        h = cfg.place_half_m
+        ci, cj = place["cell"]
+        node_id = (ci + _OFF) * (1 << 16) + (cj + _OFF)
+        return Candidate(kind="place", node_id=int(node_id), label=label, position=c, bbox_min=c - h, bbox_max=c + h,
+                         score=place["score"], stage=STAGE_EXPLORE)
+
+    # ---- the memory query ----------------------------------------------------------------------------------------
+
+    def query(self, query: np.ndarray, min_sim: float, exclude: list[tuple[np.ndarray, np.ndarray]] = ()):
+        """The best voxel above ``min_sim`` (outside the ``exclude`` boxes) grown into its cluster:
+        (seed key, similarity, rows of the cluster) or None."""
+        sem = self.semantic
+        if sem is None or len(sem) == 0:
+            return None
+        rows = sem.slot
+        F = sem.feat[rows].astype(np.float64)
+        sims = (F @ np.asarray(query, np.float64)) / np.maximum(np.linalg.norm(F, axis=1), 1e-12)
+        P = sem.pos[rows]
+        allowed = np.ones(len(rows), bool)
+        for lo, hi in exclude:
+            allowed &= ~np.all((P >= lo) & (P <= hi), axis=1)
+        ok = allowed & (sims > min_sim)
+        if not ok.any():
+            return None
+        best = int(np.flatnonzero(ok)[np.argmax(sims[ok])])  # first max: the lowest key among ties
+        good = np.zeros(sem._top, bool)
+        good[rows[ok]] = True
+        sim_of = np.zeros(sem._top)
+        sim_of[rows] = sims
+        cluster = np.array([rows[best]])
+        seen = np.zeros(sem._top, bool)
+        seen[cluster] = True
+        frontier = cluster
+        while len(frontier) and len(cluster) < self.config.cluster_max_voxels:
+            nb = sem.neighbours(frontier)
+            nb = nb[good[nb] & ~seen[nb]]
+            seen[nb] = True
+            cluster = np.concatenate([cluster, nb])
+            frontier = nb
+        return int(sem.keys[best]), float(sims[best]), cluster[: self.config.cluster_max_voxels]
+
+    def object_candidate(self, query: np.ndarray, category: str, kind: str, min_sim: float,
+                         exclude: list[tuple[np.ndarray, np.ndarray]] = ()) -> Candidate | None:
+        hit = self.query(query, min_sim, exclude)
+        if hit is None:
+            return None
+        key, sim, rows = hit
+        sem = self.semantic
+        P, w = sem.pos[rows], sem.weight[rows]
+        half = sem.voxel_m / 2
+        return Candidate(kind=kind, node_id=key, label=category, position=(P * w[:, None]).sum(0) / w.sum(),
+                         bbox_min=P.min(axis=0) - half, bbox_max=P.max(axis=0) + half, score=sim, stage=STAGE_SEMANTIC,
+                         sim=sim)
+
+    def search(self, category: str, *, kind: str = "object", source: str | None = None,
+               near: str | None = None) -> Search:
+        return DynaMemSearch(self, category, kind=kind)
+
+    def stats(self) -> dict[str, Any]:
+        sem = self.semantic
+        return {"memory_voxels": len(sem) if sem is not None else 0,
+                "removed_voxels": sem.removed if sem is not None else 0,
+                "obstacle_voxels": len(self.obstacles), "explored_cells": int(self.grid.explored.sum())}
+
+    def timing(self) -> dict[str, float]:
+        ms = self._ms
+        return {"memory_update_ms_median": round(statistics.median(ms), 2) if ms else 0.0}
+
+
+class DynaMemSearch(Search):
+    """One target: the memory's best cluster while there is one (re-read on every call), else the next
+    exploration place; a failed look excludes that cluster's box or that place's surroundings."""
+
+    def __init__(self, method: DynaMem, category: str, *, kind: str = "object"):
+        self.method, self.category = method, category
+        self.kind = "carrier" if kind == "carrier" else "object"
+        cfg = method.config
+        self.min_sim = cfg.carrier_min_sim if self.kind == "carrier" else cfg.min_sim
+        self.query = np.asarray(method.encoder.encode([label_text(category)])[0], dtype=np.float64)
+        self.attempts: list[dict[str, Any]] = []
+        self.tried_boxes: list[tuple[np.ndarray, np.ndarray]] = []
+        self.tried_places: list[np.ndarray] = []
+        self.relocation_started = False
+        self.relocation_trigger: str | None = None
+        self.relocation_found = False
+        self.done = False
+
+    def next(self) -> Candidate | None:
+        if self.done:
+            return None
+        m = self.method
+        c = m.object_candidate(self.query, self.category, self.kind, self.min_sim, self.tried_boxes)
+        if c is not None:
+            return c
+        if len(self.tried_places) >= m.config.max_explore:
+            return None
+        places = m.exploration_places(self.tried_places, limit=1)
+        if not places:
+            return None
+        if not self.relocation_started:
+            self.relocation_started = True
+            self.relocation_trigger = "conflict" if self.tried_boxes else "no_candidate"
+        return m.place_candidate(places[0], self.category)
+
+    def report(self, candidate: Candidate, found: bool) -> None:
+        if self.done:
+            raise RuntimeError("the search is over (the target was found)")
+        self.attempts.append({"stage": candidate.stage, "kind": candidate.kind, "label": candidate.label,
+                              "node_id": int(candidate.node_id), "found": bool(found)})
+        if found:
+            self.done = True
+            self.relocation_found = self.relocation_started
+            return
+        if candidate.kind == "place":
+            self.tried_places.append(np.asarray(candidate.position[:2], dtype=np.float64))
+        else:
+            pad = self.method.config.voxel_m
+            self.tried_boxes.append((np.asarray(candidate.bbox_min) - pad, np.asarray(candidate.bbox_max) + pad))
+
+    def record(self) -> dict[str, Any]:
+        return {"target": self.category, "kind": self.kind, "attempts": [dict(a) for a in self.attempts],
+                "found": self.done, "relocation_started": self.relocation_started,
+                "relocation_trigger": self.relocation_trigger, "relocation_found": self.relocation_found,
+                "explore_places": len(self.tried_places)}

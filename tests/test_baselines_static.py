@@ -304,6 +304,27 @@ def test_delta_label_match_is_exact_and_class_is_the_majority(enc):
 
 
 @pytest.mark.parametrize("cls", [ConceptGraphs, Delta])
+def test_carrier_search_orders_equal_matches_by_the_named_landmark(enc, cls):
+    m = cls(enc)
+    for t in range(1, 4):  # two side tables; the floor lamp stands by the second one
+        see(m, enc, t, [("SideTable", table(cx=0.0, w=0.5, d=0.5, h=0.6)), ("SideTable", table(cx=3.0, w=0.5, d=0.5,
+                                                                                               h=0.6)),
+                        ("FloorLamp", table(cx=3.6, w=0.3, d=0.3, h=1.5))])
+    ids = [c.node_id for c in drain(m.search("SideTable", kind="carrier"))]
+    near = [c.node_id for c in drain(m.search("SideTable", kind="carrier", near="FloorLamp"))]
+    assert len(ids) == 2 and near == ids[::-1]  # by id / by cosine, then nearest the lamp first
+    off = cls(enc, {"use_near": False})
+    for t in range(1, 4):
+        see(off, enc, t, [("SideTable", table(cx=0.0, w=0.5, d=0.5, h=0.6)), ("SideTable", table(cx=3.0, w=0.5,
+                                                                                                 d=0.5, h=0.6)),
+                          ("FloorLamp", table(cx=3.6, w=0.3, d=0.3, h=1.5))])
+    assert [c.node_id for c in drain(off.search("SideTable", kind="carrier", near="FloorLamp"))] == ids
+    # object searches ignore the landmark
+    assert m.search("FloorLamp", near="SideTable").next().label == "FloorLamp"
+
+
+
+@pytest.mark.parametrize("cls", [ConceptGraphs, Delta])
 def test_unknown_or_bad_params_are_rejected(enc, cls):
     with pytest.raises(HitmemError, match=rf"--set: unknown parameter 'x' for {cls.name} \(known: "):
         cls(enc, {"x": 1})

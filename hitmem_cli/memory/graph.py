@@ -93,7 +93,8 @@ class MemoryConfig:
     bwd_margin_m: float = 0.15  # detection region growth for the backward score
     bwd_visibility: bool = True  # node points occluded by this frame's detections do not count against a match
     fov_deg: float | None = 90.0  # camera field of view (square image); node points outside it do not count
-    #                               either (None: no frustum test). Percept has no intrinsics; DESIGN: 90 deg.
+    #                               either (None: no frustum test). Taken from the percept's intrinsics when
+    #                               it has them; this value is for percepts without (synthetic ones).
     icp_refine: str = "ambiguous"  # "ambiguous" | "always" | "never" (see fusion.py)
     icp_max_iter: int = 15
     icp_novel: float = 0.1  # identity matches adding more new points than this fraction get ICP-aligned first
@@ -341,7 +342,7 @@ class HierarchicalMemory:
             cfg.voxel_m,
             cfg.match_eps_m,
             cam_rot=percept.cam_rot,
-            fov_deg=cfg.fov_deg,
+            fov_deg=self._fov(percept),
             occlusion=cfg.bwd_visibility,
         )
 
@@ -399,6 +400,14 @@ class HierarchicalMemory:
             self._version += 1
         st.ms = (time.perf_counter() - t0) * 1e3
         return st
+
+    def _fov(self, percept: Percept) -> float | None:
+        """The frame's horizontal field of view: from its intrinsics when it has them, else ``fov_deg``."""
+        K = getattr(percept, "intrinsics", None)
+        if self.config.fov_deg is None or K is None:
+            return self.config.fov_deg
+        K = np.asarray(K, dtype=np.float64)
+        return float(np.degrees(2.0 * np.arctan2(K[0, 2], K[0, 0])))
 
     def _same_instance(self, node: Node, pts: np.ndarray, emb: np.ndarray) -> bool:
         """Another view of the same thing that ICP could not align: the same perceived label (cosine >=

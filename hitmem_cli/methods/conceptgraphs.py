@@ -57,12 +57,21 @@ What is adapted, and why
    offered once per search: one reported absent (or an object it was later merged into) is not offered again,
    although it stays in the map. No relocation strategy: when the ranked list is used up, ``next()`` is None.
 7. ``kind="carrier"`` runs the same query over all objects (candidates of kind "carrier", so the controller
-   scans and opens them). ``source`` and ``near`` are not used (the public query is a feature query with no
-   instruction context); the search record keeps them.
+   scans and opens them). ``source`` is not used (the public query is a feature query). ``near`` (a landmark the
+   instruction names: "the side table next to the floor lamp") is used as the planner on top of the map would use
+   it, and exactly as HitMem's furniture lookup does (``methods.hitmem.CarrierSearch``), so that the comparison
+   does not hinge on it: in carrier searches, the candidates within ``near_tie`` = 0.05 of the best cosine are
+   ordered by xy distance to the nearest queryable object whose cosine to the landmark's label is >=
+   ``near_min_sim`` = 0.9 (``use_near=false`` switches this off). Object searches ignore ``near``, as HitMem's do.
+   The search record keeps both.
 8. The map is updated on every frame of every phase ("explore", "execute", "manipulate"): ConceptGraphs is a
    mapping system; the paper calls it static because it never removes anything.
 9. A candidate's position is the mean of the object's points and its box the axis-aligned box of the points.
    Raw detections are not capped at ``obj_pcd_max_points`` (5000): perception's clouds are voxelised already.
+
+Cost: the per-detection DBSCAN is most of the mapping time, as the public config warns ("This operation is
+heavy"): measured 90-200 ms per frame (median) on the four smoke tasks' frames on this 2-core CPU, against ~20 ms for
+HitMem's update. ``--set dbscan_remove_noise=false`` skips it (not the public default).
 
 Imports: numpy, scipy, open3d (lazily, for DBSCAN), ``hitmem_cli.memory.fusion`` (voxel downsampling, KD-trees),
 ``hitmem_cli.perception`` (types, label phrasing). Never ``hitmem_cli.sim`` (the honesty rule; a test enforces it).
@@ -113,6 +122,9 @@ class ConceptGraphsConfig:
     merge_text_sim_thresh: float = 0.8
     obj_min_detections: int = 3
     min_sim: float = 0.70  # floor on the query cosine (docstring, 6)
+    use_near: bool = True  # the landmark tie-break of carrier searches (docstring, 7)
+    near_tie: float = 0.05  # carriers within this cosine of the best are ordered by distance to the landmark
+    near_min_sim: float = 0.9  # an object is the landmark when its cosine to the landmark's label is this high
 
     def __post_init__(self) -> None:
         if not self.downsample_voxel_size > 0 or not self.dbscan_eps > 0:
@@ -447,6 +459,8 @@ class ConceptGraphsSearch(Search):
             raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
         self.cg, self.category, self.kind, self.source, self.near = cg, category, kind, source, near
         self.query = _unit(cg.encoder.encode([label_text(category)])[0])
+        use_near = kind == "carrier" and near is not None and cg.config.use_near
+        self.near_query = _unit(cg.encoder.encode([label_text(near)])[0]) if use_near else None
         self.visited: set[int] = set()
         self.attempts: list[dict[str, Any]] = []
         self.done = False
@@ -458,9 +472,23 @@ class ConceptGraphsSearch(Search):
         ranked = self.cg.query(self.query, exclude=excl)
         if not ranked:
             return None
+        if self.near_query is not None:
+            ranked = self._near_first(ranked)
         o, s = ranked[0]
         return Candidate(kind=self.kind, node_id=o.id, label=o.label, position=o.centroid,
                          bbox_min=o.bbox_min.copy(), bbox_max=o.bbox_max.copy(), score=s, stage="semantic", sim=s)
+
+    def _near_first(self, ranked: list[tuple[MapObject, float]]) -> list[tuple[MapObject, float]]:
+        """The near-ties of the best, nearest the landmark first (docstring, 7); unchanged without a landmark."""
+        cfg = self.cg.config
+        marks = [o.centroid[:2] for o, s in self.cg.query(self.near_query) if s >= cfg.near_min_sim]
+        if not marks:
+            return ranked
+        m = np.array(marks)
+        best = ranked[0][1]
+        ties = [t for t in ranked if t[1] >= best - cfg.near_tie]
+        ties.sort(key=lambda t: (float(np.min(np.linalg.norm(m - t[0].centroid[:2], axis=1))), t[0].id))
+        return ties + [t for t in ranked if t[1] < best - cfg.near_tie]
 
     def report(self, candidate: Candidate, found: bool) -> None:
         if self.done:

@@ -36,17 +36,21 @@ What is adapted, and why
    project's shared planner and controller; what remains of it here is the pruning and the plan order. With a
    ``source`` whose pruning leaves nothing (the graph has the target only on other furniture), the pruning is
    dropped and all instances of the class are used (a pruned-empty problem would have no object to plan with).
-   Among several instances, the plan takes them by id (the order the graph lists them). ``near`` is not used.
-5. ``kind="carrier"`` searches (furniture: a Put receptacle, an Open target) are the same exact-label lookup
-   over the carrier instances and candidates of kind "carrier".
+   Among several instances, the plan takes them by id (the order the graph lists them).
+5. ``kind="carrier"`` searches (furniture: a Put receptacle, an Open target) are the same exact-label lookup,
+   with candidates of kind "carrier" (the controller scans and opens them). When the instruction names a landmark
+   (``near``: "the side table next to the floor lamp"), the instances are ordered by xy distance to the nearest
+   instance of the landmark's class, then by id: DELTA's LLM reads the graph's locations, and HitMem's furniture
+   lookup uses the landmark the same way (``methods.hitmem.CarrierSearch``), so the comparison does not hinge on
+   it (``use_near=false`` restores the plain id order). Object searches ignore ``near``, as HitMem's do.
 
 Imports: numpy, ``hitmem_cli.memory.fusion`` (voxel downsampling), ``hitmem_cli.vocabulary``, the method
-interface. Never ``hitmem_cli.sim`` (the honesty rule; a test enforces it).
+interface and the ``--set`` parser of ``methods.conceptgraphs``. Never ``hitmem_cli.sim`` (the honesty rule; a test
+enforces it).
 """
 
 from __future__ import annotations
 
-import dataclasses
 import time
 from collections import Counter
 from dataclasses import dataclass, field
@@ -54,9 +58,9 @@ from typing import Any
 
 import numpy as np
 
-from hitmem_cli.errors import HitmemError
 from hitmem_cli.memory.fusion import voxel_downsample
 from hitmem_cli.methods.base import MemoryMethod, Search
+from hitmem_cli.methods.conceptgraphs import config_from_params
 from hitmem_cli.methods.retrieval import Candidate
 from hitmem_cli.perception.types import Detection, Percept
 from hitmem_cli.vocabulary import CATEGORIES
@@ -73,6 +77,7 @@ class DeltaConfig:
     voxel_m: float = 0.025  # the union of an instance's points is voxelised at this
     parent_margin_m: float = 0.05  # a carrier's xy footprint is grown by this for the parent test
     parent_tol_m: float = 0.05  # vertical slack of the parent test ("top below the object's bottom")
+    use_near: bool = True  # carrier searches: instances nearest the named landmark first (docstring, 5)
 
     def __post_init__(self) -> None:
         if self.fuse_gap_m < 0 or self.parent_margin_m < 0 or self.parent_tol_m < 0:
@@ -81,22 +86,6 @@ class DeltaConfig:
             raise ValueError("same_place_iou must be in (0, 1]")
         if not self.voxel_m > 0:
             raise ValueError("voxel_m must be > 0")
-
-
-def config_from_params(cls, method: str, params: dict[str, Any] | None):
-    """A frozen config dataclass from ``--set`` overrides; unknown keys and non-numbers are HitmemErrors."""
-    fields = {f.name for f in dataclasses.fields(cls)}
-    kw: dict[str, Any] = {}
-    for key, value in dict(params or {}).items():
-        if key not in fields:
-            raise HitmemError(f"--set: unknown parameter '{key}' for {method} (known: {', '.join(sorted(fields))})")
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not np.isfinite(value):
-            raise HitmemError(f"--set: parameter '{key}' for {method} must be a number, got {value!r}")
-        kw[key] = float(value)
-    try:
-        return cls(**kw)
-    except ValueError as e:
-        raise HitmemError(f"--set: {e} (method {method})") from None
 
 
 def affordances(category: str) -> dict[str, Any]:
@@ -264,12 +253,20 @@ class Delta(MemoryMethod):
 
     # ---- planning ------------------------------------------------------------------------------------------
 
-    def plan(self, category: str, *, kind: str = "object", source: str | None = None) -> tuple[list[int], bool]:
+    def plan(self, category: str, *, kind: str = "object", source: str | None = None,
+             near: str | None = None) -> tuple[list[int], bool]:
         """The instance ids to try, in order, and whether the ``source`` pruning was applied."""
         if kind not in KINDS:
             raise ValueError(f"kind must be one of {KINDS}, got {kind!r}")
         matches = sorted(i.id for i in self.instances if i.cls == category)
-        if kind == "carrier" or source is None:
+        if kind == "carrier":
+            marks = [i.location[:2] for i in self.instances if near is not None and i.cls == near]
+            if marks and self.config.use_near:
+                m = np.array(marks)
+                gap = {i: float(np.min(np.linalg.norm(m - self.instance(i).location[:2], axis=1))) for i in matches}
+                matches.sort(key=lambda i: (gap[i], i))
+            return matches, False
+        if source is None:
             return matches, False
         par = self.parents()
         pruned = [i for i in matches if par[i] is not None and self.instance(par[i]).cls == source]
@@ -277,7 +274,7 @@ class Delta(MemoryMethod):
 
     def search(self, category: str, *, kind: str = "object", source: str | None = None,
                near: str | None = None) -> Search:
-        ids, pruned = self.plan(category, kind=kind, source=source)
+        ids, pruned = self.plan(category, kind=kind, source=source, near=near)
         return DeltaSearch(self, category, ids, kind=kind, source=source, near=near, pruned=pruned)
 
     def stats(self) -> dict[str, Any]:

@@ -172,21 +172,34 @@ def _encode(ijk: np.ndarray) -> np.ndarray:
     return ((i >> 4) << _CI) | ((j >> 4) << _CJ) | ((i & 15) << _IL) | ((j & 15) << _JL) | k
 
 
+def _group(points: np.ndarray, voxel_m: float, tag: np.ndarray | None = None, n_tags: int = 1):
+    """Points (N, 3) grouped by (voxel, tag): (keys, ijk, position sums, counts, tags), one row per group."""
+    ijk = np.floor(points / voxel_m).astype(np.int64)
+    key = _encode(ijk)
+    code = key if tag is None else key * n_tags + tag
+    _, first, inv, cnt = np.unique(code, return_index=True, return_inverse=True, return_counts=True)
+    inv = inv.ravel()
+    psum = np.stack([np.bincount(inv, weights=points[:, d], minlength=len(cnt)) for d in range(3)], axis=1)
+    return key[first], ijk[first], psum, cnt, (None if tag is None else tag[first])
+
+
 class _SparseVoxels:
     """A sparse voxel grid: per voxel mean position (3,), weight (points fused), latest tick, indices (3,) and
-    optionally a mean feature (D,). Keys are kept sorted (``keys``, with ``slot`` the row of each key in the
+    optionally ``slots`` feature slots (atom id, weight): the voxel's mean feature is sum_k w_k A[atom_k] / sum_k w_k
+    over the method's atom table A. Keys are kept sorted (``keys``, with ``slot`` the row of each key in the
     per-voxel arrays, which never move: deleting frees rows, adding reuses them)."""
 
-    def __init__(self, voxel_m: float, feature_dim: int = 0, capacity: int = 1024):
+    def __init__(self, voxel_m: float, slots: int = 0, capacity: int = 1024):
         self.voxel_m = float(voxel_m)
-        self.dim = int(feature_dim)
+        self.n_slots = int(slots)
         self.keys = np.empty(0, np.int64)
         self.slot = np.empty(0, np.int64)
         self.pos = np.zeros((capacity, 3))
         self.weight = np.zeros(capacity)
         self.last = np.zeros(capacity, np.int64)
         self.ijk = np.zeros((capacity, 3), np.int64)
-        self.feat = np.zeros((capacity, self.dim), np.float32) if self.dim else None
+        self.atom = np.full((capacity, self.n_slots), -1, np.int64)
+        self.aw = np.zeros((capacity, self.n_slots))
         self._top = 0  # rows [0, _top) have been used
         self._free = np.empty(0, np.int64)
         self.removed = 0  # voxels deleted so far
@@ -200,14 +213,16 @@ class _SparseVoxels:
         m = n - len(take)
         if self._top + m > len(self.weight):
             cap = max(2 * len(self.weight), self._top + m)
-            for name in ("pos", "weight", "last", "ijk") + (("feat",) if self.dim else ()):
+            for name in ("pos", "weight", "last", "ijk", "atom", "aw"):
                 old = getattr(self, name)
-                new = np.zeros((cap,) + old.shape[1:], old.dtype)
+                new = np.full((cap,) + old.shape[1:], -1 if name == "atom" else 0, old.dtype)
                 new[: self._top] = old[: self._top]
                 setattr(self, name, new)
-        fresh = np.arange(self._top, self._top + m, dtype=np.int64)
+        rows = np.concatenate([take, np.arange(self._top, self._top + m, dtype=np.int64)])
         self._top += m
-        return np.concatenate([take, fresh])
+        self.atom[rows] = -1
+        self.aw[rows] = 0.0
+        return rows
 
     def lookup(self, keys: np.ndarray) -> np.ndarray:
         """Rows of the given keys (-1 where absent)."""
@@ -216,45 +231,56 @@ class _SparseVoxels:
         i = np.minimum(np.searchsorted(self.keys, keys), len(self.keys) - 1)
         return np.where(self.keys[i] == keys, self.slot[i], -1)
 
-    def add(self, points: np.ndarray, tick: int, group: np.ndarray | None = None,
-            group_feats: np.ndarray | None = None) -> None:
-        """Fuse points (N, 3); with features, ``group[n]`` indexes the row of ``group_feats`` (G, D) point n carries.
-        Per voxel: mean position and mean feature weighted by point counts, weight += count, last = tick."""
-        if len(points) == 0:
+    def add_groups(self, keys: np.ndarray, ijk: np.ndarray, psum: np.ndarray, cnt: np.ndarray, tick: int,
+                   atoms: np.ndarray | None = None) -> None:
+        """Fuse grouped points (``_group`` rows; a voxel may appear once per atom): mean position weighted by point
+        counts, weight += count, last = tick; with atoms, each group's count goes to its atom's slot (a new atom
+        takes a free slot, or replaces the lightest one when all are taken)."""
+        if len(keys) == 0:
             return
-        ijk = np.floor(points / self.voxel_m).astype(np.int64)
-        uk, first, inv, cnt = np.unique(_encode(ijk), return_index=True, return_inverse=True, return_counts=True)
+        uk, first, inv = np.unique(keys, return_index=True, return_inverse=True)
         inv = inv.ravel()
-        psum = np.stack([np.bincount(inv, weights=points[:, d], minlength=len(uk)) for d in range(3)], axis=1)
-        fsum = None
-        if self.dim:
-            ng = len(group_feats)
-            C = np.bincount(inv * ng + group, minlength=len(uk) * ng).reshape(len(uk), ng)
-            fsum = C @ np.asarray(group_feats, dtype=np.float64)
+        vsum = np.stack([np.bincount(inv, weights=psum[:, d], minlength=len(uk)) for d in range(3)], axis=1)
+        vcnt = np.bincount(inv, weights=cnt, minlength=len(uk))
         rows = self.lookup(uk)
         old = rows >= 0
         if old.any():
             r = rows[old]
             w = self.weight[r]
-            n = cnt[old].astype(np.float64)
-            self.pos[r] = (w[:, None] * self.pos[r] + psum[old]) / (w + n)[:, None]
-            if self.dim:
-                self.feat[r] = ((w[:, None] * self.feat[r] + fsum[old]) / (w + n)[:, None]).astype(np.float32)
-            self.weight[r] = w + n
+            self.pos[r] = (w[:, None] * self.pos[r] + vsum[old]) / (w + vcnt[old])[:, None]
+            self.weight[r] = w + vcnt[old]
             self.last[r] = tick
         new = ~old
         if new.any():
             nk = uk[new]
             r = self._alloc(len(nk))
-            self.pos[r] = psum[new] / cnt[new, None]
-            if self.dim:
-                self.feat[r] = (fsum[new] / cnt[new, None]).astype(np.float32)
-            self.weight[r] = cnt[new]
+            rows[new] = r
+            self.pos[r] = vsum[new] / vcnt[new, None]
+            self.weight[r] = vcnt[new]
             self.last[r] = tick
             self.ijk[r] = ijk[first[new]]
             at = np.searchsorted(self.keys, nk)
             self.keys = np.insert(self.keys, at, nk)
             self.slot = np.insert(self.slot, at, r)
+        if self.n_slots and atoms is not None:
+            self._add_to_slots(rows[inv], np.asarray(atoms, np.int64), np.asarray(cnt, np.float64))
+
+    def _add_to_slots(self, rows: np.ndarray, atoms: np.ndarray, cnt: np.ndarray) -> None:
+        order = np.lexsort((atoms, rows))
+        rows, atoms, cnt = rows[order], atoms[order], cnt[order]
+        start = np.r_[0, np.flatnonzero(np.diff(rows)) + 1]
+        rank = np.arange(len(rows)) - np.repeat(start, np.diff(np.r_[start, len(rows)]))
+        for k in range(int(rank.max()) + 1):  # one pass per group of a voxel: no row twice in a pass
+            sel = rank == k
+            r, a, n = rows[sel], atoms[sel], cnt[sel]
+            match = self.atom[r] == a[:, None]
+            has = match.any(axis=1)
+            col = np.where(has, np.argmax(match, axis=1), 0)
+            empty = self.atom[r] < 0
+            col = np.where(has, col, np.where(empty.any(axis=1), np.argmax(empty, axis=1),
+                                              np.argmin(self.aw[r], axis=1)))
+            self.aw[r, col] = np.where(has, self.aw[r, col] + n, n)
+            self.atom[r, col] = a
 
     def remove_at(self, idx: np.ndarray) -> None:
         """Delete the voxels at sorted positions ``idx``."""
@@ -278,13 +304,68 @@ class _SparseVoxels:
         ci = np.arange(ci0, ci1 + 1, dtype=np.int64)
         a = np.searchsorted(self.keys, (ci << _CI) | (cj0 << _CJ))
         b = np.searchsorted(self.keys, (ci << _CI) | ((cj1 + 1) << _CJ))
-        return np.concatenate([np.arange(x, y) for x, y in zip(a, b, strict=True)]) if len(ci) else a[:0]
+        return np.concatenate([np.arange(x, y) for x, y in zip(a, b, strict=True)])
 
     def neighbours(self, rows: np.ndarray) -> np.ndarray:
         """Rows of the stored 26-neighbours of the given rows (unique, sorted)."""
         nb = (self.ijk[rows][:, None, :] + _NEIGHBOURS[None]).reshape(-1, 3)
         out = self.lookup(_encode(nb))
         return np.unique(out[out >= 0])
+
+
+class _Atoms:
+    """The feature table: detection embeddings whose cosine to an atom is >= ``merge_sim`` share it (the first
+    embedding seen), so a voxel's mean feature is a weighted sum of a few atoms. Perturbed copies of one label's
+    embedding have cosine ~0.9996, different labels of the vocabulary at most 0.92 (Towel/HandTowel): at 0.99 the
+    atoms are the perceived labels, and a voxel's cosines move by < 1e-3 against averaging the raw embeddings."""
+
+    def __init__(self, merge_sim: float):
+        self.merge_sim = float(merge_sim)
+        self.A = np.zeros((0, 0))
+        self.G = np.zeros((0, 0))  # Gram matrix A A^T
+
+    def __len__(self) -> int:
+        return len(self.A)
+
+    def assign(self, emb: np.ndarray) -> np.ndarray:
+        ids = np.empty(len(emb), np.int64)
+        for n, e in enumerate(np.asarray(emb, np.float64)):
+            e = e / max(float(np.linalg.norm(e)), 1e-12)
+            if len(self.A):
+                s = self.A @ e
+                k = int(np.argmax(s))
+                if s[k] >= self.merge_sim:
+                    ids[n] = k
+                    continue
+                g = np.r_[s, 1.0]
+                self.A = np.vstack([self.A, e])
+                self.G = np.block([[self.G, s[:, None]], [g[None, :]]])
+            else:
+                self.A, self.G = e[None, :].copy(), np.ones((1, 1))
+            ids[n] = len(self.A) - 1
+        return ids
+
+    def voxel_norms(self, atom: np.ndarray, aw: np.ndarray) -> np.ndarray:
+        """|sum_k w_k A[atom_k]| for slot arrays (M, K)."""
+        a = np.maximum(atom, 0)
+        w = np.where(atom >= 0, aw, 0.0)
+        sq = np.einsum("mk,mkl,ml->m", w, self.G[a[:, :, None], a[:, None, :]], w)
+        return np.sqrt(np.maximum(sq, 1e-24))
+
+    def cosines_to_atoms(self, atom: np.ndarray, aw: np.ndarray, targets: np.ndarray) -> np.ndarray:
+        """Cosine of each voxel's mean feature (slots (M, K)) to atoms ``targets`` (M, J) -> (M, J)."""
+        a = np.maximum(atom, 0)
+        w = np.where(atom >= 0, aw, 0.0)
+        num = np.einsum("mk,mkj->mj", w, self.G[a[:, :, None], targets[:, None, :]])
+        return num / self.voxel_norms(atom, aw)[:, None]
+
+    def cosines_to(self, atom: np.ndarray, aw: np.ndarray, query: np.ndarray) -> np.ndarray:
+        """Cosine of each voxel's mean feature to a unit query vector (D,) -> (M,)."""
+        if len(self.A) == 0:
+            return np.zeros(len(atom))
+        aq = self.A @ np.asarray(query, np.float64)
+        w = np.where(atom >= 0, aw, 0.0)
+        return (w * aq[np.maximum(atom, 0)]).sum(axis=1) / self.voxel_norms(atom, aw)
 
 
 class _Grid2D:
@@ -339,6 +420,8 @@ class DynaMemConfig:
     remove_feature_sim: float = 0.7  # removal: cosine for "a similar feature"
     min_sim: float = 0.7  # query: accept the best voxel if its cosine to the query is above this (CLIP's 0.21)
     carrier_min_sim: float = 0.93  # furniture lookups: HitMem's named-carrier floor
+    atom_merge_sim: float = 0.99  # embeddings this close share a feature atom
+    feature_slots: int = 4  # feature atoms kept per voxel
     cluster_max_voxels: int = 20000  # region growing of a candidate stops here
     cell_m: float = 0.1  # obstacle map cell (public code: 0.1)
     obs_min_height_m: float = 0.1  # obstacle band (public code: 0.1-1.8 m)
@@ -360,8 +443,10 @@ class DynaMemConfig:
                 raise ValueError(f"{name} must be > 0, got {getattr(self, name)}")
         if not 0 <= self.min_depth_m < self.max_depth_m:
             raise ValueError("min_depth_m must be in [0, max_depth_m)")
-        if self.depth_stride < 1 or self.history_filter < 1 or self.max_explore < 0 or self.cluster_max_voxels < 1:
-            raise ValueError("depth_stride, history_filter, cluster_max_voxels must be >= 1, max_explore >= 0")
+        if min(self.depth_stride, self.history_filter, self.cluster_max_voxels, self.feature_slots) < 1:
+            raise ValueError("depth_stride, history_filter, cluster_max_voxels and feature_slots must be >= 1")
+        if self.max_explore < 0:
+            raise ValueError("max_explore must be >= 0")
 
 
 class DynaMem(MemoryMethod):
@@ -372,7 +457,8 @@ class DynaMem(MemoryMethod):
     def __init__(self, encoder, params: dict[str, Any] | None = None):
         self.encoder = encoder
         self.config = cfg = config_from_params(DynaMemConfig, params, self.name)
-        self.semantic: _SparseVoxels | None = None  # created on the first detection (feature size from it)
+        self.semantic = _SparseVoxels(cfg.voxel_m, slots=cfg.feature_slots)
+        self.atoms = _Atoms(cfg.atom_merge_sim)
         self.obstacles = _SparseVoxels(cfg.cell_m)
         self.grid = _Grid2D(cfg.cell_m)
         self.now = 0
@@ -383,6 +469,8 @@ class DynaMem(MemoryMethod):
     # ---- per frame -------------------------------------------------------------------------------------------
 
     def observe(self, percept: Percept, phase: str) -> None:
+        """Every frame of every phase: remove what this view should see but does not, add its detection points,
+        update the obstacle map."""
         t0 = time.perf_counter()
         cfg = self.config
         self.frames += 1
@@ -395,31 +483,36 @@ class DynaMem(MemoryMethod):
         self.grid.mark("visited", cells)
         self.grid.mark("explored", cells)
         has_depth = percept.depth is not None and percept.intrinsics is not None
-        pts, grp, emb = self._detection_points(percept)
-        if has_depth and self.semantic is not None and len(self.semantic):
-            self._remove_unseen(percept, pts, grp, emb)
-        if len(pts):
-            d = camera_depth(pts, percept)
-            keep = (d >= cfg.min_depth_m) & (d <= cfg.max_depth_m)
-            if keep.any():
-                if self.semantic is None:
-                    self.semantic = _SparseVoxels(cfg.voxel_m, emb.shape[1])
-                self.semantic.add(pts[keep], self.now, grp[keep], emb)
+        groups = self._detection_groups(percept)
+        if has_depth and len(self.semantic):
+            self._remove_unseen(percept, groups)
+        if groups is not None:
+            keys, ijk, psum, cnt, atom, add = groups
+            self.semantic.add_groups(keys[add], ijk[add], psum[add], cnt[add], self.now, atom[add])
         if has_depth:
             self._update_obstacles(percept)
         self._ms.append((time.perf_counter() - t0) * 1000.0)
 
-    @staticmethod
-    def _detection_points(percept: Percept) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _detection_groups(self, percept: Percept):
+        """This frame's detection points within removal range, grouped by (voxel, detection, addable): keys, ijk,
+        position sums, counts, atom, addable (camera depth in [min_depth_m, max_depth_m]); None without points."""
+        cfg = self.config
         dets = [d for d in percept.detections if len(d.points)]
         if not dets:
-            return np.zeros((0, 3)), np.zeros(0, np.int64), np.zeros((0, 0))
+            return None
         pts = np.concatenate([np.asarray(d.points, dtype=np.float64).reshape(-1, 3) for d in dets])
-        grp = np.repeat(np.arange(len(dets)), [len(d.points) for d in dets])
-        emb = np.stack([np.asarray(d.embedding, dtype=np.float64) for d in dets])
-        return pts, grp, emb
+        det = np.repeat(np.arange(len(dets)), [len(d.points) for d in dets])
+        depth = camera_depth(pts, percept)
+        near = depth <= max(cfg.max_depth_m, cfg.remove_max_depth_m + cfg.remove_radius_m)
+        if not near.any():
+            return None
+        pts, det, depth = pts[near], det[near], depth[near]
+        addable = (depth >= cfg.min_depth_m) & (depth <= cfg.max_depth_m)
+        atoms = self.atoms.assign(np.stack([d.embedding for d in dets]))
+        keys, ijk, psum, cnt, tag = _group(pts, cfg.voxel_m, det * 2 + addable, 2 * len(dets))
+        return keys, ijk, psum, cnt, atoms[tag // 2], (tag % 2).astype(bool)
 
-    def _remove_unseen(self, percept: Percept, pts: np.ndarray, grp: np.ndarray, emb: np.ndarray) -> None:
+    def _remove_unseen(self, percept: Percept, groups) -> None:
         """clear_points: delete the voxels this view should see but does not (adaptation 1)."""
         cfg, sem = self.config, self.semantic
         idx = sem.near(percept.cam_pos, cfg.remove_max_depth_m + cfg.voxel_m)
@@ -434,21 +527,19 @@ class DynaMem(MemoryMethod):
         if len(cand) == 0:
             return
         present = np.zeros(len(cand), bool)
-        if len(pts):
-            near = camera_depth(pts, percept) <= cfg.remove_max_depth_m + cfg.remove_radius_m
-            if near.any():
-                p, g = pts[near], grp[near]
-                k = min(8, len(p))
-                dist, nn = cKDTree(p, balanced_tree=False, compact_nodes=False).query(
-                    sem.pos[rows[cand]], k=k, distance_upper_bound=cfg.remove_radius_m)
-                dist, nn = dist.reshape(len(cand), k), nn.reshape(len(cand), k)
-                found = np.isfinite(dist)
-                F = sem.feat[rows[cand]].astype(np.float64)
-                F /= np.maximum(np.linalg.norm(F, axis=1, keepdims=True), 1e-12)
-                S = F @ emb.T  # (candidates, detections)
-                gi = g[np.where(found, nn, 0)]
-                sim = np.take_along_axis(S, gi, axis=1)
-                present = (found & (sim >= cfg.remove_feature_sim)).any(axis=1)
+        if groups is not None:
+            keys, _, psum, cnt, atom, _ = groups
+            k = min(4, len(keys))
+            tree = cKDTree(psum / cnt[:, None], balanced_tree=False, compact_nodes=False)
+            dist, nn = tree.query(sem.pos[rows[cand]], k=k, distance_upper_bound=cfg.remove_radius_m)
+            dist, nn = dist.reshape(len(cand), k), nn.reshape(len(cand), k)
+            found = np.isfinite(dist)
+            hit = found.any(axis=1)
+            if hit.any():
+                r = rows[cand[hit]]
+                targets = atom[np.where(found[hit], nn[hit], 0)]
+                sim = self.atoms.cosines_to_atoms(sem.atom[r], sem.aw[r], targets)
+                present[hit] = (found[hit] & (sim >= cfg.remove_feature_sim)).any(axis=1)
         sem.remove_at(idx[cand[~present]])
 
     def _update_obstacles(self, percept: Percept) -> None:
@@ -477,7 +568,9 @@ class DynaMem(MemoryMethod):
         low = z < cfg.obs_max_height_m
         self.grid.mark("explored", np.unique(self.grid.cells(world[low, :2]), axis=0))
         band = (z >= cfg.obs_min_height_m) & low
-        obs.add(world[band], self.now)
+        if band.any():
+            keys, ijk, psum, cnt, _ = _group(world[band], cfg.cell_m)
+            obs.add_groups(keys, ijk, psum, cnt, self.now)
 
     # ---- the 2-D map and the exploration places ----------------------------------------------------------------
 
@@ -567,11 +660,10 @@ class DynaMem(MemoryMethod):
         """The best voxel above ``min_sim`` (outside the ``exclude`` boxes) grown into its cluster:
         (seed key, similarity, rows of the cluster) or None."""
         sem = self.semantic
-        if sem is None or len(sem) == 0:
+        if len(sem) == 0:
             return None
         rows = sem.slot
-        F = sem.feat[rows].astype(np.float64)
-        sims = (F @ np.asarray(query, np.float64)) / np.maximum(np.linalg.norm(F, axis=1), 1e-12)
+        sims = self.atoms.cosines_to(sem.atom[rows], sem.aw[rows], query)
         P = sem.pos[rows]
         allowed = np.ones(len(rows), bool)
         for lo, hi in exclude:
@@ -582,8 +674,6 @@ class DynaMem(MemoryMethod):
         best = int(np.flatnonzero(ok)[np.argmax(sims[ok])])  # first max: the lowest key among ties
         good = np.zeros(sem._top, bool)
         good[rows[ok]] = True
-        sim_of = np.zeros(sem._top)
-        sim_of[rows] = sims
         cluster = np.array([rows[best]])
         seen = np.zeros(sem._top, bool)
         seen[cluster] = True
@@ -615,8 +705,7 @@ class DynaMem(MemoryMethod):
 
     def stats(self) -> dict[str, Any]:
         sem = self.semantic
-        return {"memory_voxels": len(sem) if sem is not None else 0,
-                "removed_voxels": sem.removed if sem is not None else 0,
+        return {"memory_voxels": len(sem), "removed_voxels": sem.removed, "feature_atoms": len(self.atoms),
                 "obstacle_voxels": len(self.obstacles), "explored_cells": int(self.grid.explored.sum())}
 
     def timing(self) -> dict[str, float]:

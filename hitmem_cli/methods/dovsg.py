@@ -8,8 +8,10 @@ Kept from the public code
   when that score is >= 0.75, else it starts a new object; spatial overlap = the fraction of the detection's voxels
   that are the object's voxels, computed only where the 3-D boxes intersect (``compute_overlap_matrix_2set``).
   Merging a detection: voxel union, detection-count-weighted mean features. After the exploration, objects are
-  merged when overlap > 0.9, visual > 0.95 and text > 0.9, and objects seen fewer than 3 times (or with fewer than
-  10 voxels) are dropped; after an update the count floor is 2 (``obj_min_detections=2``).
+  merged when overlap > 0.9, visual > 0.95 and text > 0.9 (REFERENCE.md; the version of ``merge_overlap_objects``
+  we read has these tests commented out in favour of the association score > 0.8), and objects seen fewer than 3
+  times (or with fewer than 10 voxels) are dropped; after an update the count floor is 2
+  (``obj_min_detections=2``).
   Detections kept (``filter_gsam2_obs``): mask >= 25 pixels, mask <= 30% of the image, confidence >= 0.25.
 * A rule-based scene graph (``SceneGraphProcesser.build_scene_graph``): an object whose lowest point is below
   0.15 m stands on the floor; otherwise its parent is, among the objects whose lowest point is lower and whose
@@ -37,21 +39,31 @@ Adapted, and why
    ``min_sim`` = 0.70 (furniture: ``carrier_min_sim`` = 0.93), the same MiniLM calibration as HitMem's and DynaMem's
    (unrelated labels: median 0.41, 99th percentile 0.63; look-alikes perception confuses pass), so a missing target
    gives no candidate instead of the most similar unrelated object. The same floor applies to B.
-4. Update window: DovSG re-observes with a few wrist-camera views after Pick up / Place; ours are the "manipulate"
-   frames (the frame right after PickupObject / PutObject / OpenObject / CloseObject) and the ``update_frames`` = 5
-   "execute" frames after the last one. Deletions are applied frame by frame, and an object's lost share is counted
-   against its voxel count when the window first touched it (their batch test over all new views at once). The
-   window's merge and count filter run when it closes. The public code compares each voxel with the nearest stored
-   voxel on its pixel (a z-buffer of the map); we compare each voxel with the depth at its own pixel (their
-   commented-out variant): with 2.5 cm voxels several voxels share a pixel, and the z-buffer form deletes voxels
-   hidden behind a surface that is seen. The colour test is dropped (our voxels carry no colour).
+4. Update window and the deletion test. DovSG re-observes with a few wrist-camera views after Pick up / Place;
+   ours are the "manipulate" frames (the frame right after PickupObject / PutObject / OpenObject / CloseObject) and
+   the ``update_frames`` = 5 "execute" frames after the last one. Deletions are applied frame by frame, and an
+   object's lost share is counted against its voxel count when the window first touched it (their batch test over
+   all new views at once); the window's merge and count filter run when it closes. Their test compares each voxel
+   with the nearest stored voxel on its pixel (a z-buffer of the map); we compare each voxel with the depth image
+   (their commented-out per-voxel variant: with 2.5 cm voxels several voxels share a pixel, and the z-buffer form
+   deletes voxels hidden behind a surface that is seen), taking the nearest valid depth within
+   ``lateral_tol_m`` = 0.05 m (2 voxels, as a pixel window at the voxel's depth) of its pixel: our voxel centres
+   carry 1-2 cm of depth noise across the view, and without the window a static salt shaker loses about half its
+   voxels to its own silhouette in one view (measured over a kitchen exploration: up to 54% of a small static
+   object per view at 0 m, at most 5% with the window). The colour test is dropped (our voxels carry no colour).
 5. Footprints: the convex hull of the object's voxel centres in xy instead of an alpha shape (alpha 1 m hulls of
    furniture are nearly convex), coverage measured as the share of the object's xy voxel columns inside the
-   parent's hull; "inside" uses the parent's voxel box (their Delaunay hull test, which they apply only to parents
-   with part-level handles; we have no parts). No DBSCAN denoising: masks come from clean segmentation.
+   parent's hull; "inside" uses the parent's voxel box shrunk by one voxel, so that a flat object lying on a top
+   (within a voxel of it) is "on" it (their Delaunay hull test, which they apply only to parents with part-level
+   handles; we have no parts). No DBSCAN denoising: masks come from clean segmentation.
 6. Furniture lookups (``kind="carrier"``): the same localizer with A = the furniture and B = the landmark the
    instruction names (``near``), so "the side table next to the bed" is DovSG's "A on B" query. ``source`` is B for
    objects.
+
+Known limit of the re-expression: the frame right after a PickupObject often sees the object's old place behind the
+object now in the hand, whose pixels the controller masks out, so the picked object's old entry may survive the
+update (DovSG's wrist views are taken after the arm has moved away). The entry of the placed object is created from
+the frames after the PutObject.
 
 Imports: numpy, scipy, ``hitmem_cli.perception`` (types, label phrasing), ``hitmem_cli.methods`` (the shared helpers
 of ``dynamem``); never ``hitmem_cli.sim``.
@@ -67,7 +79,7 @@ from typing import Any
 
 import numpy as np
 from scipy import ndimage
-from scipy.spatial import Delaunay, QhullError
+from scipy.spatial import ConvexHull, QhullError
 
 from hitmem_cli.methods.base import MemoryMethod, Search
 from hitmem_cli.methods.dynamem import config_from_params, project_to_image
@@ -77,6 +89,8 @@ from hitmem_cli.perception.types import Detection, Percept
 
 _OFF = 1 << 20  # voxel index offset: 21 bits per axis
 _MASK = (1 << 21) - 1
+_COUNTS = ("frames_explore", "frames_update", "frames_ignored", "updates", "objects_merged", "objects_filtered",
+           "objects_deleted", "voxels_deleted")
 _WINDOWS = np.array([0, 1, 2, 4, 8, 16])  # half-sizes (pixels) of the min-filtered depth copies
 
 
@@ -132,9 +146,24 @@ class MapObject:
         """The most frequent perceived label (ties: alphabetical)."""
         return min(self.labels.items(), key=lambda kv: (-kv[1], kv[0]))[0]
 
+    def add_keys(self, keys: np.ndarray) -> None:
+        """Voxel union with sorted unique ``keys`` (inserted in place: the stored ones never move relative to each
+        other, and their centres stay aligned)."""
+        new = keys[~_member(keys, self.keys)]
+        if len(new) == 0:
+            return
+        at = np.searchsorted(self.keys, new)
+        ijk = _ijk(new)
+        self.keys = np.insert(self.keys, at, new)
+        self.centres = np.insert(self.centres, at, (ijk + 0.5) * self.voxel_m, axis=0)
+        lo, hi = ijk.min(axis=0) * self.voxel_m, (ijk.max(axis=0) + 1) * self.voxel_m
+        if len(self.keys) > len(new):
+            lo, hi = np.minimum(self.lo, lo), np.maximum(self.hi, hi)
+        self.lo, self.hi = lo, hi
+
     def absorb(self, keys: np.ndarray, feature: np.ndarray, text: np.ndarray, n: int, labels: Counter) -> None:
         """Merge another detection (n = 1) or object: voxel union, count-weighted mean features."""
-        self.set_keys(np.union1d(self.keys, keys))
+        self.add_keys(keys)
         self.feature = _unit(self.n_det * self.feature + n * np.asarray(feature, np.float64))
         self.text = _unit(self.n_det * self.text + n * np.asarray(text, np.float64))
         self.n_det += n
@@ -296,13 +325,16 @@ class DovSG(MemoryMethod):
         """merge_objects (overlap > 0.9, visual > 0.95, text > 0.9) then filter_objects (counts, voxels)."""
         cfg = self.config
         self._graph = None
-        objs = list(self.objects.values())
+        objs = [o for o in self.objects.values() if len(o.keys)]
         pairs = []
-        for a in objs:
-            for b in objs:
-                if a is b or not np.all(np.minimum(a.hi, b.hi) - np.maximum(a.lo, b.lo) > 0):
-                    continue
-                ratio = float(_member(a.keys, b.keys).mean()) if len(a.keys) else 0.0
+        if len(objs) > 1:
+            lo = np.stack([o.lo for o in objs])
+            hi = np.stack([o.hi for o in objs])
+            meet = np.all(np.minimum(hi[:, None], hi[None]) - np.maximum(lo[:, None], lo[None]) > 0, axis=2)
+            np.fill_diagonal(meet, False)
+            for i, j in np.argwhere(meet):
+                a, b = objs[i], objs[j]
+                ratio = float(_member(a.keys, b.keys).mean())
                 if ratio > cfg.merge_overlap:
                     pairs.append((ratio, a.id, b.id))
         pairs.sort(key=lambda t: (-t[0], t[1], t[2]))
@@ -433,12 +465,13 @@ class DovSG(MemoryMethod):
             c = o.centres
             cols = np.unique(np.floor(c[:, :2] / cfg.voxel_m).astype(np.int64), axis=0)
             info[o.id] = (c, float(c[:, 2].min() - cfg.voxel_m / 2), (cols + 0.5) * cfg.voxel_m)
-        hulls: dict[int, Delaunay | None] = {}
+        hulls: dict[int, np.ndarray | None] = {}
 
-        def hull(o: MapObject):
+        def hull(o: MapObject) -> np.ndarray | None:
+            """The half-planes (a, b, c: a x + b y + c <= 0 inside) of the convex hull of o's xy columns."""
             if o.id not in hulls:
                 try:
-                    hulls[o.id] = Delaunay(info[o.id][2])
+                    hulls[o.id] = ConvexHull(info[o.id][2]).equations
                 except (QhullError, ValueError):
                     hulls[o.id] = None
             return hulls[o.id]
@@ -456,24 +489,27 @@ class DovSG(MemoryMethod):
                 if np.any(o.hi[:2] <= b.lo[:2]) or np.any(o.lo[:2] >= b.hi[:2]):
                     continue
                 h = hull(b)
-                cover = float((h.find_simplex(cols) >= 0).mean()) if h is not None else 0.0
+                cover = float(np.all(cols @ h[:, :2].T + h[:, 2] <= 1e-9, axis=1).mean()) if h is not None else 0.0
                 if cover > cfg.on_overlap:
                     below.append((low - info[b.id][1], b.id, b))
             if not below:
                 graph[o.id] = ("on", None)
                 continue
             _, pid, parent = min(below, key=lambda t: (t[0], t[1]))
-            inside = np.all((pts >= parent.lo) & (pts <= parent.hi), axis=1).mean()
+            v = cfg.voxel_m  # the box shrunk by a voxel: a plate lying on a table top is not "in" the table
+            inside = np.all((pts >= parent.lo + v) & (pts <= parent.hi - v), axis=1).mean()
             graph[o.id] = ("in" if inside > cfg.inside_fraction else "on", pid)
         self._graph = graph
         return graph
 
     def stats(self) -> dict[str, Any]:
+        """memory_nodes = objects that count; their voxels; scene-graph relations; frame and deletion counts."""
         counted = self.counted()
         rel = Counter(r if p is not None else "floor" for r, p in self.scene_graph().values())
-        return {"memory_objects": len(counted), "memory_voxels": int(sum(len(o.keys) for o in counted)),
+        return {"memory_nodes": len(counted), "memory_objects": len(counted),
+                "memory_voxels": int(sum(len(o.keys) for o in counted)),
                 "graph_on": rel.get("on", 0), "graph_in": rel.get("in", 0), "graph_floor": rel.get("floor", 0),
-                **{k: int(v) for k, v in sorted(self.counts.items())}}
+                **{k: int(self.counts.get(k, 0)) for k in _COUNTS}}
 
     def timing(self) -> dict[str, float]:
         ms = self._ms

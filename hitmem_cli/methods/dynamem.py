@@ -5,62 +5,69 @@ Kept from the public code
 * A sparse voxel semantic memory at 0.05 m (``VoxelizedPointcloud``): per voxel the mean position, the mean
   feature, the weight (points fused) and the tick of the latest frame that added to it (their ``obs_counts``);
   only points at camera depth 0.25-2.5 m are added.
-* Removal on every frame, every phase (``VoxelizedPointcloud.clear_points``): every stored voxel near the camera is
-  projected into the new view with the frame's depth image and intrinsics; it is kept when it falls outside the
-  image, behind the camera, farther than 2.5 m, on a pixel without depth, or occluded (the depth image is nearer
-  than the voxel by more than 0.1 m); otherwise it should be visible, and it is deleted unless it is there.
-  Removal runs before the frame's points are added, as in the public code.
-* Query: cosine of each voxel's feature to the query's feature; the best voxel is the target if its similarity
-  passes a threshold, else the memory has nothing; the detector check in the latest image is the controller's
-  verification (it looks, and reports).
-* Lost-object search is not frontier based (``sample_exploration``): an obstacle map at 0.1 m (``get_2d_map``:
-  points in the height band 0.1-1.8 m are obstacles, any point marks its cell explored, so does the robot's own
-  footprint), navigable = explored and not obstacle, the reachable region = navigable cells 8-connected to where the
-  robot has been, candidate cells = cells just outside the reachable region (``get_edges(reachable) & ~reachable``),
-  history = the latest tick any obstacle-band point of a cell was seen, max-filtered over 7 x 7 cells,
-  score = sigmoid(0.1 * ((t_now - t_last_seen) - 10)), never seen = 1, rounded up to 0.01; the best one, nearest,
-  is where to look next; repeated after every failed look.
+* Removal on every frame, every phase (``VoxelizedPointcloud.clear_points``), before the frame's points are added:
+  every stored voxel near the camera is projected into the new view with the frame's depth image and intrinsics;
+  it is kept when it falls outside the image, behind the camera, farther than 2.5 m (REFERENCE.md; the version of
+  ``clear_points`` we read uses 2.0 m), on a pixel without depth, or occluded (the depth image nearer than the voxel
+  by more than 0.1 m); otherwise it should be visible, and it is deleted unless it is there (adaptation 1).
+* Query: the cosine of each voxel's feature to the query's feature; the best voxel is the target if its similarity
+  passes a threshold, else the memory has nothing. Their detector check in the voxel's latest image is the
+  controller's verification (it goes, looks, reports).
+* Lost-object search is not frontier based (``SparseVoxelMapNavigationSpace.sample_exploration``): an obstacle map
+  at 0.1 m (``get_2d_map``: points in the height band 0.1-1.8 m are obstacles, any point below 1.8 m marks its cell
+  explored, so does the robot's own footprint), navigable = explored and not obstacle, the reachable region = the
+  navigable cells 8-connected to where the robot has been (``get_reachable_points``), candidate cells = the cells
+  just outside it (``get_edges(reachable) & ~reachable``: obstacles and unknown cells on its border), history = the
+  latest tick an obstacle-band point of the cell was seen, max-filtered over 7 x 7 cells, score =
+  sigmoid(0.1 * ((t_now - t_last_seen) - 10)) (REFERENCE.md; the version of ``_time_heuristic`` we read has 24),
+  never seen = 1, rounded up to 0.01; the best cell, nearest, is where to look next, after every failed look.
 
 Adapted, and why
 ----------------
-1. Features. Their voxels carry per-pixel CLIP features of the whole image; ours carry the embedding of the
-   detection the point belongs to (perception hands out features per detection, DESIGN.md), so only detected things
-   are in the semantic memory, and "is it there" is decided per detection: a voxel that should be visible is kept
-   when a point of this frame's detections with a similar feature (cosine >= ``remove_feature_sim`` = 0.7, the same
-   floor as the query) lies within ``remove_radius_m`` = 0.1 m of it (two voxels: depth noise of the points is
-   ~1-2.5 cm at 1-2 m). Their code deletes every visible point and re-adds what the frame shows; ours keeps a voxel
-   that is re-observed, so its mean feature and weight survive (the same end state up to the averaging history).
-   Their random 10% point subsample (``point_update_threshold`` 0.9) is not applied: our detection points are
-   already voxel-downsampled at 2.5 cm.
-2. Query threshold. Their 0.21 is a CLIP image-text cosine. For MiniLM label embeddings: the same label ~1.0 (0.9998
+1. Features come per detection. Their voxels carry per-pixel CLIP features of the whole image and are re-added from
+   every frame; ours carry the embeddings of the detections their points came from (perception hands out one
+   feature per detection, DESIGN.md), so only detected things are in the memory and "is it there" is decided per
+   detection: a voxel that should be visible is kept when, among the 4 nearest of this frame's detection point
+   groups (points averaged per 0.05 m voxel and detection) within ``remove_radius_m`` = 0.1 m (two voxels; the
+   points carry ~1-2.5 cm of depth noise at 1-2 m), one has a similar feature (cosine >= ``remove_feature_sim`` =
+   0.7, the query floor). Their code deletes every visible point and re-adds what the frame shows; ours keeps a
+   re-observed voxel, so its mean feature and weight survive. Their random 10% point subsample
+   (``point_update_threshold`` 0.9) is not applied: our detection points are already voxel-downsampled at 2.5 cm.
+2. Feature storage. A voxel's mean feature is kept as up to ``feature_slots`` = 4 (atom, weight) pairs over a table
+   of atoms, the distinct detection embeddings (cosine >= ``atom_merge_sim`` = 0.99 share one: perturbed copies of
+   a label's embedding are ~0.9996 apart, different labels at most 0.92), instead of a 384-d mean per voxel: the
+   same mean up to < 1e-3 in cosine, and the per-frame update drops from ~40 ms to a few ms for ~20k voxels. A fifth
+   atom in one voxel replaces its lightest (rare: a voxel where a mug meets a table holds two).
+3. Query threshold. Their 0.21 is a CLIP image-text cosine. For MiniLM label embeddings: the same label ~1.0 (0.9998
    with perception's embedding noise), look-alikes 0.42-0.92, unrelated pairs median 0.41 and 99th percentile 0.63
    (measured for ``retrieval.RetrievalConfig.min_sim``). ``min_sim`` = 0.70 sits between unrelated and same-label,
-   admits the look-alikes perception confuses (Cup/Mug 0.81), as CLIP's 0.21 admits near-synonyms, and matches
-   HitMem's floor, so the two methods are compared at the same semantic gate. Furniture lookups (``kind="carrier"``)
-   use ``carrier_min_sim`` = 0.93, HitMem's named-carrier floor, so "table" does not select a side table.
-3. Instances. A candidate needs a box for the controller: the best voxel (ties: lowest voxel key) is grown over
-   26-connected voxels whose similarity to the query also passes the threshold; the box of that cluster (plus half
-   a voxel) and its weighted mean position make the candidate. After a failed look its box is excluded for the
-   rest of the search (usually removal has already deleted those voxels).
-4. Obstacle map. Built from the depth image on every frame, subsampled every ``depth_stride`` = 8th pixel in both
-   directions (2500 rays at 400 x 400; at 2.5 m neighbouring rays are 8 cm apart, under the 0.1 m cell), kept as a
-   0.1 m sparse voxel grid of obstacle-band points (weight, last tick) so that it can be cleared like theirs. It is
-   cleared where a depth ray passes more than 0.1 m beyond a stored obstacle voxel (the band points are too sparse
-   to re-add every voxel each frame the way their dense add does). Explored cells are sticky.
-5. Reachable region seeds: every cell the camera has been in (plus a 0.15 m disc, their ``local_radius``).
-   Ties of the rounded score are broken by the distance to the ego's current cell (the public code measures to the
-   map origin, which looks accidental; the brief asks for the nearest), then by cell coordinates.
-   t_now is the current tick (their code uses the newest history in the candidate region).
-6. Termination. The public loop repeats until it finds the object; ours stops after ``max_explore`` = 20 places per
+   admits the look-alikes perception confuses (Cup/Mug 0.81) as CLIP's 0.21 admits near-synonyms, and is HitMem's
+   floor, so the methods are compared at the same semantic gate. Furniture lookups (``kind="carrier"``) use
+   ``carrier_min_sim`` = 0.93, HitMem's named-carrier floor, so "table" does not select a side table (0.84).
+4. Instances. A candidate needs a box for the controller: the best voxel (ties: the lowest voxel key) is grown over
+   26-connected voxels whose similarity to the query also passes the threshold; the cluster's box (plus half a
+   voxel) and its weighted mean position make the candidate. After a failed look its box (plus a voxel) is
+   excluded for the rest of the search (usually removal has deleted those voxels already).
+5. Obstacle map. Built from the depth image on every frame, subsampled every ``depth_stride`` = 8th pixel in u and v
+   (2500 rays at 400 x 400; at 2.5 m neighbouring rays are 10 cm apart, the cell size), kept as a 0.1 m sparse voxel
+   grid of obstacle-band points (weight, last tick) so that it can be cleared like theirs: where a depth ray passes
+   more than 0.1 m beyond a stored obstacle voxel (the subsampled band points are too sparse to re-add every voxel
+   each frame the way their dense add does). Explored cells are sticky.
+6. Reachable region seeds: every cell the camera has been in, with a 0.15 m disc (their ``local_radius``). Ties of
+   the rounded score are broken by the distance to the ego's current position (their code measures to the map
+   origin, which looks accidental; REFERENCE.md says "the best, nearest"), then by cell coordinates; t_now is the
+   current tick (their code takes the newest history among the candidates).
+7. Termination. Their loop repeats until the object is found; ours stops after ``max_explore`` = 20 places per
    search, and a place already tried excludes the candidate cells within ``explore_exclude_m`` = 0.5 m (cells that
    can never be seen, e.g. under furniture, would otherwise be chosen forever). The controller's 500-step limit
-   applies as for every method.
-7. Every query goes through the same pipeline: the memory first (re-read on every ``next()``, so an object seen
-   while exploring is picked up at once), then exploration places (kind "place", stage "explore"). ``source`` and
-   ``near`` are not used (DynaMem has no object relations).
+   applies as to every method.
+8. Every query runs the same pipeline: the memory first (re-read on every ``next()``, so an object seen while
+   exploring is taken at once), then exploration places (kind "place", stage "explore"; a box of +-0.25 m around
+   (x, y, 0.5)). ``source`` and ``near`` are not used: DynaMem has no object relations.
 
 Spatial hash: voxel keys are kept sorted with the 16 x 16-voxel xy chunk in the high bits, so the voxels near the
-camera are a few contiguous key ranges (``_SparseVoxels.near``); per-frame work is vectorised numpy. Imports:
+camera are a few contiguous key ranges (``_SparseVoxels.near``); per-frame work is vectorised numpy (measured on a
+400 x 400 kitchen exploration stream on this 2-core CPU: ~7-12 ms per frame, HitMem's update ~17-23 ms). Imports:
 numpy, scipy, ``hitmem_cli.perception`` (types, label phrasing), ``hitmem_cli.methods``; never ``hitmem_cli.sim``.
 """
 
@@ -704,9 +711,12 @@ class DynaMem(MemoryMethod):
         return DynaMemSearch(self, category, kind=kind)
 
     def stats(self) -> dict[str, Any]:
+        """Memory size: memory_nodes = semantic voxels (DynaMem's memory unit), voxels removed so far, feature atoms,
+        obstacle voxels, explored 2-D cells."""
         sem = self.semantic
-        return {"memory_voxels": len(sem), "removed_voxels": sem.removed, "feature_atoms": len(self.atoms),
-                "obstacle_voxels": len(self.obstacles), "explored_cells": int(self.grid.explored.sum())}
+        return {"memory_nodes": len(sem), "memory_voxels": len(sem), "removed_voxels": sem.removed,
+                "feature_atoms": len(self.atoms), "obstacle_voxels": len(self.obstacles),
+                "explored_cells": int(self.grid.explored.sum())}
 
     def timing(self) -> dict[str, float]:
         ms = self._ms

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import synthetic
 
 from hitmem_cli.memory import HierarchicalMemory, MemoryConfig, activeness, eta, support_score
 from hitmem_cli.memory.fusion import FrameOcclusion, FusionParams, LazyTree, bidirectional_match
@@ -60,29 +61,9 @@ def rect(x0, x1, y0, y1, z, step=0.025) -> np.ndarray:
     return np.stack([X.ravel(), Y.ravel(), np.full(X.size, z)], axis=1)
 
 
-def box(lo, hi, step=0.025, faces=("top", "bottom", "xmin", "xmax", "ymin", "ymax")) -> np.ndarray:
+def box(lo, hi, step=0.025, faces=synthetic.ALL_FACES) -> np.ndarray:
     """Surface points of an axis-aligned box (a subset of its faces)."""
-    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
-    out = []
-
-    def plane(axis, value, a, b):
-        ua = np.arange(lo[a], hi[a] + 1e-9, step)
-        ub = np.arange(lo[b], hi[b] + 1e-9, step)
-        A, B = np.meshgrid(ua, ub, indexing="ij")
-        p = np.zeros((A.size, 3))
-        p[:, axis], p[:, a], p[:, b] = value, A.ravel(), B.ravel()
-        out.append(p)
-
-    for f in faces:
-        {
-            "top": lambda: plane(2, hi[2], 0, 1),
-            "bottom": lambda: plane(2, lo[2], 0, 1),
-            "xmin": lambda: plane(0, lo[0], 1, 2),
-            "xmax": lambda: plane(0, hi[0], 1, 2),
-            "ymin": lambda: plane(1, lo[1], 0, 2),
-            "ymax": lambda: plane(1, hi[1], 0, 2),
-        }[f]()
-    return np.unique(np.round(np.concatenate(out), 6), axis=0)
+    return synthetic.box(lo, hi, step, faces)
 
 
 def cup(cx, cy, z0, r=0.04, h=0.10, step=0.01) -> np.ndarray:

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import synthetic
 
 from hitmem_cli.memory import HierarchicalMemory, MemoryConfig
 from hitmem_cli.methods.retrieval import (
@@ -55,19 +56,7 @@ def new_memory(enc, **kw) -> HierarchicalMemory:
 
 def box(lo, hi, step=0.05, faces=("top", "xmin", "xmax", "ymin", "ymax")) -> np.ndarray:
     """Surface points of an axis-aligned box (a subset of its faces)."""
-    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
-    out = []
-    for f in faces:
-        axis = {"top": 2, "bottom": 2, "xmin": 0, "xmax": 0, "ymin": 1, "ymax": 1}[f]
-        value = hi[axis] if f in ("top", "xmax", "ymax") else lo[axis]
-        a, b = [i for i in range(3) if i != axis]
-        ua = np.arange(lo[a], hi[a] + 1e-9, step)
-        ub = np.arange(lo[b], hi[b] + 1e-9, step)
-        A, B = np.meshgrid(ua, ub, indexing="ij")
-        p = np.zeros((A.size, 3))
-        p[:, axis], p[:, a], p[:, b] = value, A.ravel(), B.ravel()
-        out.append(p)
-    return np.unique(np.round(np.concatenate(out), 6), axis=0)
+    return synthetic.box(lo, hi, step, faces)
 
 
 def furniture(cx, cy, w=0.8, d=0.6, h=0.6) -> np.ndarray:

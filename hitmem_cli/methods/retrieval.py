@@ -103,8 +103,8 @@ from typing import Any
 import numpy as np
 
 from hitmem_cli.memory.graph import HierarchicalMemory, Node
-from hitmem_cli.perception.embeddings import TextEncoder, class_affinity_prompt, label_text
-from hitmem_cli.vocabulary import CARRIED_CATEGORIES, CATEGORIES
+from hitmem_cli.perception.embeddings import TextEncoder, class_affinity_prompt, label_text, natural_label
+from hitmem_cli.vocabulary import CARRIED_CATEGORIES
 
 KIND_OBJECT = "object"
 KIND_CARRIER = "carrier"
@@ -202,19 +202,6 @@ def _unit(v: np.ndarray) -> np.ndarray:
     if n == 0:
         raise ValueError("query embedding must be non-zero")
     return v / n
-
-
-def natural_label(category: str) -> str:
-    """"salt shaker" for ``SaltShaker`` (``CategoryInfo.text``; unknown names: CamelCase split, lower case)."""
-    info = CATEGORIES.get(category)
-    if info is not None:
-        return info.text
-    out = []
-    for i, ch in enumerate(category):
-        if ch.isupper() and i and not category[i - 1].isupper():
-            out.append(" ")
-        out.append(ch.lower())
-    return "".join(out).strip()
 
 
 # ---------------------------------------------------------------------------------------- step 1: semantic query

@@ -61,7 +61,7 @@ AFFINITY_TEMPLATE = "A receptacle where a {} is most often placed"
 MINILM_DIM = 384
 
 
-def _natural(category: str) -> str:
+def natural_label(category: str) -> str:
     """The natural label of a category: ``CategoryInfo.text`` when known, else the CamelCase name split."""
     from hitmem_cli.vocabulary import CATEGORIES
 
@@ -78,7 +78,7 @@ def _natural(category: str) -> str:
 
 def label_text(category: str) -> str:
     """The phrase embedded for a perceived category: "a photo of a salt shaker" for ``SaltShaker``."""
-    return LABEL_TEMPLATE.format(_natural(category))
+    return LABEL_TEMPLATE.format(natural_label(category))
 
 
 def class_affinity_prompt(cat_text: str) -> str:

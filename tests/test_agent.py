@@ -124,3 +124,23 @@ def test_a_users_method_class_runs_by_path(smoke, kitchen_env, monkeypatch):
     assert row["method"] == "latest_sighting" and not row["error"] and row["method_info"]["labels"] > 5
     with pytest.raises(HitmemError, match="cannot load 'latest_sighting:Nope'"):
         method_episode("latest_sighting:Nope").method_class()
+
+
+def test_a_plan_the_checker_rejects_ends_the_episode_as_a_plan_error(smoke, kitchen_env):
+    from hitmem_cli.agent import Controller
+    from hitmem_cli.methods.hitmem import HitMem
+    from hitmem_cli.perception import get_encoder
+    from hitmem_cli.planning.types import Plan, SubGoal
+
+    class Confused:
+        name = "confused"
+
+        def plan(self, instruction, *, task=None):
+            return Plan([SubGoal("Pick", "Pot"), SubGoal("Put", "Pot", "Toilet")], planner=self.name)
+
+    row = Controller(kitchen_env, smoke["smoke_kitchen"], HitMem(get_encoder()), Confused()).run().to_json()
+    assert row["failure"] == "plan error" and not row["success"]
+    info = row["method_info"]
+    assert "Toilet" in info["planner_error"] and info["planner"] == "confused" and not info["plan_exact"]
+    # nothing was attempted after the pre-exploration but Done
+    assert row["steps"] == row["exploration_steps"] + 1

@@ -131,7 +131,9 @@ class Controller:
                          "plan_exact": acc["exact"], "plan_subgoal_acc": round(acc["subgoal_acc"], 4),
                          "planner_error": plan.error}
         except PlannerError as e:
-            subgoals, plan_info = [], {"planner_error": str(e), "plan_exact": False, "plan_subgoal_acc": 0.0}
+            subgoals = []
+            plan_info = {"planner": getattr(self.planner, "name", ""), "planner_error": str(e), "plan_exact": False,
+                         "plan_subgoal_acc": 0.0}
             failure = "plan error"
         try:
             failure = self._execute(subgoals) or failure
@@ -181,7 +183,8 @@ class Controller:
         percept = self.observer.observe(Frame.from_observation(obs))
         held = [d for d in percept.detections if self._is_held(d)] if obs.holding else []
         if held:
-            percept = dataclasses.replace(percept, detections=tuple(d for d in percept.detections if d not in held))
+            keep = tuple(d for d in percept.detections if all(d is not h for h in held))  # by identity: arrays
+            percept = dataclasses.replace(percept, detections=keep)
             mask = np.logical_or.reduce([d.mask for d in held])
             obs = dataclasses.replace(obs, depth=np.where(mask, 0.0, obs.depth).astype(obs.depth.dtype))
         self.percept = percept

@@ -144,3 +144,31 @@ def test_a_plan_the_checker_rejects_ends_the_episode_as_a_plan_error(smoke, kitc
     assert "Toilet" in info["planner_error"] and info["planner"] == "confused" and not info["plan_exact"]
     # nothing was attempted after the pre-exploration but Done
     assert row["steps"] == row["exploration_steps"] + 1
+
+
+def test_a_killed_run_resumes_without_losing_or_repeating_episodes(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    exe = [sys.executable, "-m", "hitmem_cli.cli", "run", "--method", "expert", "--tasks", "smoke", "--seeds", "3"]
+    out = tmp_path / "killed"
+    proc = subprocess.Popen([*exe, "--out", str(out)], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    path = out / "episodes.jsonl"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and not (path.exists() and path.read_text().count("\n") >= 2):
+        time.sleep(0.05)
+    os.kill(proc.pid, signal.SIGKILL)  # mid-run, no chance to clean up
+    proc.wait()
+    kept = path.read_text().count("\n")
+    assert 2 <= kept < 12
+    done = subprocess.run([*exe, "--out", str(out), "--resume"], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert f"resuming: {kept} of 12" in done.stdout
+    clean = tmp_path / "clean"
+    subprocess.run([*exe, "--out", str(clean)], check=True, capture_output=True)
+    resumed = [_comparable(r) for r in read_rows(path)]
+    assert resumed == [_comparable(r) for r in read_rows(clean / "episodes.jsonl")]
+    assert len({(r["task"], r["seed"]) for r in resumed}) == 12

@@ -160,7 +160,8 @@ def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels
 
     keys = [(t.id, s, lv) for t in tasks for s in range(seeds) for lv in levels]
     by_id = {t.id: t for t in tasks}
-    done = {k: r for k, r in done.items() if k in set(keys)}
+    wanted = set(keys)
+    done = {k: r for k, r in done.items() if k in wanted}
     todo = [k for k in keys if k not in done]
     ticker = _Progress(len(keys), len(done), progress)
     for r in done.values():

@@ -16,8 +16,7 @@ class _Once(Search):
         return cand
 
     def report(self, candidate, found):
-        self.attempts.append({"stage": candidate.stage, "kind": candidate.kind, "label": candidate.label,
-                              "node_id": candidate.node_id, "found": found})
+        self.attempts.append(candidate.attempt(found))
 
     def record(self):
         found = any(a["found"] for a in self.attempts)

@@ -494,8 +494,7 @@ class ConceptGraphsSearch(Search):
         if self.done:
             raise RuntimeError("the search is over (the target was found)")
         self.visited.add(int(candidate.node_id))
-        self.attempts.append({"stage": candidate.stage, "kind": candidate.kind, "label": candidate.label,
-                              "node_id": int(candidate.node_id), "found": bool(found)})
+        self.attempts.append(candidate.attempt(found))
         self.done = bool(found)
 
     def record(self) -> dict[str, Any]:

@@ -539,8 +539,7 @@ class DovSGSearch(Search):
     def report(self, candidate: Candidate, found: bool) -> None:
         if self.done:
             raise RuntimeError("the search is over (the target was found)")
-        self.attempts.append({"stage": candidate.stage, "kind": candidate.kind, "label": candidate.label,
-                              "node_id": int(candidate.node_id), "found": bool(found)})
+        self.attempts.append(candidate.attempt(found))
         self.tried.add(int(candidate.node_id))
         self.done = bool(found)
 

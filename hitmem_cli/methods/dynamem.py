@@ -761,8 +761,7 @@ class DynaMemSearch(Search):
     def report(self, candidate: Candidate, found: bool) -> None:
         if self.done:
             raise RuntimeError("the search is over (the target was found)")
-        self.attempts.append({"stage": candidate.stage, "kind": candidate.kind, "label": candidate.label,
-                              "node_id": int(candidate.node_id), "found": bool(found)})
+        self.attempts.append(candidate.attempt(found))
         if found:
             self.done = True
             self.relocation_found = self.relocation_started

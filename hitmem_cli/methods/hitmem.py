@@ -95,8 +95,7 @@ class CarrierSearch(Search):
 
     def report(self, candidate: Candidate, found: bool) -> None:
         self.visited.add(candidate.node_id)
-        self.attempts.append({"stage": candidate.stage, "kind": candidate.kind, "label": candidate.label,
-                              "node_id": candidate.node_id, "found": bool(found)})
+        self.attempts.append(candidate.attempt(found))
         self._done = self._done or found
 
     def record(self) -> dict[str, Any]:

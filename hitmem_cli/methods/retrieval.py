@@ -175,6 +175,11 @@ class Candidate:
     activeness: float | None = None
     prob: float | None = None
 
+    def attempt(self, found: bool) -> dict[str, Any]:
+        """The record of one visit to this candidate, as searches keep it for the episode row."""
+        return {"stage": self.stage, "kind": self.kind, "label": self.label, "node_id": int(self.node_id),
+                "found": bool(found)}
+
     def summary(self) -> dict[str, Any]:
         """JSON-able view."""
         return {
@@ -493,8 +498,7 @@ class HitMemSearch:
         Absent "carrier": searched. found=True ends the search."""
         if self.done:
             raise RuntimeError("the search is over (the target was found)")
-        self.attempts.append({"stage": candidate.stage, "kind": candidate.kind, "label": candidate.label,
-                              "node_id": int(candidate.node_id), "found": bool(found)})
+        self.attempts.append(candidate.attempt(found))
         nid = int(candidate.node_id)
         if found:
             self.done = True

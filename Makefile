@@ -3,6 +3,7 @@ VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 OUT ?= demo
+BENCH ?= runs/bench
 
 .PHONY: setup test demo bench lint clean
 
@@ -20,14 +21,14 @@ demo: setup
 	$(VENV)/bin/hitmem run --method expert --tasks smoke --out $(OUT)/expert --overwrite
 	$(VENV)/bin/hitmem run --method hitmem --tasks smoke --out $(OUT)/hitmem --overwrite
 
-bench: setup
-	$(PY) benchmarks/bench_sim.py
+bench: setup  # every figure of BENCHMARKS.md, in one run (about an hour on 2 cores)
+	mkdir -p $(BENCH)
+	$(PY) benchmarks/bench_sim.py --json $(BENCH)/sim.json
+	$(PY) benchmarks/bench_scale.py --json $(BENCH)/scale.json
 	@echo "--- perception + memory per frame during pre-exploration (kitchen_1, default noise)"
 	$(VENV)/bin/hitmem explore kitchen_1 --noise default
-	@echo "--- memory update cost with 50 / 200 / 1000 nodes in memory (synthetic frames of 10 detections)"
-	$(PY) -m pytest -q -s -p no:cacheprovider tests/test_memory.py -k "update_cost or update_timing" | grep "\[memory\]"
-	@echo "--- full run: HitMem on the 60 Dyna tasks, 1 seed, 2 workers"
-	$(PY) benchmarks/bench_run.py --workers 2
+	$(PY) benchmarks/bench_run.py --workers 2 --json $(BENCH)/run.json
+	$(PY) benchmarks/report.py $(BENCH) --out BENCHMARKS.md
 
 lint: setup
 	$(VENV)/bin/ruff check hitmem_cli tests benchmarks

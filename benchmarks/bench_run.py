@@ -1,34 +1,78 @@
-"""Wall time of a full benchmark run (``make bench``): HitMem on the 60 Dyna tasks, 1 seed, N workers.
+"""Wall time of benchmark runs (``make bench``): the methods on the 60 Dyna tasks, 1 seed, N workers; the speed-up
+of N workers over one; the peak RSS of a worker.
 
-Prints the wall time, episodes per minute and the run's SR / SPL / GCR, and leaves the run folder for inspection.
+In order, each in a fresh temporary run folder:
+
+1. speed-up: HitMem on ``--speedup-tasks`` tasks (the first of each scene by default: 12 episodes) with one
+   worker, then with ``--workers``, with the on-disk exploration cache off, so both do the same work;
+2. the full runs: every method of ``--methods`` on ``--tasks`` with ``--workers``, one after the other, sharing
+   a fresh exploration cache: the first method pays for the pre-explorations, the others replay them (as
+   ``hitmem run --method all`` does);
+3. peak RSS: the largest resident set of any worker process (``getrusage(RUSAGE_CHILDREN)``).
+
+Prints the figures and, with ``--json``, writes them for ``benchmarks/report.py``.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import os
+import resource
 import tempfile
 import time
 from pathlib import Path
 
 from hitmem_cli.bench.runner import load_tasks, run
+from hitmem_cli.registry import MEMORY_METHODS
+
+
+def timed_run(method: str, tasks, workers: int) -> dict:
+    out = Path(tempfile.mkdtemp(prefix=f"hitmem_bench_{method}_"))
+    t0 = time.perf_counter()
+    rows, _ = run(method, tasks, out, workers=workers, overwrite=True, progress=lambda s: None)
+    wall = time.perf_counter() - t0
+    errors = sum(bool(r["error"]) for r in rows)
+    return {"method": method, "episodes": len(rows), "workers": workers, "wall_s": round(wall, 1),
+            "sr": round(100 * sum(r["success"] for r in rows) / len(rows), 2), "errors": errors, "out": str(out)}
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--method", default="hitmem")
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--methods", default="all", help="comma list, or all (the five memory methods)")
     ap.add_argument("--tasks", default="dyna")
     ap.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
-    ap.add_argument("--out", type=Path, default=None)
+    ap.add_argument("--speedup-tasks", default="", help="task selector for the 1-vs-N comparison "
+                                                        "(default: the first task of each scene)")
+    ap.add_argument("--json", type=Path, help="also write the figures here")
     a = ap.parse_args()
-    out = a.out or Path(tempfile.mkdtemp(prefix="hitmem_bench_"))
+    methods = list(MEMORY_METHODS) if a.methods == "all" else a.methods.split(",")
     tasks = load_tasks(a.tasks)
-    t0 = time.perf_counter()
-    rows, _ = run(a.method, tasks, out, workers=a.workers, overwrite=True, progress=lambda s: None)
-    wall = time.perf_counter() - t0
-    sr = 100 * sum(r["success"] for r in rows) / len(rows)
-    print(f"[run] {a.method} on {a.tasks}: {len(rows)} episodes, {a.workers} workers, wall {wall / 60:.1f} min "
-          f"({len(rows) / wall * 60:.1f} episodes/min), SR {sr:.1f}% -> {out}")
+    sub = load_tasks(a.speedup_tasks) if a.speedup_tasks else [t for t in tasks if t.id.endswith("_t1")]
+    out: dict = {"tasks": a.tasks, "workers": a.workers}
+
+    os.environ["HITMEM_CACHE_DIR"] = "off"
+    one, many = timed_run("hitmem", sub, 1), timed_run("hitmem", sub, a.workers)
+    out["speedup"] = {"episodes": len(sub), "one_worker_s": one["wall_s"], "n_workers_s": many["wall_s"],
+                      "speedup": round(one["wall_s"] / many["wall_s"], 2)}
+    print(f"[speed-up] hitmem, {len(sub)} episodes, no exploration cache: 1 worker {one['wall_s']:.0f} s, "
+          f"{a.workers} workers {many['wall_s']:.0f} s -> {out['speedup']['speedup']:.2f}x", flush=True)
+
+    os.environ["HITMEM_CACHE_DIR"] = tempfile.mkdtemp(prefix="hitmem_bench_cache_")
+    out["runs"] = []
+    for m in methods:
+        r = timed_run(m, tasks, a.workers)
+        out["runs"].append(r)
+        print(f"[run] {m} on {a.tasks}: {r['episodes']} episodes, {a.workers} workers, wall {r['wall_s'] / 60:.1f} min "
+              f"({r['episodes'] / r['wall_s'] * 60:.1f} episodes/min), SR {r['sr']:.1f}%, {r['errors']} errors "
+              f"-> {r['out']}", flush=True)
+    total = sum(r["wall_s"] for r in out["runs"])
+    out["total_wall_s"] = round(total, 1)
+    out["peak_rss_mb"] = round(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024, 1)
+    print(f"[run] {len(methods)} methods x {len(tasks)} tasks: {total / 60:.1f} min on {a.workers} workers; "
+          f"peak RSS of a worker {out['peak_rss_mb']:.0f} MB")
+    if a.json:
+        a.json.write_text(json.dumps(out, indent=2))
 
 
 if __name__ == "__main__":

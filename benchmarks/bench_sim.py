@@ -11,10 +11,12 @@ Usage: python benchmarks/bench_sim.py [--repeats 5] [--frames 40] [SCENE ...]
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import platform
 import statistics
 import time
+from pathlib import Path
 
 from hitmem_cli.sim import gl
 
@@ -46,6 +48,37 @@ def _rate(fn, frames: int, repeats: int, turn=None) -> float:
     return statistics.median(rates)
 
 
+def _render_pass(raw: mujoco.Renderer, depth: bool = False, seg: bool = False):
+    raw.disable_depth_rendering()
+    raw.disable_segmentation_rendering()
+    if depth:
+        raw.enable_depth_rendering()
+    if seg:
+        raw.enable_segmentation_rendering()
+    return raw.render()
+
+
+def raw_all3_fps(env, frames: int, repeats: int) -> float:
+    """Raw ``mujoco.Renderer`` fps for RGB, depth and segmentation as three passes, cycling the ego through the
+    four headings at its current cell (restored after)."""
+    m, d = env.world.model, env.world.data
+    ego = env.world.agents["ego"]
+    cell, heading = ego.cell, ego.heading
+
+    def turn(k: int) -> None:
+        env.world.set_agent("ego", cell, 90 * ((k + 1) % 4))
+
+    with mujoco.Renderer(m, 400, 400) as raw:
+        def all_three():
+            raw.update_scene(d, EGO_CAMERA)
+            for depth, seg in ((False, False), (True, False), (False, True)):
+                _render_pass(raw, depth, seg)
+
+        fps = _rate(all_three, frames, repeats, turn)
+    env.world.set_agent("ego", cell, heading)
+    return fps
+
+
 def bench_scene(name: str, frames: int, repeats: int) -> dict[str, float]:
     scene = load_scene(name)
     env = DynaEnv(scene)
@@ -59,27 +92,14 @@ def bench_scene(name: str, frames: int, repeats: int) -> dict[str, float]:
     with mujoco.Renderer(m, 400, 400) as raw:
         raw.update_scene(d, EGO_CAMERA)
 
-        def mode(depth=False, seg=False):
-            raw.disable_depth_rendering()
-            raw.disable_segmentation_rendering()
-            if depth:
-                raw.enable_depth_rendering()
-            if seg:
-                raw.enable_segmentation_rendering()
-            return raw.render()
-
-        def all_three():
-            raw.update_scene(d, EGO_CAMERA)
-            mode(), mode(depth=True), mode(seg=True)
-
         def one(**kw):
             raw.update_scene(d, EGO_CAMERA)
-            mode(**kw)
+            _render_pass(raw, **kw)
 
         out["raw_rgb"] = _rate(lambda: one(), frames, repeats, turn)
         out["raw_depth"] = _rate(lambda: one(depth=True), frames, repeats, turn)
         out["raw_seg"] = _rate(lambda: one(seg=True), frames, repeats, turn)
-        out["raw_all3"] = _rate(all_three, frames, repeats, turn)
+    out["raw_all3"] = raw_all3_fps(env, frames, repeats)
     r: Renderer = env._renderer
     out["rgb"] = _rate(lambda: r.render(d, rgb=True, depth=False, seg=False), frames, repeats, turn)
     out["depth+seg"] = _rate(lambda: r.render(d, rgb=False), frames, repeats, turn)
@@ -96,16 +116,20 @@ def main() -> None:
     ap.add_argument("scenes", nargs="*", default=DEFAULT)
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--frames", type=int, default=40)
+    ap.add_argument("--json", type=Path, help="also write the figures here")
     args = ap.parse_args()
+    out = {}
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"MUJOCO_GL={os.environ.get('MUJOCO_GL')}, mujoco {mujoco.__version__}")
     cols = ["geoms", "raw_rgb", "raw_depth", "raw_seg", "raw_all3", "rgb", "depth+seg", "all3", "ego_step", "ratio"]
     print("fps at 400x400, median of", args.repeats, "repeats x", args.frames, "frames")
     print(f"{'scene':<15}" + "".join(f"{c:>11}" for c in cols))
     for name in args.scenes:
-        row = bench_scene(name, args.frames, args.repeats)
+        row = out[name] = bench_scene(name, args.frames, args.repeats)
         print(f"{name:<15}" + "".join(f"{row[c]:>11.2f}" if c == "ratio" else f"{row[c]:>11.0f}" for c in cols),
               flush=True)
+    if args.json:
+        args.json.write_text(json.dumps(out, indent=2))
 
 
 if __name__ == "__main__":

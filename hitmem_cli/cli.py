@@ -16,14 +16,25 @@ import typer
 
 app = typer.Typer(help="HitMem: memory in changing homes, on MuJoCo (Dyna-THOR re-created).", no_args_is_help=True,
                   add_completion=False, pretty_exceptions_enable=False)
-scenes_app = typer.Typer(help="List, render and export household scenes.", no_args_is_help=True)
+scenes_app = typer.Typer(help="List, render, export and generate household scenes.", no_args_is_help=True)
 app.add_typer(scenes_app, name="scenes")
 tasks_app = typer.Typer(help="List, show and compose Dyna task files.", no_args_is_help=True)
 app.add_typer(tasks_app, name="tasks")
+cache_app = typer.Typer(help="The on-disk cache of pre-explorations (HITMEM_CACHE_DIR).", no_args_is_help=True)
+app.add_typer(cache_app, name="cache")
 
 SceneArg = Annotated[str, typer.Argument(help="scene name (e.g. kitchen_1) or path to a scene YAML")]
 OutDir = Annotated[Path, typer.Option("--out", help="output folder")]
 RUN_DIR = Path("runs/latest")
+Workers = Annotated[int, typer.Option(min=0, show_default=False,
+                                      help="episodes in parallel; default: the core count (at most 8)")]
+ExecutorName = Annotated[str, typer.Option("--executor", help="auto (serial for one worker, else pool), serial, "
+                                                              "pool (local processes) or ray")]
+RayAddress = Annotated[str | None, typer.Option(help="Ray cluster address, with --executor ray (default: a local "
+                                                     "Ray for the run)")]
+CacheDir = Annotated[Path | None, typer.Option("--cache-dir", help="pre-exploration cache folder (default: "
+                                               "HITMEM_CACHE_DIR, else ~/.cache/hitmem)")]
+NoCache = Annotated[bool, typer.Option("--no-cache", help="do not read or write the on-disk exploration cache")]
 
 
 def _echo_json_lines(rows) -> None:
@@ -50,7 +61,8 @@ def scenes_list(as_json: Annotated[bool, typer.Option("--json", help="print JSON
 def scenes_render(scene: SceneArg, out: OutDir,
                   pose: Annotated[str | None, typer.Option(help="ego pose X,Y,HEADING[,HORIZON] (m, deg)")] = None,
                   shadows: Annotated[bool, typer.Option(help="cast shadows (slow on a CPU)")] = False,
-                  size: Annotated[int, typer.Option(help="image width and height, pixels")] = 400):
+                  size: Annotated[int, typer.Option(min=1, max=400, help="image width and height, pixels (at most "
+                                                    "400: the compiled scene's offscreen buffer)")] = 400):
     """Render the ego view: OUT/rgb.png, OUT/depth.png (colour-mapped), OUT/seg.png."""
     from .scenes_cmd import parse_pose, render_scene
 
@@ -65,6 +77,16 @@ def scenes_export(scene: SceneArg, out: Annotated[Path, typer.Option("--out", he
     from .scenes_cmd import export_scene
 
     typer.echo(str(export_scene(scene, out)))
+
+
+@scenes_app.command("generate")
+def scenes_generate(category: Annotated[str, typer.Argument(help="kitchen, living_room, bedroom or bathroom")],
+                    seed: Annotated[int, typer.Option(min=0, help="layout seed: same seed, same scene")],
+                    out: Annotated[Path, typer.Option("--out", help="scene YAML to write; its name is the file's")]):
+    """Write a procedurally generated room scene (unseen layouts for the generalization suite)."""
+    from .sim.generate import write_scene
+
+    typer.echo(str(write_scene(category, seed, out)))
 
 
 @app.command("validate")
@@ -132,21 +154,29 @@ def run(method: Annotated[str, typer.Option(help="expert, hitmem, delta, concept
         instructions: Annotated[str, typer.Option(help="clear, medium, vague, a list, or all")] = "clear",
         overwrite: Annotated[bool, typer.Option(help="replace an existing episodes.jsonl")] = False,
         resume: Annotated[bool, typer.Option(help="keep the episodes already in OUT, run the rest")] = False,
-        workers: Annotated[int, typer.Option(min=1, help="episodes in parallel (local processes)")] = 1,
+        workers: Workers = 0, executor: ExecutorName = "auto", address: RayAddress = None,
         planner: Annotated[str, typer.Option(help="instruction planner: rule, llm or oracle")] = "rule",
         noise: Annotated[str, typer.Option(help="perception noise: default or none")] = "default",
         set_: Annotated[list[str] | None, typer.Option("--set", help="method parameter key=value (repeatable)")]
-        = None):
+        = None, cache_dir: CacheDir = None, no_cache: NoCache = False,
+        record: Annotated[bool, typer.Option(help="record every episode: OUT/videos/*.gif, OUT/traces/*.json")]
+        = False):
     """Run a method on tasks; prints one line per episode and the SR / SPL / GCR table."""
+    from .agent import noise_config
+    from .agent.cache import set_cache_dir
+    from .bench.executors import make_executor
     from .bench.runner import check_method_options, load_tasks, parse_levels, parse_sets
     from .bench.runner import run as run_all
     from .planning import PLANNERS
     from .registry import MEMORY_METHODS
 
+    set_cache_dir(cache_dir, no_cache)  # before any episode: pool workers inherit the environment
     methods = list(MEMORY_METHODS) if method == "all" else [method]
     PLANNERS.get(planner)
+    noise_config(noise, {})  # an unknown --noise fails here, not in every episode
     levels = parse_levels(instructions)
     options = {"planner": planner, "noise": noise, "params": parse_sets(set_ or [])}
+    make_executor(executor, workers, address)  # unknown executor, --address without ray, no Ray: fail first
     for m in methods:  # unknown method, planner or parameter: fail before loading anything
         check_method_options(m, options)
     selected = load_tasks(tasks)
@@ -156,7 +186,8 @@ def run(method: Annotated[str, typer.Option(help="expert, hitmem, delta, concept
         if len(methods) > 1:
             typer.echo(f"--- {m} -> {folder}")
         rows, table = run_all(m, selected, folder, seeds=seeds, levels=levels, overwrite=overwrite, resume=resume,
-                              workers=workers, progress=typer.echo, options=options)
+                              workers=workers, executor=executor, address=address, progress=typer.echo,
+                              options=options, record=folder if record else None)
         typer.echo("")
         typer.echo(table, nl=False)
         errors = sum(bool(r["error"]) for r in rows)
@@ -166,21 +197,76 @@ def run(method: Annotated[str, typer.Option(help="expert, hitmem, delta, concept
         raise typer.Exit(1)
 
 
+@app.command("replay")
+def replay(run_dir: Annotated[Path, typer.Argument(help="a run folder (config.json, episodes.jsonl)")],
+           task: Annotated[str, typer.Argument(help="task id of one of its episodes")],
+           seed: Annotated[int, typer.Option(help="the episode's seed")] = 0,
+           level: Annotated[str, typer.Option(help="the episode's instruction level")] = "clear",
+           out: Annotated[Path | None, typer.Option(help="folder for videos/ and traces/ (default: RUN_DIR)")]
+           = None):
+    """Re-run one episode of a finished run with recording on; says whether it reproduces the stored row."""
+    from .inspect.replay import replay as run_replay
+
+    report = run_replay(run_dir, task, seed=seed, level=level, out=out)
+    for line in report.lines():
+        typer.echo(line)
+    if not report.matches:
+        raise typer.Exit(1)
+
+
 @app.command("ablate")
 def ablate(suite: Annotated[str, typer.Argument(help="components, tracking, decay-scale, descriptions, or a YAML")],
            tasks: Annotated[str | None, typer.Option(help="replace the suite's task selector")] = None,
            seeds: Annotated[int, typer.Option(min=1, help="seeds per task")] = 1,
            out: Annotated[Path, typer.Option(help="OUT/<suite>/<variant>/ run folders")] = Path("runs/ablate"),
-           workers: Annotated[int, typer.Option(min=1, help="episodes in parallel (local processes)")] = 1,
+           workers: Workers = 0, executor: ExecutorName = "auto", address: RayAddress = None,
            resume: Annotated[bool, typer.Option(help="keep finished episodes, run the rest")] = False,
-           overwrite: Annotated[bool, typer.Option(help="replace existing variant runs")] = False):
+           overwrite: Annotated[bool, typer.Option(help="replace existing variant runs")] = False,
+           cache_dir: CacheDir = None, no_cache: NoCache = False):
     """Run an ablation suite (variants of a method as config overrides) and print its table."""
+    from .agent.cache import set_cache_dir
+    from .bench.executors import make_executor
     from .bench.suites import load_suite, run_suite
 
-    table = run_suite(load_suite(suite), out, tasks=tasks, seeds=seeds, workers=workers, resume=resume,
-                      overwrite=overwrite, progress=typer.echo)
+    set_cache_dir(cache_dir, no_cache)
+    make_executor(executor, workers, address)
+    table = run_suite(load_suite(suite), out, tasks=tasks, seeds=seeds, workers=workers, executor=executor,
+                      address=address, resume=resume, overwrite=overwrite, progress=typer.echo)
     typer.echo("")
     typer.echo(table, nl=False)
+
+
+def _cache_folder(cache_dir: Path | None) -> Path | None:
+    """The on-disk cache folder (after ``--cache-dir``); None, said aloud, when it is off."""
+    from .agent.cache import cache_dir as folder_now
+    from .agent.cache import set_cache_dir
+
+    set_cache_dir(cache_dir)
+    folder = folder_now()
+    if folder is None:
+        typer.echo("the on-disk exploration cache is off (HITMEM_CACHE_DIR=off)")
+    return folder
+
+
+@cache_app.command("info")
+def cache_info(cache_dir: CacheDir = None):
+    """Print the cache folder, its entry count and size."""
+    from .agent.cache import entries
+
+    folder = _cache_folder(cache_dir)
+    if folder is not None:
+        files = entries(folder)
+        typer.echo(f"{folder}: {len(files)} entries, {sum(f.stat().st_size for f in files) / 1e6:.1f} MB")
+
+
+@cache_app.command("clear")
+def cache_clear(cache_dir: CacheDir = None):
+    """Remove every entry of the cache folder."""
+    from .agent.cache import clear
+
+    folder = _cache_folder(cache_dir)
+    if folder is not None:
+        typer.echo(f"removed {clear(folder)} entries from {folder}")
 
 
 @app.command("report")
@@ -268,7 +354,9 @@ def main(argv: list[str] | None = None) -> None:
     try:
         app(args=argv, standalone_mode=True)
     except HitmemError as e:
-        typer.echo(f"error: {e}", err=True)
+        from .yamlio import one_line
+
+        typer.echo(f"error: {one_line(e)}", err=True)  # a flag's value may hold a line break
         sys.exit(2)
 
 

@@ -66,36 +66,14 @@ def explore(scene: str, *, noise: str = "default", out: Path | None = None, seed
 def draw_map(result, memory, px_per_m: int = 60) -> np.ndarray:
     """Top-down picture: the ego map (unknown grey, free white, occupied dark), carrier boxes (blue), carried
     objects (orange dots; red when unassigned), carrier -> carried edges, and the exploration path (green)."""
-    from PIL import Image, ImageDraw
+    from PIL import ImageDraw
 
-    from .explore import FREE, OCCUPIED
+    from .methods.hitmem import memory_snapshot
+    from .topdown import MapView, draw_nodes, draw_path, role_colour
 
-    m = result.ego_map
-    st = m.state
-    img = np.full((*st.shape, 3), 170, np.uint8)
-    img[st == FREE] = 250
-    img[st == OCCUPIED] = 60
-    img = np.flipud(np.transpose(img, (1, 0, 2)))  # rows: +y up
-    scale = px_per_m * m.cell_m
-    pic = Image.fromarray(img).resize((max(1, int(img.shape[1] * scale)), max(1, int(img.shape[0] * scale))),
-                                      Image.NEAREST)
+    view = MapView.of_map(result.ego_map, px_per_m)
+    pic = view.occupancy(result.ego_map)
     draw = ImageDraw.Draw(pic)
-    ny = st.shape[1]
-
-    def px(x: float, y: float) -> tuple[float, float]:
-        i, j = (x - m.x0) / m.cell_m + 0.5, (y - m.y0) / m.cell_m + 0.5
-        return i * scale, (ny - j) * scale
-
-    for n in memory.carriers():
-        (x0, y0), (x1, y1) = px(*n.bbox_min[:2]), px(*n.bbox_max[:2])
-        draw.rectangle([min(x0, x1), min(y0, y1), max(x0, x1), max(y0, y1)], outline=(40, 90, 220), width=2)
-    for n in memory.objects():
-        p = px(*n.position[:2])
-        parent = memory.parent(n.id)
-        if parent is not None:
-            draw.line([p, px(*parent.position[:2])], fill=(90, 90, 200), width=1)
-        col = (240, 140, 20) if parent is not None else (220, 30, 30)
-        draw.ellipse([p[0] - 3, p[1] - 3, p[0] + 3, p[1] + 3], fill=col)
-    if len(result.path) > 1:
-        draw.line([px(x, y) for x, y in result.path], fill=(20, 160, 60), width=2)
+    draw_nodes(draw, view, memory_snapshot(memory), role_colour)
+    draw_path(draw, view, result.path)
     return np.asarray(pic)

@@ -11,16 +11,21 @@ _TURBO = np.array([[48, 18, 59], [70, 107, 227], [40, 187, 236], [49, 242, 153],
                    [237, 208, 58], [251, 128, 34], [208, 47, 4], [122, 4, 3]], dtype=np.float64)
 
 
+def turbo(t: np.ndarray | float) -> np.ndarray:
+    """Values in [0, 1] (clipped) -> uint8 RGB on the turbo ramp (0 dark blue, 1 dark red); shape (..., 3)."""
+    t = np.clip(np.asarray(t, dtype=np.float64), 0, 1) * (len(_TURBO) - 1)
+    lo = np.floor(t).astype(int).clip(0, len(_TURBO) - 2)
+    frac = (t - lo)[..., None]
+    return (_TURBO[lo] * (1 - frac) + _TURBO[lo + 1] * frac).astype(np.uint8)
+
+
 def colorize_depth(depth: np.ndarray, max_m: float | None = None) -> np.ndarray:
     """(H, W) metres -> (H, W, 3) uint8, near = blue, far = red, no hit = black."""
     hit = depth > 0
     top = max_m or (float(depth[hit].max()) if hit.any() else 1.0)
-    t = np.clip(depth / max(top, 1e-6), 0, 1) * (len(_TURBO) - 1)
-    lo = np.floor(t).astype(int).clip(0, len(_TURBO) - 2)
-    frac = (t - lo)[..., None]
-    rgb = _TURBO[lo] * (1 - frac) + _TURBO[lo + 1] * frac
+    rgb = turbo(depth / max(top, 1e-6))
     rgb[~hit] = 0
-    return rgb.astype(np.uint8)
+    return rgb
 
 
 def colorize_labels(seg: np.ndarray) -> np.ndarray:

@@ -63,7 +63,7 @@ class MemoryMethodEpisode:
         module, _, attr = self.class_path.partition(":")
         try:
             return getattr(importlib.import_module(module), attr)
-        except (ImportError, AttributeError) as e:
+        except (ImportError, AttributeError, ValueError, TypeError) as e:  # "x:", ":", a relative "..x:Y"
             raise HitmemError(f"--method: cannot load '{self.class_path}': {e}") from None
 
     def __call__(self, env, task, **options):

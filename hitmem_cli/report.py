@@ -136,7 +136,7 @@ def plot_suite(root: Path, path: Path) -> Path:
 def failure_table(rows: list[dict]) -> Table:
     """Failure reasons per method (sub-goal prefixes dropped: "<Pick, Pen>: not found" counts as "not found")."""
     methods = sorted({r["method"] for r in rows})
-    counts = {m: Counter(re.sub(r"<[^>]*>: ", "", r["failure"]) for r in rows if r["method"] == m
+    counts = {m: Counter(re.sub(r"<[^>]*>: ", "", str(r.get("failure", ""))) for r in rows if r["method"] == m
                          and not r["success"]) for m in methods}
     reasons = sorted({k for c in counts.values() for k in c}, key=lambda k: (-sum(c[k] for c in counts.values()), k))
     return Table("Failure reasons (episodes)", ["Reason", *methods],

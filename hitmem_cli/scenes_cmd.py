@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -44,6 +45,8 @@ def parse_pose(text: str | None) -> tuple[float, ...] | None:
         vals = tuple(float(v) for v in text.split(","))
     except ValueError:
         raise UserError(f"--pose: '{text}' must be X,Y,HEADING[,HORIZON] numbers") from None
+    if not all(math.isfinite(v) for v in vals):
+        raise UserError(f"--pose: '{text}' must be finite numbers")
     if len(vals) not in (3, 4):
         raise UserError(f"--pose: '{text}' must have 3 or 4 comma-separated numbers")
     if vals[2] % 90:

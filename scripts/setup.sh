@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Create the virtual environment and install what hitmem needs: system libraries first (via apt-get when root),
-# then torch's CPU build, then the package with its test tools. Re-running is cheap: make calls this only when
-# pyproject.toml or this script changed.
+# then torch's CPU build, then the package with its test tools and Ray (the optional `hitmem run --executor ray`,
+# installed so that its tests run). Re-running is cheap: make calls this only when pyproject.toml or this script
+# changed.
 set -euo pipefail
 VENV=${1:-.venv}
 PYTHON=${PYTHON:-python3}
@@ -32,6 +33,6 @@ fi
 PIP=("$VENV/bin/python" -m pip install -q --disable-pip-version-check)
 echo "setup: installing $TORCH_SPEC (CPU build)"
 "${PIP[@]}" "$TORCH_SPEC"
-echo "setup: installing hitmem_cli and its dependencies"
-"${PIP[@]}" -e ".[dev]"
+echo "setup: installing hitmem_cli and its dependencies (with the dev and ray extras)"
+"${PIP[@]}" -e ".[dev,ray]"
 "$VENV/bin/python" -c "import mujoco, open3d, trimesh, torch; print('setup: ok, mujoco', mujoco.__version__, '| torch', torch.__version__)"

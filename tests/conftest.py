@@ -1,7 +1,8 @@
-"""Shared fixtures: the tiny two-receptacle room and an environment over it."""
+"""Shared fixtures: the tiny two-receptacle room and an environment over it; a per-session exploration cache."""
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
@@ -9,6 +10,18 @@ import pytest
 import hitmem_cli.sim.camera  # noqa: F401  (chooses the GL backend before any test module imports mujoco)
 
 DATA = Path(__file__).parent / "data"
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _session_cache_dir(tmp_path_factory):
+    """Every test's on-disk exploration cache is one temp folder per session: never ~/.cache, never stale."""
+    old = os.environ.get("HITMEM_CACHE_DIR")
+    os.environ["HITMEM_CACHE_DIR"] = str(tmp_path_factory.mktemp("hitmem-cache"))
+    yield
+    if old is None:
+        os.environ.pop("HITMEM_CACHE_DIR", None)
+    else:
+        os.environ["HITMEM_CACHE_DIR"] = old
 
 
 @pytest.fixture(scope="session")

@@ -61,4 +61,4 @@ def test_demo_moves_an_object(capsys, tmp_path):
 
 
 def test_validate_all_shipped_scenes(capsys):
-    assert "all 15 files valid" in _ok(capsys, "validate", "scenes")
+    assert "all 23 files valid" in _ok(capsys, "validate", "scenes")  # 12 rooms, 3 houses, 8 generated rooms

@@ -73,7 +73,7 @@ def _plan(rule, text):
 # ---- the rule parser on the task files -------------------------------------------------------------------------
 
 def test_every_task_file_is_scored(tasks, scores):
-    assert len(tasks) == 70  # dyna 60, smoke 4, houses 6
+    assert len(tasks) == 110  # dyna 60, smoke 4, houses 6, generalization 40
     for level in LEVELS:
         assert scores[level]["n"] == len(tasks)
     print("\nrule planner, all task files:",
@@ -100,7 +100,7 @@ def test_vague_instructions_at_the_measured_level(scores):
 
 
 def test_dyna_figures(tasks, rule):
-    dyna = [t for t in tasks if not t.id.startswith(("smoke_", "house_"))]
+    dyna = [t for t in tasks if not t.id.startswith(("smoke_", "house_", "gen_"))]
     got = parser_accuracy(dyna, rule, levels=("vague",))
     assert got["vague"]["n"] == 60 and got["vague"]["exact"] >= 0.9
 

@@ -1152,7 +1152,7 @@ def run_unit(unit: str) -> list[Row]:
     raise SystemExit(f"--only: unknown unit '{unit}' (one of {', '.join(units())}, smoke)")
 
 
-def summary(rows: list[Row], seconds: float) -> str:
+def summary(rows: list[Row], seconds: float, label: str = "dyna") -> str:
     lines = [f"{'task':22s} {'pat':3s} {'sg':>2s}  {'steps':>5s} {'tries':>5s}  displacements (kind @ trigger, seen)"]
     for r in rows:
         ds = "; ".join(f"{k} @ {t}, {'seen' if s else 'unseen'}" for k, t, s in r.disps)
@@ -1165,7 +1165,7 @@ def summary(rows: list[Row], seconds: float) -> str:
     lines.append("")
     lines.append(f"all {len(rows)} tasks, {sum(len(r.disps) for r in rows)} displacements: kinds {dict(kinds)}; "
                  f"triggers {dict(trigs)}; seen {sum(s for r in rows for _, _, s in r.disps)}")
-    lines.append(f"dyna {len(dyna)} tasks: kinds {dict(kd)}; triggers {dict(td)}; "
+    lines.append(f"{label} {len(dyna)} tasks: kinds {dict(kd)}; triggers {dict(td)}; "
                  f"sub-goals {dict(sorted(Counter(r.nsub for r in dyna).items()))}; "
                  f"steps min/median/max {min((r.steps for r in dyna), default=0)}/"
                  f"{int(np.median([r.steps for r in dyna])) if dyna else 0}/{max((r.steps for r in dyna), default=0)}")

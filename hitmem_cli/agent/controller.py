@@ -4,8 +4,9 @@ For one task it runs, in order:
 
 1. Pre-exploration, identical for every method: :class:`~hitmem_cli.explore.FrontierExplorer` from the task's
    start pose and back; every frame goes through perception into the method (phase "explore"). Its steps count.
-   The exploration and its percepts are cached in-process per (scene, start poses, seed, perception noise), so
-   a second method on the same episode replays the same frames (:mod:`hitmem_cli.agent.cache`).
+   The exploration and its percepts are cached, in the process and on disk, per (scene, start poses, seed,
+   perception noise, code version, ...), so a second method on the same episode, or a later run, replays the
+   same frames (:mod:`hitmem_cli.agent.cache`).
 2. Execution starts (the external agent's ``before_start`` bursts fire); from now on every tick's frame, the
    human's included, is perceived and handed to the method (phase "execute", or "manipulate" for the frame that
    follows an object action).
@@ -23,6 +24,13 @@ For one task it runs, in order:
 
 The controller reads only observations (images, intrinsics, camera pose, its own pose, whether its action worked)
 and perception output; it never calls the simulator with an object id.
+
+An optional ``tracer`` watches the episode without changing it (``hitmem_cli.inspect`` records videos and traces
+with one): ``on_frame(obs, percept, phase, ego_map)`` for every perceived frame (phase "explore" and no map during
+a live pre-exploration; a cached one replays no frames), ``on_step(action, info, phase)`` after every ego action of
+the execution, ``on_candidate(category, candidate, search)`` before each visit, ``on_search(category, kind, entry,
+tried)`` when a search ends (``entry`` as in the row's ``searches``, ``tried`` the (candidate, found) pairs) and
+``on_subgoal(subgoal, failure)`` when a sub-goal ends ("" when it worked, "skipped" after a failed Pick).
 """
 
 from __future__ import annotations
@@ -94,12 +102,13 @@ class Controller:
 
     def __init__(self, env, task: TaskSpec, method: MemoryMethod, planner, *, seed: int = 0, level: str = "clear",
                  noise: NoiseConfig | None = None, config: ControllerConfig = ControllerConfig(),  # noqa: B008
-                 cache: ExplorationCache | None = None, max_steps: int = MAX_EGO_STEPS):
+                 cache: ExplorationCache | None = None, max_steps: int = MAX_EGO_STEPS, tracer=None):
         self.env, self.task, self.method, self.planner = env, task, method, planner
         self.seed, self.level, self.cfg = seed, level, config
         self.noise = noise if noise is not None else NoiseConfig.default()
         self.cache = cache
         self.max_steps = max_steps
+        self.tracer = tracer
         self.encoder = get_encoder()
         self.rec = _Records()
         self.phase = "execute"
@@ -151,7 +160,7 @@ class Controller:
         """Run (or replay from the cache) the pre-exploration; returns its ego steps."""
         key = None
         if self.cache is not None:
-            key = self.cache.key(self.env, self.task, self.seed, self.noise)
+            key = self.cache.key(self.env, self.task, self.seed, self.noise, self.cfg.explore_max_steps)
             hit = self.cache.get(key)
             if hit is not None:
                 steps, percepts, ego_map = hit
@@ -167,6 +176,7 @@ class Controller:
             p = observer.observe(Frame.from_observation(obs))
             percepts.append(p)
             self.method.observe(p, "explore")
+            self._trace("on_frame", obs, p, "explore", None)
 
         result = FrontierExplorer(max_steps=self.cfg.explore_max_steps).run(self.env, on_frame=on_frame)
         self.ego_map = result.ego_map
@@ -192,6 +202,11 @@ class Controller:
         self.ego_map.update(obs)
         self.ego_map.mark_free_disc(obs.ego_pose[0], obs.ego_pose[1], 0.2)
         self.method.observe(percept, "manipulate" if self.phase == "manipulation" else "execute")
+        self._trace("on_frame", obs, percept, self.phase, self.ego_map)
+
+    def _trace(self, hook: str, *args) -> None:
+        if self.tracer is not None:
+            getattr(self.tracer, hook)(*args)
 
     def _is_held(self, det: Detection) -> bool:
         """A detection of the object in the ego's hand: its category (or a look-alike), next to the camera."""
@@ -206,6 +221,7 @@ class Controller:
         before = self.ep.steps
         self.phase = phase
         info = self.ep.step(action)[4]
+        self._trace("on_step", action, info, phase)
         self.phase = "execute"
         self.rec.phases[phase] += self.ep.steps - before
         return info
@@ -217,6 +233,7 @@ class Controller:
         skip: str | None = None
         for sg in subgoals:
             if skip is not None and sg.verb == "Put" and sg.obj == skip:
+                self._trace("on_subgoal", sg, "skipped")
                 self.ep.subgoal_done()
                 continue
             skip = None
@@ -225,6 +242,7 @@ class Controller:
                 failure = failure or f"{sg.describe()}: {why}"
                 if sg.verb == "Pick":
                     skip = sg.obj
+            self._trace("on_subgoal", sg, why)
             self.ep.subgoal_done()
         return failure
 
@@ -246,6 +264,7 @@ class Controller:
         """Search for ``category`` and apply ``verb`` to it once found."""
         search = self.method.search(category, kind=kind, source=source, near=near)
         why, in_view = "not found", False
+        tried: list[tuple[Candidate, bool]] = []
         try:
             det = self._visible(category)
             if det is not None and self._within_reach(det):
@@ -257,7 +276,9 @@ class Controller:
                 cand = search.next()
                 if cand is None:
                     break
+                self._trace("on_candidate", category, cand, search)
                 found = self._visit(cand, category)
+                tried.append((cand, found is not None))
                 search.report(cand, found is not None)
                 self._count_visit(cand, found is not None)
                 if found is None:
@@ -267,7 +288,9 @@ class Controller:
                     return ""
             return why
         finally:
-            self.rec.searches.append({"category": category, "kind": kind, "in_view": in_view, **search.record()})
+            entry = {"category": category, "kind": kind, "in_view": in_view, **search.record()}
+            self.rec.searches.append(entry)
+            self._trace("on_search", category, kind, entry, tried)
 
     def _count_visit(self, cand: Candidate, found: bool) -> None:
         if cand.kind == "object" and not found:

@@ -1,10 +1,11 @@
 """``hitmem run``: expand tasks x seeds x instruction levels for a method, run them, write the results.
 
 Tasks are loaded and checked against their scenes before any episode starts. Episodes are keyed by (task id,
-seed, level) and each is fully determined by its key; they run serially or on a local process pool
-(``workers``), one environment per scene per process. Finished episodes are appended to ``episodes.jsonl`` in key
-order (a pool's early finishers wait for their predecessors), one whole line each, flushed and fsynced, so the
-file is the same whatever the number of workers (wall times aside) and a crash loses nothing written before it.
+seed, level) and each is fully determined by its key; they run serially, on a local process pool or on Ray
+(``executor``, ``workers``: executors.py), one environment per scene per process. Finished episodes are appended
+to ``episodes.jsonl`` in key order (a pool's early finishers wait for their predecessors), one whole line each,
+flushed and fsynced, so the file is the same whatever the executor and the number of workers (wall times aside)
+and a crash loses nothing written before it.
 ``resume`` keeps the rows of an interrupted run (a torn last line is dropped with a warning) and runs the rest;
 the run's ``config.json`` must match. An exception inside an episode becomes an error row and the run goes on.
 ``summary.csv`` and ``table.md`` are derived from the rows at the end.
@@ -23,6 +24,7 @@ from pathlib import Path
 from ..errors import HitmemError
 from ..registry import method_episode
 from .episode import EpisodeResult
+from .executors import Executor, SerialExecutor, make_executor
 from .metrics import write_summary
 from .spec import LEVELS, TaskSpec, check_against_scene, load_task_file, resolve_tasks
 
@@ -84,6 +86,11 @@ def check_method_options(method: str, options: dict) -> None:
         raise HitmemError(f"--set: the {method} method takes no parameters")
 
 
+# the fields every reader of episodes.jsonl (resume, metrics, report) relies on, with their JSON types
+ROW_FIELDS = {"task": str, "method": str, "category": str, "instruction_level": str, "seed": int, "success": bool,
+              "goal_met": int, "goal_total": int, "spl": (int, float)}
+
+
 def episode_key(row: dict) -> tuple[str, int, str]:
     return row["task"], int(row["seed"]), row["instruction_level"]
 
@@ -92,15 +99,20 @@ def read_rows(path: Path, warn: Callable[[str], None] = print) -> list[dict]:
     """The rows of an episodes.jsonl; a torn last line (a run killed mid-write) is dropped with a warning, a
     broken line elsewhere is an error naming the line."""
     rows = []
-    lines = path.read_text().splitlines(keepends=True)
+    lines = path.read_text(errors="replace").splitlines(keepends=True)
     for n, line in enumerate(lines, 1):
         try:
-            rows.append(json.loads(line))
+            row = json.loads(line)
         except json.JSONDecodeError:
             if n == len(lines) and not line.endswith("\n"):
                 warn(f"warning: {path}: line {n}: torn last line (killed mid-write), dropped; its episode reruns")
                 break
             raise HitmemError(f"{path}: line {n}: not a JSON row") from None
+        bad = next((k for k, t in ROW_FIELDS.items() if not isinstance(row, dict) or not isinstance(row.get(k), t)),
+                   None)
+        if bad:
+            raise HitmemError(f"{path}: line {n}: {bad}: missing or of the wrong type (not an episode row)")
+        rows.append(row)
     return rows
 
 
@@ -134,16 +146,25 @@ def _episode(method: str, task: TaskSpec, seed: int, level: str, options: dict) 
 
 def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels=("clear",),
         overwrite: bool = False, resume: bool = False, workers: int = 1, progress: Callable[[str], None] = print,
-        options: dict | None = None) -> tuple[list[dict], str]:
+        options: dict | None = None, executor: str = "auto", address: str | None = None,
+        record: Path | None = None) -> tuple[list[dict], str]:
     """Run every (task, seed, level) episode of ``method``; returns the rows written to ``out/episodes.jsonl``
     (in key order, whatever the number of workers) and the SR / SPL / GCR table written to ``out/table.md``.
     ``options`` go to the method's episode function (planner, params, noise). ``resume`` keeps the rows already
-    in ``out`` (the run's config must be the same) and runs only the missing episodes."""
+    in ``out`` (the run's config must be the same) and runs only the missing episodes. ``record``: a folder for
+    each episode's video and trace (``hitmem_cli.inspect``; memory methods only); it is an episode option that is
+    not part of the run's config, so a run resumes with or without it, and it changes no row field but wall times."""
     method_episode(method)
+    if record is not None:
+        from ..inspect import check_recordable
+
+        check_recordable(method, "--record")
+    runs_on = make_executor(executor, workers, address)
     options = dict(options or {})
     out = Path(out)
     path = out / "episodes.jsonl"
     config = _config(method, tasks, seeds, levels, options)
+    episode_options = options if record is None else {**options, "record": Path(record).absolute()}
     done: dict[tuple, dict] = {}
     if path.exists() and resume:
         old = json.loads((out / "config.json").read_text()) if (out / "config.json").exists() else {}
@@ -171,7 +192,7 @@ def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels
     pending: dict[tuple, dict] = {}
     with path.open("a" if done else "w") as f:  # new rows in key order, each whole, flushed and fsynced
         nxt = 0
-        for row in _execute(method, [(by_id[k[0]], k[1], k[2]) for k in todo], options, workers):
+        for row in _execute(method, [(by_id[k[0]], k[1], k[2]) for k in todo], episode_options, runs_on):
             pending[episode_key(row)] = row
             ticker.done(row)
             while nxt < len(todo) and todo[nxt] in pending:
@@ -183,10 +204,9 @@ def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels
     rows = [pending[k] for k in keys]
     if done and todo:  # a resumed run ends in key order too
         _write_atomic(path, rows)
-    if workers <= 1:
-        for env in _ENVS.values():
-            env.close()
-        _ENVS.clear()
+    for env in _ENVS.values():  # those the episodes run in this process opened
+        env.close()
+    _ENVS.clear()
     _, _, table = write_summary(rows, out)
     return rows, table
 
@@ -201,29 +221,11 @@ def _write_atomic(path: Path, rows: list[dict]) -> None:
     os.replace(tmp, path)
 
 
-def _worker_init() -> None:
-    """One thread per worker for the native libraries (open3d's ICP, BLAS, torch): N workers on N cores with
-    their own thread pools oversubscribe the machine (measured: kitchen_2 memory update 17.6 ms with one OpenMP
-    thread vs 37.6 ms with two, on the 2-core machine under load). Set before any of them is imported."""
-    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-        os.environ.setdefault(var, "1")
-
-
-def _execute(method: str, jobs: list, options: dict, workers: int):
-    """Yield finished rows: serially in order, or from a process pool as they finish."""
-    if workers <= 1 or len(jobs) <= 1:
-        for task, seed, level in jobs:
-            yield _episode(method, task, seed, level, options)
-        return
-    import multiprocessing as mp
-    from concurrent.futures import ProcessPoolExecutor, as_completed
-
-    # spawn: a forked child would inherit the parent's GL context and MuJoCo state
-    with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
-                             initializer=_worker_init) as pool:
-        futs = [pool.submit(_episode, method, t, s, lv, options) for t, s, lv in jobs]
-        for fut in as_completed(futs):
-            yield fut.result()
+def _execute(method: str, jobs: list, options: dict, executor: Executor):
+    """Yield finished rows, in any order: from the executor, or in this process for a single episode."""
+    if len(jobs) <= 1:
+        executor = SerialExecutor()
+    yield from executor.map(_episode, [(method, task, seed, level, options) for task, seed, level in jobs])
 
 
 class _Progress:

@@ -20,12 +20,11 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from ..errors import HitmemError
 from ..vocabulary import CATEGORIES, can_place, suggest
-from ..yamlio import read_yaml, validate_model
+from ..yamlio import OneLineError, read_yaml, validate_model
 
 TASK_ROOT = Path(__file__).resolve().parents[2] / "tasks"
-BENCHMARK_VERSION = 1
+BENCHMARK_VERSION = 2  # the newest task set this toolkit reads: 1 the Dyna tasks, 2 the generalization tasks
 LEVELS = ("clear", "medium", "vague")
 SUBGOAL_ARITY = {"Pick": 1, "Put": 2, "Open": 1, "Close": 1}
 AGENT_ACTIONS = ("GoToObject", "PickupObject", "PutObject", "OpenObject", "CloseObject")
@@ -33,12 +32,12 @@ DISPLACEMENTS = ("other_carrier", "near_original", "closed_receptacle", "moved_r
 _ID = re.compile(r"^[a-z][a-z0-9_]*$")
 
 
-class TaskError(HitmemError):
+class TaskError(OneLineError):
     """A bad task file or task name; one line naming the file and the field."""
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True, allow_inf_nan=False)
 
 
 class Pose(_Strict):
@@ -157,11 +156,11 @@ def read_task_yaml(path: Path, stack: tuple[Path, ...] = ()) -> dict:
         raise TaskError(f"{stack[-1]}: include: cycle through {path}")
     data = read_yaml(path, TaskError, where=f"{stack[-1]}: include" if stack else None)
     if not isinstance(data, dict):
-        raise TaskError(f"{path}: top level must be a mapping, got {type(data).__name__}")
+        raise TaskError(f"{path}: top level: must be a mapping, got {type(data).__name__}")
     includes = data.pop("include", [])
     if isinstance(includes, str):
         includes = [includes]
-    if not isinstance(includes, list) or not all(isinstance(i, str) for i in includes):
+    if not isinstance(includes, list) or not all(isinstance(i, str) and i.strip() and "\0" not in i for i in includes):
         raise TaskError(f"{path}: include: must be a list of file paths")
     merged: dict = {}
     for inc in includes:
@@ -196,7 +195,7 @@ def _fail(task: TaskSpec, field: str, msg: str):
 
 
 def _check_self(task: TaskSpec) -> None:
-    if not _ID.match(task.id):
+    if not _ID.fullmatch(task.id):
         _fail(task, "id", f"'{task.id}' must be lower_snake_case")
     if task.benchmark_version > BENCHMARK_VERSION:
         _fail(task, "benchmark_version", f"{task.benchmark_version} is newer than this toolkit's {BENCHMARK_VERSION}")
@@ -268,8 +267,9 @@ def task_files(root: Path = TASK_ROOT) -> dict[str, Path]:
 
 
 def resolve_tasks(selector: str, root: Path = TASK_ROOT) -> list[Path]:
-    """Task files for a selector: 'all', a folder under tasks/ ('dyna', 'smoke', 'houses'), a folder or file path,
-    a glob over ids ('kitchen_1_*'), an id, or several of these joined by commas (in order, without repeats)."""
+    """Task files for a selector: 'all' (every folder, generalization included), a folder under tasks/ ('dyna',
+    'smoke', 'houses', 'generalization'), a folder or file path, a glob over ids ('kitchen_1_*'), an id, or several
+    of these joined by commas (in order, without repeats)."""
     out: dict[Path, None] = {}
     for part in (s.strip() for s in selector.split(",")):
         if part:

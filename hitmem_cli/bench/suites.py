@@ -12,6 +12,7 @@ A suite file::
       - {name: w/o decay, set: {lambda_base: 0.0}}
       - {name: rule / vague, planner: rule, instructions: vague}
       - {name: llm / clear, planner: llm, needs: llm}   # skipped unless the LLM endpoint is configured
+      - {name: DovSG, method: dovsg}   # a variant may run another method (the generalization suite compares three)
 
 Each variant runs as one ``hitmem run`` into ``OUT/<suite>/<variant slug>/`` (resumable); ``OUT/<suite>/suite.json``
 records the suite and its folders, and the suite table (rows: variants) is rebuilt from the folders' rows alone,
@@ -46,6 +47,7 @@ class Variant(_Strict):
     instructions: Literal["clear", "medium", "vague"] = "clear"
     noise: Literal["default", "none"] = "default"
     needs: Literal["llm"] | None = Field(None, description="skip unless this backend is configured")
+    method: str | None = Field(None, description="the method this variant runs; the suite's method if absent")
 
     @property
     def slug(self) -> str:
@@ -53,6 +55,9 @@ class Variant(_Strict):
 
     def options(self) -> dict:
         return {"planner": self.planner, "noise": self.noise, "params": dict(self.set)}
+
+    def method_of(self, suite: Suite) -> str:
+        return self.method or suite.method
 
 
 class Suite(_Strict):
@@ -83,7 +88,21 @@ def load_suite(name_or_path: str) -> Suite:
     dup = next((s for s in slugs if slugs.count(s) > 1), None)
     if dup:
         raise HitmemError(f"{p}: variants: two variants share the folder name '{dup}'")
+    _check_methods(suite, p)
     return suite
+
+
+def _check_methods(suite: Suite, path: Path) -> None:
+    """Every method the suite names is registered (or a "module:Class" path), checked before anything runs."""
+    from ..registry import method_episode
+
+    fields = [("method", suite.method)] + [(f"variants[{i}].method", v.method) for i, v in enumerate(suite.variants)
+                                           if v.method is not None]
+    for field, name in fields:
+        try:
+            method_episode(name)
+        except HitmemError as e:
+            raise HitmemError(f"{path}: {field}: {e}") from None
 
 
 def _available(v: Variant) -> bool:
@@ -91,7 +110,8 @@ def _available(v: Variant) -> bool:
 
 
 def run_suite(suite: Suite, out: Path, *, tasks: str | None = None, seeds: int = 1, workers: int = 1,
-              resume: bool = False, overwrite: bool = False, progress=print) -> str:
+              resume: bool = False, overwrite: bool = False, progress=print, executor: str = "auto",
+              address: str | None = None) -> str:
     """Run every available variant; returns the suite table (markdown)."""
     from .runner import check_method_options, load_tasks, run
 
@@ -100,17 +120,19 @@ def run_suite(suite: Suite, out: Path, *, tasks: str | None = None, seeds: int =
         if not _available(v):
             progress(f"skipping '{v.name}': set HITMEM_LLM_BASE_URL and HITMEM_LLM_MODEL to run it")
     for v in variants:
-        check_method_options(suite.method, v.options())
-    selected = load_tasks(tasks or suite.tasks)
+        check_method_options(v.method_of(suite), v.options())
+    tasks = suite.tasks if tasks is None else tasks  # an empty --tasks selects nothing, as in ``hitmem run``
+    selected = load_tasks(tasks)
     root = Path(out) / suite.name
     root.mkdir(parents=True, exist_ok=True)
-    record = {"suite": suite.model_dump(), "tasks": tasks or suite.tasks, "seeds": seeds,
+    record = {"suite": suite.model_dump(), "tasks": tasks, "seeds": seeds,
               "variants": [{"name": v.name, "folder": v.slug} for v in variants]}
     (root / "suite.json").write_text(json.dumps(record, indent=2))
     for i, v in enumerate(variants, 1):
         progress(f"--- [{i}/{len(variants)}] {v.name} -> {root / v.slug}")
-        run(suite.method, selected, root / v.slug, seeds=seeds, levels=(v.instructions,), overwrite=overwrite,
-            resume=resume, workers=workers, progress=progress, options=v.options())
+        run(v.method_of(suite), selected, root / v.slug, seeds=seeds, levels=(v.instructions,), overwrite=overwrite,
+            resume=resume, workers=workers, executor=executor, address=address, progress=progress,
+            options=v.options())
     table = suite_table(root).markdown(with_title=True)
     (root / "table.md").write_text(table)
     return table
@@ -120,12 +142,14 @@ def suite_rows(root: Path) -> tuple[Suite, dict[str, list[dict]]]:
     """The suite recorded in ``root/suite.json`` and each variant's rows (empty when not run yet)."""
     from .runner import read_rows
 
-    record = json.loads((Path(root) / "suite.json").read_text())
-    rows_by = {}
-    for v in record["variants"]:
-        path = Path(root) / v["folder"] / "episodes.jsonl"
-        rows_by[v["name"]] = read_rows(path, warn=lambda s: None) if path.exists() else []
-    return Suite.model_validate(record["suite"]), rows_by
+    where = Path(root) / "suite.json"
+    try:
+        record = json.loads(where.read_text(errors="replace"))
+        suite = Suite.model_validate(record["suite"])
+        folders = {v["name"]: Path(root) / v["folder"] / "episodes.jsonl" for v in record["variants"]}
+    except (ValueError, KeyError, TypeError):  # ValueError: bad JSON or a suite that does not validate
+        raise HitmemError(f"{where}: suite: not a suite record written by hitmem ablate") from None
+    return suite, {name: read_rows(p, warn=lambda s: None) if p.exists() else [] for name, p in folders.items()}
 
 
 def suite_table(root: Path) -> Table:

@@ -310,6 +310,7 @@ class HierarchicalMemory:
         self._now = 0
         self._version = 0  # bumps on any change of node set, geometry or features
         self._feat_cache: tuple[int, np.ndarray, np.ndarray] | None = None
+        self._table_cache: dict = {}
         self._area_cache: float | None = None
         self._pruned_since_update = 0
 
@@ -717,6 +718,16 @@ class HierarchicalMemory:
         self._feat_cache = (self._version, ids, F)
         return ids, F
 
+    def role_table(self, carriers: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(ids (K,) int64 ascending, F (K, D) float32, T_last (K,) float64) of the carrier nodes or of the others
+        (C_d and C_u); cached until the memory changes, so retrieval scores every node with one product."""
+        if self._table_cache.get("version") != self._version:
+            self._table_cache = {"version": self._version}
+        if carriers not in self._table_cache:
+            ns = [n for _, n in sorted(self._nodes.items()) if n.is_carrier == carriers]
+            self._table_cache[carriers] = node_table(ns)
+        return self._table_cache[carriers]
+
     def __len__(self) -> int:
         return len(self._nodes)
 
@@ -768,3 +779,10 @@ class HierarchicalMemory:
         if with_nodes:
             d["nodes"] = [n.summary() for _, n in sorted(self._nodes.items())]
         return d
+
+
+def node_table(nodes: list[Node]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(ids, F float32, T_last) of ``nodes``, in their order (see ``HierarchicalMemory.role_table``)."""
+    ids = np.array([n.id for n in nodes], dtype=np.int64)
+    F = np.stack([n.feature for n in nodes]).astype(np.float32, copy=False) if nodes else np.zeros((0, 0), np.float32)
+    return ids, F, np.array([n.last_seen for n in nodes], dtype=np.float64)

@@ -16,6 +16,8 @@ body: it moves, looks, verifies and manipulates, and asks the method where to lo
   the memory: the target anywhere in view counts).
 - ``stats()``: memory size and whatever the method wants in the episode row; ``timing()``: its wall-clock
   figures, which the row keeps apart (``timing``) so that rows of two runs compare equal without them.
+- ``snapshot()``: the memory's nodes now, for pictures (``hitmem replay`` and ``hitmem run --record`` draw them
+  on the episode video's map); optional, the default has nothing to draw.
 
 Methods never see the simulator (the honesty rule of DESIGN.md): this package must not import ``hitmem_cli.sim``.
 """
@@ -70,3 +72,10 @@ class MemoryMethod(abc.ABC):
     def timing(self) -> dict[str, float]:
         """Wall-clock figures (milliseconds), kept apart in the row: they differ between runs."""
         return {}
+
+    def snapshot(self) -> list[dict[str, Any]]:
+        """The memory's nodes at the current tick, JSON-able, for drawing: dicts with ``id``, ``category``,
+        ``role`` ("carrier", "carried" or None), ``position`` (3,), ``bbox_min`` / ``bbox_max`` (3,) (metres,
+        world frame), ``activeness`` (A(v, now) in [0, 1], or None for a memory without decay) and ``parent``
+        (the carrier's id or None). Reading it must not change the memory. Default: nothing to draw."""
+        return []

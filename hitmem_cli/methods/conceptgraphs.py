@@ -449,6 +449,15 @@ class ConceptGraphs(MemoryMethod):
         ms = self._update_ms
         return {"memory_update_ms_median": round(statistics.median(ms), 2) if ms else 0.0}
 
+    def snapshot(self) -> list[dict[str, Any]]:
+        """The objects as boxes with no role and no activeness: the map has no hierarchy and never forgets."""
+        def xyz(v):
+            return [round(float(x), 3) for x in v]
+
+        return [{"id": int(o.id), "category": o.label, "role": None, "position": xyz(o.centroid),
+                 "bbox_min": xyz(o.bbox_min), "bbox_max": xyz(o.bbox_max), "activeness": None, "parent": None}
+                for o in self.objects]
+
 
 class ConceptGraphsSearch(Search):
     """One target: the map's objects by cosine to the query (docstring, 6), each offered once; then None."""

@@ -50,6 +50,19 @@ def split_params(params: dict[str, Any], extra: tuple[str, ...] = ()) -> tuple[d
     return mem, ret, other
 
 
+def memory_snapshot(memory: HierarchicalMemory) -> list[dict[str, Any]]:
+    """Every node of the memory as ``MemoryMethod.snapshot`` describes it, activeness at ``memory.now``."""
+    nodes = list(memory)
+    act = memory.activeness_many([n.id for n in nodes]) if nodes else ()
+    return [{"id": int(n.id), "category": n.label, "role": n.role, "position": _xyz(n.position),
+             "bbox_min": _xyz(n.bbox_min), "bbox_max": _xyz(n.bbox_max), "activeness": round(float(a), 4),
+             "parent": n.parent} for n, a in zip(nodes, act, strict=True)]
+
+
+def _xyz(v: np.ndarray) -> list[float]:
+    return [round(float(x), 3) for x in v]
+
+
 class CarrierSearch(Search):
     """Furniture lookup: nodes by cosine to the category's label (>= ``min_sim``, the named-carrier floor of
     retrieval), the landmark tie-break, each visited once; nothing is pruned (furniture does not move)."""
@@ -135,3 +148,6 @@ class HitMem(MemoryMethod):
     def timing(self) -> dict[str, float]:
         ms = self._update_ms
         return {"memory_update_ms_median": round(statistics.median(ms), 2) if ms else 0.0}
+
+    def snapshot(self) -> list[dict[str, Any]]:
+        return memory_snapshot(self.memory)

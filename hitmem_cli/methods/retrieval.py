@@ -102,7 +102,8 @@ from typing import Any
 
 import numpy as np
 
-from hitmem_cli.memory.graph import HierarchicalMemory, Node
+from hitmem_cli.memory import decay
+from hitmem_cli.memory.graph import HierarchicalMemory, Node, node_table
 from hitmem_cli.perception.embeddings import TextEncoder, class_affinity_prompt, label_text, natural_label
 from hitmem_cli.vocabulary import CARRIED_CATEGORIES
 
@@ -233,25 +234,22 @@ def named_carriers(memory: HierarchicalMemory, carrier_emb: np.ndarray, *,
     return sorted(out, key=lambda cs: (-cs[1], cs[0].id))
 
 
-def _score(memory: HierarchicalMemory, pool: Iterable[Node], q: np.ndarray, config: RetrievalConfig,
-           exclude: set[int], floor: float) -> list[Candidate]:
-    nodes: list[Node] = []
-    seen: set[int] = set()
-    for n in pool:
-        if n.id in exclude or n.id in seen:
-            continue
-        seen.add(n.id)
-        nodes.append(n)
-    if not nodes:
+def _score(memory: HierarchicalMemory, table: tuple[np.ndarray, np.ndarray, np.ndarray], q: np.ndarray,
+           config: RetrievalConfig, exclude: set[int], floor: float, rate: float) -> list[Candidate]:
+    """S over the nodes of ``table`` (``node_table``) minus ``exclude``, with decay rate ``rate``; the kept ones."""
+    ids, F, last = table
+    if exclude and len(ids):
+        keep = ~np.isin(ids, list(exclude))
+        ids, F, last = ids[keep], F[keep], last[keep]
+    if len(ids) == 0:
         return []
-    F = np.stack([np.asarray(n.feature, np.float64) for n in nodes])
-    sim = F @ q
-    act = memory.activeness_many([n.id for n in nodes])
+    sim = F.astype(np.float64) @ q  # float32 features, exact in float64: the same sims as per-node products
+    act = np.asarray(decay.activeness(memory.now, last, rate), dtype=np.float64).reshape(-1)
     S = config.alpha1 * minmax(sim) + config.alpha2 * minmax(act)
-    keep = [i for i in range(len(nodes)) if S[i] > config.theta_target and sim[i] >= floor]
-    keep.sort(key=lambda i: (-S[i], -nodes[i].last_seen, nodes[i].id))
-    return [_candidate(nodes[i], KIND_OBJECT, STAGE_SEMANTIC, S[i], sim=float(sim[i]), activeness=float(act[i]))
-            for i in keep[: config.top_k]]
+    keep = np.flatnonzero((S > config.theta_target) & (sim >= floor))
+    keep = keep[np.lexsort((ids[keep], -last[keep], -S[keep]))][: config.top_k]  # S desc, newer, id
+    return [_candidate(memory.node(int(ids[i])), KIND_OBJECT, STAGE_SEMANTIC, S[i], sim=float(sim[i]),
+                       activeness=float(act[i])) for i in keep]
 
 
 def semantic_query(memory: HierarchicalMemory, query_emb: np.ndarray, *, config: RetrievalConfig = RetrievalConfig(),
@@ -268,18 +266,16 @@ def semantic_query(memory: HierarchicalMemory, query_emb: np.ndarray, *, config:
     """
     q = _unit(query_emb)
     excl = {int(i) for i in exclude}
+    rate = memory.carried_rate()
     if carrier_emb is not None:
-        pool = [k for c, _ in named_carriers(memory, carrier_emb, config=config) for k in memory.children(c.id)]
-        out = _score(memory, pool, q, config, excl, config.min_sim)
+        pool = {k.id: k for c, _ in named_carriers(memory, carrier_emb, config=config) for k in memory.children(c.id)}
+        out = _score(memory, node_table(list(pool.values())), q, config, excl, config.min_sim, rate)
         if out:
             return out
-    carriers = memory.carriers()
-    pool = [k for c in carriers for k in memory.children(c.id)]
-    pool += [memory.node(i) for i in sorted(memory.unassigned)]
-    out = _score(memory, pool, q, config, excl, config.min_sim)
+    out = _score(memory, memory.role_table(carriers=False), q, config, excl, config.min_sim, rate)
     if out or not config.carriers_as_targets:
         return out
-    return _score(memory, carriers, q, config, excl, config.carrier_filter_min_sim)
+    return _score(memory, memory.role_table(carriers=True), q, config, excl, config.carrier_filter_min_sim, 0.0)
 
 
 # ---------------------------------------------------------------------------------------- stage 1: trajectory

@@ -112,9 +112,8 @@ class MiniLMEncoder(TextEncoder):
 
     dim = MINILM_DIM
 
-    def __init__(self, device: str = "cpu", batch_size: int = 64):
+    def __init__(self, device: str = "cpu"):
         self.device = device
-        self.batch_size = batch_size
         self._model = None
         self._cache: dict[str, np.ndarray] = {}
         self._lock = threading.Lock()
@@ -152,9 +151,12 @@ class MiniLMEncoder(TextEncoder):
         return self._model
 
     def _encode_new(self, texts: list[str]) -> None:
+        """One forward pass per string: in a batch, the padding to the longest string moves a vector by ~1e-7,
+        so a string's vector would depend on which strings happened to be new at the same time (an episode's
+        result on the order a worker ran episodes in). Alone, every string gets the same vector every time."""
         model = self._load()
-        vecs = model.encode(texts, batch_size=self.batch_size, normalize_embeddings=True, convert_to_numpy=True,
-                            show_progress_bar=False)
+        vecs = np.concatenate([model.encode([t], batch_size=1, normalize_embeddings=True, convert_to_numpy=True,
+                                            show_progress_bar=False) for t in texts])
         vecs = np.asarray(vecs, dtype=np.float32)
         vecs /= np.linalg.norm(vecs, axis=1, keepdims=True)
         for t, v in zip(texts, vecs, strict=True):

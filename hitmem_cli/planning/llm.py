@@ -158,6 +158,8 @@ def extract_json(text: str):
                     obj, _ = dec.raw_decode(chunk, i)
                 except ValueError:
                     continue
+                except RecursionError:  # json decodes nested arrays recursively
+                    raise _BadReply("the JSON is nested too deeply") from None
                 if isinstance(obj, (dict, list)) and obj:
                     return obj
     raise _BadReply("no JSON plan in the answer")

@@ -94,3 +94,19 @@ def require_backend() -> str:
             + _PACKAGES["egl"] + ") or OSMesa (" + _PACKAGES["osmesa"] + "), e.g. `apt-get install libosmesa6`, "
             "or set MUJOCO_GL to a working backend")
     return os.environ.get("MUJOCO_GL", "")
+
+
+def renderer_info() -> dict[str, str]:
+    """The backend and the GL vendor / renderer / version strings of an offscreen context (for benchmark
+    records: "llvmpipe" is Mesa's CPU rasteriser, a GPU names itself)."""
+    cls = context_class()
+    ctx = cls(8, 8)
+    ctx.make_current()
+    try:
+        from OpenGL import GL
+
+        info = {k: GL.glGetString(v).decode(errors="replace")
+                for k, v in (("vendor", GL.GL_VENDOR), ("renderer", GL.GL_RENDERER), ("version", GL.GL_VERSION))}
+    finally:
+        ctx.free()
+    return {"backend": os.environ.get("MUJOCO_GL", ""), **info}

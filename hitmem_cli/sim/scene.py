@@ -375,8 +375,8 @@ def build_scene(spec: SceneSpec) -> Scene:
 
     try:
         model = mj.compile()
-    except Exception as e:  # MuJoCo's compiler error is already one line
-        raise SceneError(f"{src}: compile: {e}") from None
+    except Exception as e:  # MuJoCo's compiler error names the element on a second line
+        raise SceneError(f"{src}: compile: {'; '.join(str(e).splitlines())}") from None
     _fill_catalog(model, entries, models, added_all, surfaces)
     catalog = Catalog(entries, model.ngeom)
     grid = _grid(spec, footprints, door_axes)

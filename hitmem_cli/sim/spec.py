@@ -13,29 +13,31 @@ from __future__ import annotations
 
 import re
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
-from ..errors import HitmemError
 from ..vocabulary import CATEGORIES, can_place, category, suggest
-from ..yamlio import read_yaml, validate_model
+from ..yamlio import OneLineError, read_yaml, validate_model
 
 SCENE_ROOT = Path(__file__).resolve().parents[2] / "scenes"
 SCENE_CATEGORIES = ("kitchen", "living_room", "bedroom", "bathroom", "house")
 ROOM_TYPES = ("kitchen", "living_room", "bedroom", "bathroom")
 _ID = re.compile(r"^[a-z][a-z0-9_]*$")
+MAX_COORD_M = 100.0  # plan coordinates stay within this many metres of the origin (the grid covers the rooms)
+SIZE_RANGE_M = (0.05, 10.0)  # furniture sizes: the builders lay out parts per ~0.5 m, so keep them bounded
 
 
-class SceneError(HitmemError):
+class SceneError(OneLineError):
     """A bad scene file or name; ``str(err)`` is one line naming the file and the field."""
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, populate_by_name=True, allow_inf_nan=False)
 
 
-Vec2 = tuple[float, float]
+Coord = Annotated[float, Field(ge=-MAX_COORD_M, le=MAX_COORD_M)]
+Vec2 = tuple[Coord, Coord]
 Vec3 = tuple[float, float, float]
 Rgba = tuple[float, float, float, float]
 
@@ -64,9 +66,10 @@ class FurnitureSpec(_Strict):
 
     @field_validator("size_m")
     @classmethod
-    def _positive(cls, v):
-        if v is not None and min(v) <= 0:
-            raise ValueError("sizes must be positive")
+    def _bounded(cls, v):
+        lo, hi = SIZE_RANGE_M
+        if v is not None and not all(lo <= x <= hi for x in v):
+            raise ValueError(f"sizes must be between {lo} and {hi} m")
         return v
 
 
@@ -132,7 +135,7 @@ def _check_names(spec: SceneSpec) -> None:
     for kind, items in (("furniture", spec.furniture), ("objects", spec.objects)):
         for i, it in enumerate(items):
             field = f"{kind}[{i}]"
-            if not _ID.match(it.id):
+            if not _ID.fullmatch(it.id):
                 _fail(spec, f"{field}.id", f"'{it.id}' must be lower_snake_case")
             if it.id in seen:
                 _fail(spec, f"{field}.id", f"duplicate id '{it.id}'")

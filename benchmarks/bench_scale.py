@@ -1,0 +1,179 @@
+"""Per-frame cost of the ego's pipeline and of HitMem at scale (``make bench``; figures for BENCHMARKS.md).
+
+Two measurements, medians over repeats, nothing asserted:
+
+* ``pipeline``: the ego step pipeline as ``hitmem run`` has it: an action, the depth + segmentation pass (no RGB:
+  no one reads it), perception (default noise) and HitMem's memory update, per step, on one scene per category;
+  with the raw ``mujoco.Renderer`` three-pass fps of the same views (``bench_sim.py``'s definition) and the ratio.
+  The ego walks a fixed loop (MoveAhead when it can, else RotateLeft), so every scene sees varied views.
+* ``scale``: HitMem's memory update (a 10-detection frame of a small scene, re-observed) and retrieval (the first
+  candidate of a search for an object in that scene, right after the update, so it pays for any cache the
+  update invalidated) with 50 / 200 / 1000 / 5000 other nodes in memory, built from real text embeddings of
+  carrier and object categories on a lattice far from the scene.
+
+Usage: python benchmarks/bench_scale.py [pipeline|scale|all] [--repeats 5] [--frames 40] [--json FILE]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_sim import raw_all3_fps  # noqa: E402
+
+from hitmem_cli.methods.hitmem import HitMem  # noqa: E402
+from hitmem_cli.perception import Frame, NoiseConfig, Observer, get_encoder  # noqa: E402
+from hitmem_cli.perception.embeddings import label_text  # noqa: E402
+from hitmem_cli.perception.types import Detection, Percept  # noqa: E402
+from hitmem_cli.sim.actions import Action  # noqa: E402
+from hitmem_cli.sim.env import DynaEnv  # noqa: E402
+from hitmem_cli.vocabulary import CATEGORIES  # noqa: E402
+
+SCENES = ["kitchen_1", "living_room_1", "bedroom_1", "bathroom_1"]
+SIZES = (50, 200, 1000, 5000)
+
+
+def pipeline(scene: str, frames: int, repeats: int) -> dict[str, float]:
+    """Ego steps per second (action + depth/seg render + perception + memory update) and the raw fps."""
+    encoder = get_encoder()
+    with DynaEnv(scene, render_rgb=False) as env:
+        obs, _ = env.reset()
+        observer = Observer(NoiseConfig.default(), encoder=encoder, rng=np.random.default_rng(0))
+        method = HitMem(encoder)
+
+        def step() -> None:
+            nonlocal obs
+            obs, *_ = env.step(Action("MoveAhead"))
+            if not obs.last_success:
+                obs, *_ = env.step(Action("RotateLeft"))
+            method.observe(observer.observe(Frame.from_observation(obs)), "explore")
+
+        step()  # warm up: the encoder caches its first labels
+        rates, parts = [], {"render_ms": [], "perception_ms": [], "memory_ms": []}
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            for _ in range(frames):
+                step()
+            rates.append(frames / (time.perf_counter() - t0))
+        for _ in range(frames):  # the same loop, split into its parts
+            t = time.perf_counter()
+            obs, *_ = env.step(Action("MoveAhead"))
+            if not obs.last_success:
+                obs, *_ = env.step(Action("RotateLeft"))
+            t1 = time.perf_counter()
+            percept = observer.observe(Frame.from_observation(obs))
+            t2 = time.perf_counter()
+            method.observe(percept, "explore")
+            t3 = time.perf_counter()
+            for k, v in zip(parts, (t1 - t, t2 - t1, t3 - t2), strict=True):
+                parts[k].append(1e3 * v)
+        raw = raw_all3_fps(env, frames, repeats)
+    steps = statistics.median(rates)
+    return {"steps_per_s": steps, "raw_all3_fps": raw, "ratio": steps / raw,
+            **{k: statistics.median(v) for k, v in parts.items()}, "memory_nodes": len(method.memory)}
+
+
+def _det(points: np.ndarray, label: str, emb: np.ndarray, tick: int) -> Detection:
+    c = points.mean(axis=0)
+    return Detection(label=label, score=1.0, mask=None, bbox=(0, 0, 1, 1), points=points, centroid=c,
+                     embedding=emb, pixels=400, distance_m=1.5, tick=tick)
+
+
+def _box(lo, hi, step: float) -> np.ndarray:
+    """Points on the top and four sides of a box (what a camera above it sees)."""
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    xs, ys, zs = (np.arange(lo[a], hi[a] + 1e-9, step) for a in range(3))
+    top = np.array([(x, y, hi[2]) for x in xs for y in ys])
+    sides = [np.array([(x, y, z) for x in xs for z in zs]) for y in (lo[1], hi[1])]
+    sides += [np.array([(x, y, z) for y in ys for z in zs]) for x in (lo[0], hi[0])]
+    return np.unique(np.round(np.concatenate([top, *sides]), 6), axis=0)
+
+
+def _percept(tick: int, dets: list[Detection], cam) -> Percept:
+    return Percept(tick=tick, cam_pos=np.asarray(cam, float), cam_rot=np.eye(3), detections=tuple(dets), agents=())
+
+
+def scale(n: int, repeats: int) -> dict[str, float]:
+    """Update and retrieval medians with ``n`` background nodes in HitMem's memory."""
+    encoder = get_encoder()
+    method = HitMem(encoder)
+    carriers = sorted(c for c, v in CATEGORIES.items() if v.role == "carrier")
+    carried = sorted(c for c, v in CATEGORIES.items() if v.role == "carried" and c != "Mug")
+    emb = dict(zip(carriers + carried + ["Mug"], encoder.encode([label_text(c) for c in carriers + carried + ["Mug"]]),
+                   strict=True))
+    side = int(np.ceil(np.sqrt(n + 200)))
+    cells = [(x, y) for x in range(side) for y in range(side) if not (x < 4 and y < 4)][:n]
+    bg = []
+    for k, (x, y) in enumerate(cells):  # 1 m lattice from the scene at the origin; boxes never touch
+        is_c = k % 2 == 0
+        s, label = (0.5, carriers[k % len(carriers)]) if is_c else (0.1, carried[k % len(carried)])
+        lo = (4.0 + x, 4.0 + y, 0.0)
+        bg.append(_det(_box(lo, (lo[0] + s, lo[1] + s, s), 0.05 if is_c else 0.025), label, emb[label], 0))
+    for i in range(0, len(bg), 25):
+        method.observe(_percept(0, bg[i:i + 25], cam=(0.0, 0.0, 1.5)), "explore")
+    rng = np.random.default_rng(0)
+    scene = [(_box((-0.6, -0.4, 0.0), (0.6, 0.4, 0.75), 0.05), "DiningTable")]
+    scene += [(_box((x, -0.05, 0.75), (x + 0.08, 0.03, 0.85), 0.02), lab)
+              for x, lab in zip(np.linspace(-0.5, 0.4, 9), ["Mug", *carried[:8]], strict=True)]
+
+    def frame(tick: int) -> Percept:
+        dets = [_det(p[rng.random(len(p)) < 0.8] + rng.normal(0, 0.003, (1, 3)), lab, emb[lab], tick)
+                for p, lab in scene]
+        return _percept(tick, dets, cam=(0.0, -2.0, 1.6))
+
+    method.observe(frame(1), "explore")
+    update_ms, search_ms = [], []
+    for t in range(2, 2 + 10 * repeats):  # as in an episode: a frame, then a query on the memory it changed
+        t0 = time.perf_counter()
+        method.observe(frame(t), "execute")
+        t1 = time.perf_counter()
+        cand = method.search("Mug").next()
+        update_ms.append(1e3 * (t1 - t0))
+        search_ms.append(1e3 * (time.perf_counter() - t1))
+    assert cand is not None and cand.label == "Mug", cand  # the benchmark measured a real retrieval
+    return {"nodes": len(method.memory), "update_ms": statistics.median(update_ms),
+            "retrieval_ms": statistics.median(search_ms)}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("part", nargs="?", default="all", choices=["pipeline", "scale", "all"])
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--frames", type=int, default=40)
+    ap.add_argument("--json", type=Path, help="also write the figures here")
+    a = ap.parse_args()
+    out: dict = {}
+    if a.part in ("pipeline", "all"):
+        print(f"--- ego step pipeline (depth+seg render + perception + HitMem update), median of {a.repeats} x "
+              f"{a.frames} steps")
+        print(f"{'scene':<15}{'steps/s':>9}{'raw fps':>9}{'ratio':>7}{'render':>9}{'percept':>9}{'memory':>9}"
+              f"{'nodes':>7}")
+        out["pipeline"] = {}
+        for s in SCENES:
+            r = out["pipeline"][s] = pipeline(s, a.frames, a.repeats)
+            print(f"{s:<15}{r['steps_per_s']:>9.1f}{r['raw_all3_fps']:>9.1f}{r['ratio']:>7.2f}"
+                  f"{r['render_ms']:>7.1f}ms{r['perception_ms']:>7.1f}ms{r['memory_ms']:>7.1f}ms"
+                  f"{r['memory_nodes']:>7}", flush=True)
+    if a.part in ("scale", "all"):
+        print("--- HitMem with N other nodes in memory: update of a 10-detection frame, first retrieval candidate")
+        out["scale"] = {}
+        base = None
+        for n in SIZES:
+            r = out["scale"][n] = scale(n, a.repeats)
+            base = base or r
+            print(f"{n:>5} nodes (+scene): update {r['update_ms']:6.2f} ms ({r['update_ms'] / base['update_ms']:.2f}x"
+                  f" the 50-node cost), retrieval {r['retrieval_ms']:6.3f} ms "
+                  f"({r['retrieval_ms'] / base['retrieval_ms']:.2f}x)", flush=True)
+    if a.json:
+        a.json.write_text(json.dumps(out, indent=2))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,101 @@
+"""Write BENCHMARKS.md from the JSON figures of ``make bench`` (bench_sim, bench_scale, bench_run), with the
+machine's description and issue 7's targets beside the measured values.
+
+Usage: python benchmarks/report.py DIR [--out BENCHMARKS.md]   (DIR holds sim.json, scale.json, run.json)
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+from pathlib import Path
+
+import mujoco
+
+from hitmem_cli.sim import gl
+
+
+def machine() -> list[str]:
+    cpu = next((line.split(":", 1)[1].strip() for line in Path("/proc/cpuinfo").read_text().splitlines()
+                if line.startswith("model name")), platform.processor() or platform.machine()) \
+        if Path("/proc/cpuinfo").exists() else platform.processor()
+    mem_gb = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 2**30
+    gl.configure()
+    info = gl.renderer_info()
+    try:
+        gpu = subprocess.run(["nvidia-smi", "--query-gpu=name", "--format=csv,noheader"], capture_output=True,
+                             text=True, timeout=20).stdout.strip() or "none"
+    except (OSError, subprocess.SubprocessError):
+        gpu = "none"
+    return [f"- CPU: {cpu}, {os.cpu_count()} cores; memory {mem_gb:.0f} GiB; GPU: {gpu}",
+            f"- OpenGL: MUJOCO_GL={info['backend']}, {info['vendor']}, {info['renderer']}, {info['version']}",
+            f"- Python {platform.python_version()}, mujoco {mujoco.__version__}, {platform.platform()}"]
+
+
+def _table(header: list[str], rows: list[list[str]]) -> list[str]:
+    return ["| " + " | ".join(header) + " |", "|" + "---|" * len(header), *("| " + " | ".join(r) + " |" for r in rows)]
+
+
+def render(d: Path, cmd: str) -> str:
+    sim, scale, runs = (json.loads((d / f).read_text()) if (d / f).exists() else None
+                        for f in ("sim.json", "scale.json", "run.json"))
+    lines = ["# Benchmarks", "", f"Made by `{cmd}` (written by `benchmarks/report.py`); medians over repeats, "
+             "measured in one run on a shared machine, so compare figures within this file.", "", "## Machine", "",
+             *machine(), ""]
+    if sim:
+        lines += ["## Rendering (400x400)", "", "Frames per second; `ego step` = an action plus RGB + depth + "
+                  "segmentation; ratio = ego step / raw three-pass `mujoco.Renderer`.", ""]
+        lines += _table(["scene", "raw RGB", "raw 3 passes", "ours depth+seg", "ours all 3", "ego step", "ratio"],
+                        [[s, f"{r['raw_rgb']:.0f}", f"{r['raw_all3']:.0f}", f"{r['depth+seg']:.0f}",
+                          f"{r['all3']:.0f}", f"{r['ego_step']:.0f}", f"{r['ratio']:.2f}"] for s, r in sim.items()])
+        lines.append("")
+    if scale and "pipeline" in scale:
+        lines += ["## Ego step pipeline (target >= 40 steps/s per worker)", "",
+                  "An action, the depth + segmentation pass (no RGB), perception with the default noise and "
+                  "HitMem's memory update, per step, during a walk through the room.", ""]
+        lines += _table(["scene", "steps/s", "raw 3-pass fps", "ratio", "render ms", "perception ms", "memory ms"],
+                        [[s, f"{r['steps_per_s']:.1f}", f"{r['raw_all3_fps']:.0f}", f"{r['ratio']:.2f}",
+                          f"{r['render_ms']:.1f}", f"{r['perception_ms']:.1f}", f"{r['memory_ms']:.1f}"]
+                         for s, r in scale["pipeline"].items()])
+        lines.append("")
+    if scale and "scale" in scale:
+        base = next(iter(scale["scale"].values()))
+        lines += ["## HitMem at scale (targets at 1000 nodes: update <= 5 ms, retrieval <= 1 ms)", "",
+                  "A 10-detection frame re-observed, then a search for one of its objects, with N other nodes.", ""]
+        lines += _table(["other nodes", "update ms", "x 50-node", "retrieval ms", "x 50-node"],
+                        [[n, f"{r['update_ms']:.2f}", f"{r['update_ms'] / base['update_ms']:.2f}",
+                          f"{r['retrieval_ms']:.3f}", f"{r['retrieval_ms'] / base['retrieval_ms']:.2f}"]
+                         for n, r in scale["scale"].items()])
+        lines.append("")
+    if runs:
+        sp = runs["speedup"]
+        lines += ["## Benchmark runs (targets: 5 methods x 60 tasks <= 20 min on 2 workers; 2 workers >= 1.8x one; "
+                  "peak RSS <= 1.5 GB per worker)", ""]
+        lines += _table(["method", "episodes", "workers", "wall (min)", "SR %", "errors"],
+                        [[r["method"], str(r["episodes"]), str(r["workers"]), f"{r['wall_s'] / 60:.1f}",
+                          f"{r['sr']:.2f}", str(r["errors"])] for r in runs["runs"]])
+        lines += ["", f"- all methods: {runs['total_wall_s'] / 60:.1f} min on {runs['workers']} workers (the first "
+                  "method pays for the pre-explorations, the others replay them from the exploration cache)",
+                  f"- speed-up, HitMem on {sp['episodes']} episodes, exploration cache off: 1 worker "
+                  f"{sp['one_worker_s']:.0f} s, {runs['workers']} workers {sp['n_workers_s']:.0f} s: "
+                  f"{sp['speedup']:.2f}x",
+                  f"- peak RSS of a worker process: {runs['peak_rss_mb']:.0f} MB", ""]
+    return "\n".join(lines)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("dir", type=Path)
+    ap.add_argument("--out", type=Path, default=Path("BENCHMARKS.md"))
+    ap.add_argument("--cmd", default="make bench")
+    a = ap.parse_args()
+    a.out.write_text(render(a.dir, a.cmd))
+    print(f"wrote {a.out}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()

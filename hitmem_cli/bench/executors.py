@@ -1,0 +1,179 @@
+"""Where a run's episodes execute: in this process, on a local process pool, or on Ray.
+
+An executor runs a picklable top-level function over a list of argument tuples and yields the results as they
+finish, in no particular order: the runner writes rows in key order, so neither the executor nor the number of
+workers changes a run's output, and neither belongs in its config (``--resume`` works across executors). Every
+worker runs the native libraries on one thread (``worker_init``). The function is expected to turn its own
+exceptions into results (the runner's ``_episode`` makes error rows); a worker that dies (a segfault, the OOM
+killer, a lost Ray node) ends the run with a one-line HitmemError naming the executor, raised after the results
+that had finished were yielded, so nothing the runner wrote is lost and ``--resume`` runs the rest. Ray is an
+optional extra (``pip install 'hitmem_cli[ray]'``), imported only when asked for. Imports nothing of hitmem but
+its errors.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Iterator
+
+from ..errors import HitmemError
+
+NAMES = ("serial", "pool", "ray")
+_ALIASES = {"local": "pool"}
+_THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+_RAY_OBJECT_STORE_BYTES = 200 * 2**20  # rows are a few kB; Ray's default (30% of RAM) would crowd the episodes
+
+
+def default_workers() -> int:
+    """What ``--workers 0`` (the default) means: the core count, at most 8."""
+    return min(os.cpu_count() or 1, 8)
+
+
+def worker_init() -> None:
+    """One thread per worker for the native libraries (open3d's ICP, BLAS, torch): N workers on N cores with
+    their own thread pools oversubscribe the machine (measured: kitchen_2 memory update 17.6 ms with one OpenMP
+    thread vs 37.6 ms with two, on the 2-core machine under load). Set before any of them is imported."""
+    for var in _THREAD_VARS:
+        os.environ.setdefault(var, "1")
+
+
+class Executor:
+    """Runs ``fn(*args)`` for every argument tuple; ``map`` yields the results as they finish."""
+
+    name = ""
+
+    def map(self, fn: Callable, jobs: list[tuple]) -> Iterator:
+        raise NotImplementedError
+
+    def _died(self, exc: BaseException) -> HitmemError:
+        first = (str(exc).strip().splitlines() or [""])[0]
+        return HitmemError(f"--executor {self.name}: a worker died ({type(exc).__name__}: {first}); the episodes "
+                           f"written so far are kept, --resume runs the rest")
+
+
+class SerialExecutor(Executor):
+    """In this process, in order (the runner's per-process environments stay here)."""
+
+    name = "serial"
+
+    def map(self, fn: Callable, jobs: list[tuple]) -> Iterator:
+        for args in jobs:
+            yield fn(*args)
+
+
+class PoolExecutor(Executor):
+    """A local pool of ``workers`` spawned processes, each keeping its environments between episodes."""
+
+    name = "pool"
+
+    def __init__(self, workers: int):
+        self.workers = workers
+
+    def map(self, fn: Callable, jobs: list[tuple]) -> Iterator:
+        import multiprocessing as mp
+        from concurrent.futures import ProcessPoolExecutor, as_completed
+
+        # spawn: a forked child would inherit the parent's GL context and MuJoCo state
+        pool = ProcessPoolExecutor(max_workers=max(1, min(self.workers, len(jobs))),  # each loads torch
+                                   mp_context=mp.get_context("spawn"),
+                                   initializer=worker_init)
+        try:
+            pending = {pool.submit(fn, *args) for args in jobs}
+            for fut in as_completed(list(pending)):
+                pending.discard(fut)
+                if fut.exception() is not None:  # the function catches its own errors: the process died
+                    yield from (f.result() for f in pending if f.done() and not f.cancelled() and not f.exception())
+                    raise self._died(fut.exception()) from None
+                yield fut.result()
+        finally:
+            pool.shutdown(wait=True, cancel_futures=True)
+
+
+class RayExecutor(Executor):
+    """Ray tasks of one CPU each: on a local Ray started for the run (``workers`` CPUs, shut down after) or on
+    the cluster at ``address`` (its CPUs set the parallelism; every node needs this checkout installed, since
+    scenes and tasks are read from it). Ray reuses its worker processes, so their environments are kept too."""
+
+    name = "ray"
+
+    def __init__(self, workers: int, address: str | None = None):
+        self.workers, self.address = workers, address
+        self.ray = _import_ray()
+
+    def map(self, fn: Callable, jobs: list[tuple]) -> Iterator:
+        ray = self.ray
+        started = not ray.is_initialized()
+        if started:
+            self._init()
+        pending = []
+        try:
+            # no retries: a crash surfaces at once, like the pool's, instead of rerunning an episode that kills
+            task = ray.remote(num_cpus=1, max_retries=0, runtime_env={"env_vars": _ray_env()})(fn)
+            pending = [task.remote(*args) for args in jobs]
+            while pending:
+                (ref,), pending = ray.wait(pending, num_returns=1)
+                try:
+                    result = ray.get(ref)
+                except ray.exceptions.RayError as e:
+                    yield from self._finished(pending)
+                    raise self._died(e) from None
+                yield result
+        finally:
+            for ref in pending:
+                ray.cancel(ref, force=True)
+            if started:
+                ray.shutdown()
+
+    def _init(self) -> None:
+        kw = ({"address": self.address} if self.address else
+              {"address": "local", "num_cpus": self.workers, "include_dashboard": False,
+               "object_store_memory": _RAY_OBJECT_STORE_BYTES})
+        try:
+            self.ray.init(**kw, log_to_driver=False, ignore_reinit_error=True)
+        except (ConnectionError, RuntimeError, ValueError) as e:
+            first = (str(e).strip().splitlines() or [""])[0]
+            where = f"--address {self.address}" if self.address else "--executor ray"
+            raise HitmemError(f"{where}: cannot start Ray: {first}") from None
+
+    def _finished(self, refs: list) -> Iterator:
+        """The results among ``refs`` that are already there (the others are cancelled)."""
+        ready, _ = self.ray.wait(refs, num_returns=len(refs), timeout=0)
+        for ref in ready:
+            refs.remove(ref)
+            try:
+                yield self.ray.get(ref)
+            except self.ray.exceptions.RayError:
+                continue
+
+
+def _ray_env() -> dict[str, str]:
+    """A Ray task's environment: ``worker_init``'s threads, and this process's ``HITMEM_*`` settings (cache
+    folder, LLM endpoint), which a cluster's workers do not inherit."""
+    env = {var: os.environ.get(var, "1") for var in _THREAD_VARS}
+    return env | {k: v for k, v in os.environ.items() if k.startswith("HITMEM_")}
+
+
+def _import_ray():
+    try:
+        import ray
+    except ImportError:
+        raise HitmemError("--executor ray: Ray is not installed; pip install 'hitmem_cli[ray]'") from None
+    return ray
+
+
+def make_executor(name: str = "auto", workers: int = 0, address: str | None = None) -> Executor:
+    """The executor ``--executor`` names: serial, pool (alias local), ray; ``auto`` is serial for one worker and
+    a pool otherwise. ``workers`` 0 means ``default_workers()``; ``address`` (a Ray cluster) only with ray."""
+    if workers < 0:
+        raise HitmemError(f"--workers: {workers}: must be 0 (the core count) or more")
+    workers = workers or default_workers()
+    kind = _ALIASES.get(name, name)
+    if kind == "auto":
+        kind = "serial" if workers <= 1 else "pool"
+    if kind not in NAMES:
+        raise HitmemError(f"--executor: unknown executor '{name}' ({', '.join(NAMES)})")
+    if address and kind != "ray":
+        raise HitmemError(f"--address: a Ray cluster address needs --executor ray (this run's executor is {kind})")
+    if kind == "ray":
+        return RayExecutor(workers, address)
+    return PoolExecutor(workers) if kind == "pool" else SerialExecutor()

@@ -48,22 +48,10 @@ def pipeline(scene: str, frames: int, repeats: int) -> dict[str, float]:
         observer = Observer(NoiseConfig.default(), encoder=encoder, rng=np.random.default_rng(0))
         method = HitMem(encoder)
 
-        def step() -> None:
+        def step() -> tuple[float, float, float]:
+            """One pipeline step; the seconds of its three parts (action + render, perception, memory)."""
             nonlocal obs
-            obs, *_ = env.step(Action("MoveAhead"))
-            if not obs.last_success:
-                obs, *_ = env.step(Action("RotateLeft"))
-            method.observe(observer.observe(Frame.from_observation(obs)), "explore")
-
-        step()  # warm up: the encoder caches its first labels
-        rates, parts = [], {"render_ms": [], "perception_ms": [], "memory_ms": []}
-        for _ in range(repeats):
             t0 = time.perf_counter()
-            for _ in range(frames):
-                step()
-            rates.append(frames / (time.perf_counter() - t0))
-        for _ in range(frames):  # the same loop, split into its parts
-            t = time.perf_counter()
             obs, *_ = env.step(Action("MoveAhead"))
             if not obs.last_success:
                 obs, *_ = env.step(Action("RotateLeft"))
@@ -71,9 +59,16 @@ def pipeline(scene: str, frames: int, repeats: int) -> dict[str, float]:
             percept = observer.observe(Frame.from_observation(obs))
             t2 = time.perf_counter()
             method.observe(percept, "explore")
-            t3 = time.perf_counter()
-            for k, v in zip(parts, (t1 - t, t2 - t1, t3 - t2), strict=True):
-                parts[k].append(1e3 * v)
+            return t1 - t0, t2 - t1, time.perf_counter() - t2
+
+        step()  # warm up: the encoder caches its first labels
+        rates, parts = [], {"render_ms": [], "perception_ms": [], "memory_ms": []}
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            for _ in range(frames):
+                for k, v in zip(parts, step(), strict=True):
+                    parts[k].append(1e3 * v)
+            rates.append(frames / (time.perf_counter() - t0))
         raw = raw_all3_fps(env, frames, repeats)
     steps = statistics.median(rates)
     return {"steps_per_s": steps, "raw_all3_fps": raw, "ratio": steps / raw,

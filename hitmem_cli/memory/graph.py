@@ -719,7 +719,7 @@ class HierarchicalMemory:
         return ids, F
 
     def role_table(self, carriers: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(ids (K,) int64 ascending, F (K, D) float32, T_last (K,) float64) of the carrier nodes or of the others
+        """(ids (K,) int64 ascending, F (K, D) float64, T_last (K,) float64) of the carrier nodes or of the others
         (C_d and C_u); cached until the memory changes, so retrieval scores every node with one product."""
         if self._table_cache.get("version") != self._version:
             self._table_cache = {"version": self._version}
@@ -782,7 +782,8 @@ class HierarchicalMemory:
 
 
 def node_table(nodes: list[Node]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(ids, F float32, T_last) of ``nodes``, in their order (see ``HierarchicalMemory.role_table``)."""
+    """(ids, F float64, T_last) of ``nodes``, in their order (see ``HierarchicalMemory.role_table``). The float32
+    features are stacked, then widened once (exactly), so a query's products are the per-node float64 ones."""
     ids = np.array([n.id for n in nodes], dtype=np.int64)
-    F = np.stack([n.feature for n in nodes]).astype(np.float32, copy=False) if nodes else np.zeros((0, 0), np.float32)
+    F = np.stack([n.feature for n in nodes]).astype(np.float64) if nodes else np.zeros((0, 0))
     return ids, F, np.array([n.last_seen for n in nodes], dtype=np.float64)

@@ -243,7 +243,7 @@ def _score(memory: HierarchicalMemory, table: tuple[np.ndarray, np.ndarray, np.n
         ids, F, last = ids[keep], F[keep], last[keep]
     if len(ids) == 0:
         return []
-    sim = F.astype(np.float64) @ q  # float32 features, exact in float64: the same sims as per-node products
+    sim = F @ q
     act = np.asarray(decay.activeness(memory.now, last, rate), dtype=np.float64).reshape(-1)
     S = config.alpha1 * minmax(sim) + config.alpha2 * minmax(act)
     keep = np.flatnonzero((S > config.theta_target) & (sim >= floor))

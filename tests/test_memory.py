@@ -382,12 +382,58 @@ def test_prune_removes_edges_and_reparents_children():
     assert mem.update(percept(2)).pruned == 3
 
 
+def _rows_view(mem) -> dict[int, tuple]:
+    rows = mem.feature_rows()
+    return {int(rows.ids[r]): (tuple(rows.F[r]), rows.last[r], bool(rows.carrier[r])) for r in rows.select()}
+
+
+def _nodes_view(mem) -> dict[int, tuple]:
+    return {n.id: (tuple(n.feature.astype(np.float64)), float(n.last_seen), n.is_carrier) for n in mem}
+
+
+def _dots_are_fresh(mem, q) -> bool:
+    from hitmem_cli.memory.graph import row_dots
+    rows = mem.feature_rows()
+    return np.array_equal(rows.dots(q), row_dots(rows.F[: rows.n], q))  # kept products = a full product
+
+
+def test_feature_rows_follow_create_fuse_flip_and_prune():
+    mem = HierarchicalMemory(MemoryConfig(carrier_embedding=CARRIER_E, theta_sem=0.45))
+    assert mem.feature_rows().dots(CUP_E).shape == (0,)
+    mem.update(percept(1, [det(table(), TABLE_E, "DiningTable"), det(cup(0.3, 0.1, 0.75), CUP_E, "Cup"),
+                           det(cup(-0.3, 0.1, 0.75), CUP_E, "Mug")]))
+    assert _rows_view(mem) == _nodes_view(mem) and len(_rows_view(mem)) == 3 and _dots_are_fresh(mem, CUP_E)
+    # the cup seen again with a carrier-like feature (cos 0.45 to its own): fused (T_last and F change), and the
+    # mean feature (cos 0.53 to the carrier prompt) promotes it to a carrier
+    mem.update(percept(5, [det(cup(0.3, 0.1, 0.75), unit(2 * e(0) + CUP_E), "Cup")]))
+    c = by_label(mem, "Cup")
+    assert c.last_seen == 5 and c.is_carrier and _rows_view(mem) == _nodes_view(mem) and _dots_are_fresh(mem, CUP_E)
+    mem.prune(by_label(mem, "Mug").id)
+    assert _rows_view(mem) == _nodes_view(mem) and len(_rows_view(mem)) == 2
+    mem.update(percept(6, [det(cup(-0.3, 0.1, 0.75), CUP_E, "Mug")]))  # takes the freed row again
+    assert _rows_view(mem) == _nodes_view(mem) and mem.feature_rows().n == 3 and _dots_are_fresh(mem, CUP_E)
+
+
+def test_feature_rows_scores_do_not_depend_on_the_other_rows():
+    from hitmem_cli.memory.graph import row_dots
+    rng = np.random.default_rng(3)
+    F = rng.standard_normal((300, 384)).astype(np.float32).astype(np.float64)
+    q = rng.standard_normal(384)
+    full = row_dots(F, q)
+    for _ in range(20):
+        idx = rng.choice(300, int(rng.integers(1, 300)), replace=False)
+        assert np.array_equal(row_dots(np.ascontiguousarray(F[idx]), q), full[idx])
+
+
 def test_queries_and_summary():
     mem = HierarchicalMemory(config())
     mem.update(percept(3, [det(table(), TABLE_E, "DiningTable"), det(cup(0.3, 0.1, 0.75), CUP_E, "Cup")]))
     tab, c = by_label(mem, "DiningTable"), by_label(mem, "Cup")
-    ids, F = mem.features()
-    assert list(ids) == [tab.id, c.id] and F.shape == (2, D) and F.dtype == np.float32
+    rows = mem.feature_rows()
+    sel = rows.select()
+    assert sorted(rows.ids[sel]) == [tab.id, c.id] and rows.F.shape[1] == D and rows.F.dtype == np.float64
+    assert list(rows.ids[rows.select(carriers=True)]) == [tab.id] and list(rows.ids[rows.select(False)]) == [c.id]
+    assert np.array_equal(rows.F[sel][list(rows.ids[sel]).index(c.id)], c.feature.astype(np.float64))
     assert [n.id for n in mem.nodes_near((0.3, 0.1, 0.8), 0.06)] == [c.id, tab.id]  # inside the cup's box first
     assert [n.id for n in mem.nodes_near((0.0, 0.0, 0.8), 0.2, role="carrier")] == [tab.id]
     assert mem.nodes_near((5.0, 5.0, 0.0), 0.5) == []

@@ -152,13 +152,14 @@ def test_detections_carry_no_simulator_ids(table_view, encoder):
     frame, _ = table_view
     names = {f.name for f in dataclasses.fields(Detection)}
     assert names == {"label", "score", "mask", "bbox", "points", "centroid", "embedding", "pixels", "distance_m",
-                     "tick"}
+                     "tick", "raw_points"}
     assert not any("id" in n.split("_") or "index" in n or "instance" in n for n in names)
     for d in Observer(NoiseConfig.none(), encoder=encoder).observe(frame).detections:
         assert d.mask.dtype == bool and d.mask.shape == frame.depth.shape
         assert isinstance(d.label, str) and d.label in CATEGORIES
         assert d.points.dtype == np.float64 and d.embedding.dtype == np.float32
         assert isinstance(d.pixels, int) and isinstance(d.tick, int)
+        assert isinstance(d.raw_points, int) and len(d.points) <= d.raw_points == d.raw_count <= d.pixels
 
 
 def test_percept_does_not_depend_on_instance_numbering(table_view, encoder):
@@ -266,6 +267,19 @@ def test_masks_below_min_pixels_are_never_detected(encoder):
         dets = Observer(cfg, encoder=encoder, rng=np.random.default_rng(seed), min_points=1).observe(frame)
         assert all(d.label not in ("Apple", "Tomato") for d in dets.detections)
     assert cfg.detection_probability(24, 1.0, 10.0) == 0.0
+
+
+def test_the_point_floor_counts_valid_raw_points_not_voxels(encoder):
+    """ConceptGraphs' 16-point floor is on the back-projected points before downsampling: a 6 x 6 px watch
+    0.25 m away (36 valid points in a few 2.5 cm voxels) is kept; 25 px of which only 10 have a depth are not."""
+    frame = synthetic_frame([("Watch", (10, 10, 16, 16), 0.25)])
+    (d,) = Observer(NoiseConfig.none(), encoder=encoder).observe(frame).detections
+    assert d.raw_points == 36 and 3 <= len(d.points) < 16
+    assert Observer(NoiseConfig.none(), encoder=encoder, min_voxels=len(d.points) + 1).observe(frame).detections == ()
+    holes = synthetic_frame([("Watch", (10, 10, 15, 15), 0.25)])
+    holes.depth[10:13, 10:15] = 0.0  # 15 of the 25 pixels without a depth
+    assert Observer(NoiseConfig.none(), encoder=encoder).observe(holes).detections == ()
+    assert len(Observer(NoiseConfig.none(), encoder=encoder, min_points=10, min_voxels=1).observe(holes).detections) == 1
 
 
 def test_detection_probability_falls_with_size_distance_and_slenderness():

@@ -35,6 +35,7 @@ from __future__ import annotations
 import bisect
 import dataclasses
 import time
+from collections import OrderedDict
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
@@ -108,7 +109,8 @@ class MemoryConfig:
     gate_m: float = 0.5  # centroid gate: |dc| <= gate_m + 0.5 * larger box diagonal
     voxel_m: float = 0.025  # base voxel of node point clouds (ConceptGraphs uses the same)
     max_points_per_node: int = 3000  # above this a node is re-voxelised coarser
-    min_points: int = 10  # detections with fewer points are ignored (too unreliable to make a node)
+    min_points: int = 3  # detections with fewer (downsampled) points are ignored: too unreliable to make a node.
+    #                     Perception's own floor is 16 valid raw points and 3 voxels; a 2 cm watch at 2 m is 4 voxels
     min_score: float = 0.0  # detections below this confidence are ignored
     one_detection_per_node: bool = True  # a node absorbs at most one detection per frame
     grid_cell_m: float = 1.0  # xy hash-grid cell for the spatial index
@@ -309,8 +311,8 @@ class HierarchicalMemory:
         self._area_dirty = False
         self._now = 0
         self._version = 0  # bumps on any change of node set, geometry or features
-        self._feat_cache: tuple[int, np.ndarray, np.ndarray] | None = None
-        self._table_cache: dict = {}
+        self._rows = FeatureRows()
+        self._dirty: set[int] = set()  # nodes whose feature, T_last or role changed, or that were pruned
         self._area_cache: float | None = None
         self._pruned_since_update = 0
 
@@ -472,6 +474,7 @@ class HierarchicalMemory:
         node._set_points(node.points)
         self._next_id += 1
         self._nodes[node.id] = node
+        self._dirty.add(node.id)
         self._grid.put(node.id, node.bbox_min[:2], node.bbox_max[:2])
         self._add_area_box(node)
         return node
@@ -489,6 +492,7 @@ class HierarchicalMemory:
         node.feature = fuse_feature(node.feature, node.n_obs, emb)
         node.n_obs += 1
         node.last_seen = max(node.last_seen, tick)  # A(v, t) = 1 again
+        self._dirty.add(node.id)
         lab = str(det.label)
         node.label_counts[lab] = node.label_counts.get(lab, 0) + 1
         return added
@@ -510,6 +514,7 @@ class HierarchicalMemory:
         if role == node.role:
             return set()
         node.role = role
+        self._dirty.add(node.id)
         if role == CARRIER:  # was carried: drop its own parent edge, it may now carry others
             self._detach(node)
             self._unassigned.discard(node.id)
@@ -706,27 +711,18 @@ class HierarchicalMemory:
                 out.append((d, nid, n))
         return [n for _, _, n in sorted(out, key=lambda x: (x[0], x[1]))]
 
-    def features(self) -> tuple[np.ndarray, np.ndarray]:
-        """(ids (K,) int64 ascending, F (K, D) float32) for all nodes; cached until the memory changes."""
-        if self._feat_cache is not None and self._feat_cache[0] == self._version:
-            return self._feat_cache[1], self._feat_cache[2]
-        ids = np.array(sorted(self._nodes), dtype=np.int64)
-        if len(ids):
-            F = np.stack([self._nodes[int(i)].feature for i in ids]).astype(np.float32)
-        else:
-            F = np.zeros((0, 0), dtype=np.float32)
-        self._feat_cache = (self._version, ids, F)
-        return ids, F
-
-    def role_table(self, carriers: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(ids (K,) int64 ascending, F (K, D) float64, T_last (K,) float64) of the carrier nodes or of the others
-        (C_d and C_u); cached until the memory changes, so retrieval scores every node with one product."""
-        if self._table_cache.get("version") != self._version:
-            self._table_cache = {"version": self._version}
-        if carriers not in self._table_cache:
-            ns = [n for _, n in sorted(self._nodes.items()) if n.is_carrier == carriers]
-            self._table_cache[carriers] = node_table(ns)
-        return self._table_cache[carriers]
+    def feature_rows(self) -> FeatureRows:
+        """Every node's F, T_last and role as rows of one array (see ``FeatureRows``), brought up to date by
+        rewriting only the rows of the nodes changed since the last call."""
+        if self._dirty:
+            for nid in sorted(self._dirty):
+                node = self._nodes.get(nid)
+                if node is None:
+                    self._rows.drop(nid)
+                else:
+                    self._rows.write(nid, node.feature, node.last_seen, node.is_carrier)
+            self._dirty.clear()
+        return self._rows
 
     def __len__(self) -> int:
         return len(self._nodes)
@@ -744,6 +740,7 @@ class HierarchicalMemory:
         and are re-evaluated against the remaining carriers near them. Returns the removed node."""
         node = self._get(node_id)
         del self._nodes[node.id]
+        self._dirty.add(node.id)
         self._grid.remove(node.id)
         self._unassigned.discard(node.id)
         self._detach(node)
@@ -781,9 +778,96 @@ class HierarchicalMemory:
         return d
 
 
-def node_table(nodes: list[Node]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(ids, F float64, T_last) of ``nodes``, in their order (see ``HierarchicalMemory.role_table``). The float32
-    features are stacked, then widened once (exactly), so a query's products are the per-node float64 ones."""
-    ids = np.array([n.id for n in nodes], dtype=np.int64)
-    F = np.stack([n.feature for n in nodes]).astype(np.float64) if nodes else np.zeros((0, 0))
-    return ids, F, np.array([n.last_seen for n in nodes], dtype=np.float64)
+def row_dots(F: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """F @ q with each row's dot product computed on its own (einsum), so a node's score is the same bits whichever
+    other rows share the array; BLAS gemv's is not (measured: its last bit depends on the row's place in the
+    matrix). Retrieval's rows must not depend on that, nor on the order nodes were stored in."""
+    return np.einsum("ij,j->i", F, np.asarray(q, dtype=np.float64))
+
+
+class FeatureRows:
+    """Node features (float64, widened exactly from the nodes' float32), T_last and role, one row per node, kept
+    in step with the graph incrementally (``HierarchicalMemory.feature_rows``): a new node takes a free row or
+    appends one (the arrays double when full), a changed node rewrites its row, a pruned node frees it. So
+    retrieval scores every node with one product over a table that costs O(changed nodes) per frame to maintain,
+    not O(nodes). Row order is storage order, not id order: readers break ties by ``ids``. ``dots`` keeps the
+    products of the last few query vectors and recomputes only the rows written since (a search asks the same
+    query after every step; ``row_dots`` makes the kept and the recomputed rows the same bits as a full product).
+
+    ``ids[r]`` is the node of row r, -1 for a free row; only the first ``n`` rows were ever used."""
+
+    QUERIES_KEPT = 8
+
+    def __init__(self) -> None:
+        self.ids = np.full(0, -1, dtype=np.int64)
+        self.F = np.zeros((0, 0))
+        self.last = np.zeros(0)
+        self.carrier = np.zeros(0, dtype=bool)
+        self.n = 0
+        self._row: dict[int, int] = {}
+        self._free: list[int] = []
+        self._stamp = np.zeros(0, dtype=np.int64)  # per row: the write count when it was last written
+        self._writes = 0
+        self._dots: OrderedDict[bytes, tuple[int, np.ndarray]] = OrderedDict()  # query -> (write count, dots)
+
+    def write(self, nid: int, feature: np.ndarray, last_seen: int, is_carrier: bool) -> None:
+        r = self._row.get(nid)
+        if r is None:
+            r = self._free.pop() if self._free else self._append()
+            self._row[nid] = r
+        f = np.asarray(feature, dtype=np.float32).ravel()
+        if self.F.shape[1] != len(f):
+            if self.n > len(self._free) + 1:
+                raise ValueError(f"node {nid}: feature of length {len(f)}, the others have {self.F.shape[1]}")
+            self.F = np.zeros((len(self.ids), len(f)))
+        self.ids[r], self.F[r], self.last[r], self.carrier[r] = nid, f, float(last_seen), bool(is_carrier)
+        self._writes += 1
+        self._stamp[r] = self._writes
+
+    def drop(self, nid: int) -> None:
+        r = self._row.pop(nid, None)
+        if r is not None:
+            self.ids[r] = -1
+            self.carrier[r] = False
+            self._free.append(r)
+
+    def _append(self) -> int:
+        if self.n == len(self.ids):
+            cap = max(16, 2 * self.n)
+            grow = cap - self.n
+            self.ids = np.concatenate([self.ids, np.full(grow, -1, dtype=np.int64)])
+            self.F = np.concatenate([self.F, np.zeros((grow, self.F.shape[1]))])
+            self.last = np.concatenate([self.last, np.zeros(grow)])
+            self.carrier = np.concatenate([self.carrier, np.zeros(grow, dtype=bool)])
+            self._stamp = np.concatenate([self._stamp, np.zeros(grow, dtype=np.int64)])
+        self.n += 1
+        return self.n - 1
+
+    def dots(self, q: np.ndarray) -> np.ndarray:
+        """F_r . q for rows 0..n-1 (``row_dots``; free rows give 0), read-only."""
+        q = np.asarray(q, dtype=np.float64).ravel()
+        if self.n == 0:
+            return np.zeros(0)
+        key = q.tobytes()
+        hit = self._dots.get(key)
+        if hit is None:
+            out = row_dots(self.F[: self.n], q)
+        else:
+            seen, out = hit
+            stale = np.flatnonzero(self._stamp[: self.n] > seen)
+            if len(stale):
+                out = np.concatenate([out, np.zeros(self.n - len(out))])
+                out[stale] = row_dots(self.F[stale], q)
+            self._dots.move_to_end(key)
+        out.setflags(write=False)
+        self._dots[key] = (self._writes, out)
+        while len(self._dots) > self.QUERIES_KEPT:
+            self._dots.popitem(last=False)
+        return out
+
+    def select(self, carriers: bool | None = None) -> np.ndarray:
+        """Indices of the used rows (among 0..n-1), of carrier nodes only, of the others only, or all (None)."""
+        live = self.ids[: self.n] >= 0
+        if carriers is not None:
+            live &= self.carrier[: self.n] == carriers
+        return np.flatnonzero(live)

@@ -4,7 +4,8 @@ What is kept from the public code (REFERENCE.md section 4; ``conceptgraph/slam/u
 ``hydra_configs/base_mapping.yaml``; parameter names are the public config's)
 ----------------------------------------------------------------------------------------------------------------
 * Detection filters: mask area >= ``mask_area_threshold`` = 25 px, >= ``min_points_threshold`` = 16 points (the
-  code uses max(16, 5)), box volume >= ``min_bbox_volume`` = 1e-6 m^3 (``bbox.volume() < 1e-6`` is dropped). The
+  code uses max(16, 5)), counted on the raw back-projected points before downsampling as the public code counts
+  them (``Detection.raw_count``), box volume >= ``min_bbox_volume`` = 1e-6 m^3 (``bbox.volume() < 1e-6`` is dropped). The
   third 2-D filter (box <= 50% of the image) is applied by perception already (``perception.observer``).
 * A detection's cloud is processed as ``init_process_pcd`` does: voxel downsampling at ``downsample_voxel_size`` =
   0.025 m, then DBSCAN (``dbscan_eps`` = 0.1 m, ``dbscan_min_points`` = 10; open3d's ``cluster_dbscan``, the call
@@ -287,7 +288,7 @@ class ConceptGraphs(MemoryMethod):
             self.counts["dropped_mask_area"] += 1
             return None
         pts = np.asarray(det.points, dtype=np.float64).reshape(-1, 3)
-        if len(pts) < max(cfg.min_points_threshold, 5):
+        if det.raw_count < max(cfg.min_points_threshold, 5):
             self.counts["dropped_points"] += 1
             return None
         if float(np.prod(pts.max(axis=0) - pts.min(axis=0))) < cfg.min_bbox_volume:

@@ -79,18 +79,19 @@ class CarrierSearch(Search):
     def next(self) -> Candidate | None:
         if self._done:
             return None
-        ids, F = self.memory.features()
-        if len(ids) == 0:
+        rows = self.memory.feature_rows()
+        sel = rows.select()
+        if len(sel) == 0:
             return None
-        sim = F @ self.query
+        ids, sim = rows.ids[sel], rows.dots(self.query)[sel]
         keep = [(float(s), int(i)) for s, i in zip(sim, ids, strict=True)
                 if s >= self.min_sim and int(i) not in self.visited]
         if not keep:
             return None
         keep.sort(key=lambda t: (-t[0], t[1]))
         if self.near_q is not None:
-            marks = [self.memory.node(int(i)).position[:2] for i, s in zip(ids, F @ self.near_q, strict=True)
-                     if s >= NEAR_MIN_SIM]
+            marks = [self.memory.node(int(i)).position[:2]
+                     for i, s in zip(ids, rows.dots(self.near_q)[sel], strict=True) if s >= NEAR_MIN_SIM]
             if marks:
                 best = keep[0][0]
                 ties = [t for t in keep if t[0] >= best - NEAR_TIE]

@@ -103,7 +103,7 @@ from typing import Any
 import numpy as np
 
 from hitmem_cli.memory import decay
-from hitmem_cli.memory.graph import HierarchicalMemory, Node, node_table
+from hitmem_cli.memory.graph import HierarchicalMemory, Node, row_dots
 from hitmem_cli.perception.embeddings import TextEncoder, class_affinity_prompt, label_text, natural_label
 from hitmem_cli.vocabulary import CARRIED_CATEGORIES
 
@@ -234,16 +234,15 @@ def named_carriers(memory: HierarchicalMemory, carrier_emb: np.ndarray, *,
     return sorted(out, key=lambda cs: (-cs[1], cs[0].id))
 
 
-def _score(memory: HierarchicalMemory, table: tuple[np.ndarray, np.ndarray, np.ndarray], q: np.ndarray,
-           config: RetrievalConfig, exclude: set[int], floor: float, rate: float) -> list[Candidate]:
-    """S over the nodes of ``table`` (``node_table``) minus ``exclude``, with decay rate ``rate``; the kept ones."""
-    ids, F, last = table
+def _score(memory: HierarchicalMemory, ids: np.ndarray, sim: np.ndarray, last: np.ndarray, config: RetrievalConfig,
+           exclude: set[int], floor: float, rate: float) -> list[Candidate]:
+    """S over the nodes ``ids`` (cosine ``sim`` to the query, T_last ``last``) minus ``exclude``, with decay rate
+    ``rate``; the kept ones, best first."""
     if exclude and len(ids):
         keep = ~np.isin(ids, list(exclude))
-        ids, F, last = ids[keep], F[keep], last[keep]
+        ids, sim, last = ids[keep], sim[keep], last[keep]
     if len(ids) == 0:
         return []
-    sim = F @ q
     act = np.asarray(decay.activeness(memory.now, last, rate), dtype=np.float64).reshape(-1)
     S = config.alpha1 * minmax(sim) + config.alpha2 * minmax(act)
     keep = np.flatnonzero((S > config.theta_target) & (sim >= floor))
@@ -262,20 +261,30 @@ def semantic_query(memory: HierarchicalMemory, query_emb: np.ndarray, *, config:
     3. Still nothing and ``carriers_as_targets``: score the carrier nodes themselves, with the floor
        ``carrier_filter_min_sim`` instead of ``min_sim``.
     In each pass S = alpha1 minmax(sim) + alpha2 minmax(A) over that pass's scored set (``exclude``d ids are not
-    part of it); kept: S > theta_target and sim >= the floor; order: S desc, then newer, then id.
+    part of it); kept: S > theta_target and sim >= the floor; order: S desc, then newer, then id. Passes 2 and 3
+    read the memory's ``feature_rows`` (one product for both); every cosine is ``row_dots``', so a node's score
+    does not depend on which pass, or which other nodes, it is scored with.
     """
     q = _unit(query_emb)
     excl = {int(i) for i in exclude}
     rate = memory.carried_rate()
     if carrier_emb is not None:
         pool = {k.id: k for c, _ in named_carriers(memory, carrier_emb, config=config) for k in memory.children(c.id)}
-        out = _score(memory, node_table(list(pool.values())), q, config, excl, config.min_sim, rate)
-        if out:
-            return out
-    out = _score(memory, memory.role_table(carriers=False), q, config, excl, config.min_sim, rate)
+        if pool:
+            kids = list(pool.values())
+            sim = row_dots(np.stack([k.feature for k in kids]).astype(np.float64), q)
+            out = _score(memory, np.array(list(pool), dtype=np.int64), sim,
+                         np.array([k.last_seen for k in kids], dtype=np.float64), config, excl, config.min_sim, rate)
+            if out:
+                return out
+    rows = memory.feature_rows()
+    sim = rows.dots(q)
+    sel = rows.select(carriers=False)
+    out = _score(memory, rows.ids[sel], sim[sel], rows.last[sel], config, excl, config.min_sim, rate)
     if out or not config.carriers_as_targets:
         return out
-    return _score(memory, memory.role_table(carriers=True), q, config, excl, config.carrier_filter_min_sim, 0.0)
+    sel = rows.select(carriers=True)
+    return _score(memory, rows.ids[sel], sim[sel], rows.last[sel], config, excl, config.carrier_filter_min_sim, 0.0)
 
 
 # ---------------------------------------------------------------------------------------- stage 1: trajectory

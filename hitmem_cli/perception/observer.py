@@ -15,7 +15,9 @@ leave this module (a ``Detection`` has no id field, masks are bool, labels are c
    pixels; the only per-instance Python work is building the outputs;
 4. the detection model (``NoiseConfig.detection_probability``: size, distance, slenderness) -> kept or missed;
    ``score`` is that probability (1.0 under ``NoiseConfig.none()``); then ConceptGraphs' >= ``min_points``
-   voxel points filter;
+   filter, counted as its public code counts it: on the raw back-projected points with a valid depth, before
+   downsampling (``gobs_to_detection_list``), and a floor of ``min_voxels`` downsampled points (a 2 cm watch
+   seen from 2 m has about 30 valid pixels but 4 voxels; a floor of 16 voxels would make it invisible);
 5. perceived label (look-alike confusion), embedding = encoder vector of ``label_text(label)`` plus the seeded
    perturbation, re-normalised. Output arrays are read-only (points are views of one per-frame buffer).
 
@@ -57,15 +59,16 @@ class Observer:
 
     def __init__(self, noise: NoiseConfig = NoiseConfig.default(), *, encoder: TextEncoder | None = None,  # noqa: B008
                  rng: np.random.Generator | None = None, voxel_m: float = 0.025, max_depth_m: float = 6.0,
-                 min_points: int = 16):
-        if not (voxel_m > 0 and max_depth_m > 0 and min_points >= 1):
-            raise ValueError("voxel_m and max_depth_m must be > 0 and min_points >= 1")
+                 min_points: int = 16, min_voxels: int = 3):
+        if not (voxel_m > 0 and max_depth_m > 0 and min_points >= 1 and min_voxels >= 1):
+            raise ValueError("voxel_m and max_depth_m must be > 0, min_points and min_voxels >= 1")
         self.noise = noise
         self._encoder = encoder
         self.rng = rng if rng is not None else np.random.default_rng(0)
         self.voxel_m = float(voxel_m)
         self.max_depth_m = float(max_depth_m)
         self.min_points = int(min_points)
+        self.min_voxels = int(min_voxels)
         self._kinds_cache: dict[tuple[str, ...], np.ndarray] = {}
         self._rays_cache: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
         self._emb_cache: dict[str, np.ndarray] = {}
@@ -182,7 +185,7 @@ class Observer:
         detected[is_obj] = noise.sample_detected(rng, p[is_obj])
 
         # 5. detections: label (confusion), embedding (+ perturbation), mask
-        det = np.flatnonzero(detected & (n_pts >= self.min_points))
+        det = np.flatnonzero(detected & (n_valid >= self.min_points) & (n_pts >= self.min_voxels))
         perceived = noise.sample_labels(rng, [labels[inst[k] - 1] for k in det])
         emb = noise.perturb_embeddings(rng, self._embeddings(perceived)) if len(det) else None
         if emb is not None:
@@ -200,7 +203,7 @@ class Observer:
                 label=perceived[j], score=float(p[k]), mask=mask,
                 bbox=(int(u0[k]), int(v0[k]), int(u1[k]), int(v1[k])), points=points,
                 centroid=centroid, embedding=emb[j], pixels=int(sizes[k]), distance_m=float(dist[k]),
-                tick=tick))
+                tick=tick, raw_points=int(n_valid[k])))
 
         # 6. external-agent sightings: the ground point below the body
         agents = []

@@ -46,7 +46,8 @@ class Detection:
     points, voxel-downsampled; centroid: (3,) mean of points; label: the perceived category (may be confused with a
     look-alike); score: detector confidence in [0, 1]; embedding: (D,) float32 unit vector (the text embedding
     of the perceived label plus a small seeded perturbation); pixels: mask size; distance_m: depth of the mask
-    median; tick: the frame's clock.
+    median; tick: the frame's clock; raw_points: how many of the mask's pixels back-projected to a valid 3-D point
+    before downsampling (None for synthetic detections: then ``raw_count`` is ``len(points)``).
     """
 
     label: str
@@ -59,6 +60,12 @@ class Detection:
     pixels: int
     distance_m: float
     tick: int
+    raw_points: int | None = None
+
+    @property
+    def raw_count(self) -> int:
+        """Valid back-projected points before voxel downsampling (what ConceptGraphs' point floor counts)."""
+        return len(self.points) if self.raw_points is None else int(self.raw_points)
 
 
 @dataclass(frozen=True)

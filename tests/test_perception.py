@@ -279,7 +279,8 @@ def test_the_point_floor_counts_valid_raw_points_not_voxels(encoder):
     holes = synthetic_frame([("Watch", (10, 10, 15, 15), 0.25)])
     holes.depth[10:13, 10:15] = 0.0  # 15 of the 25 pixels without a depth
     assert Observer(NoiseConfig.none(), encoder=encoder).observe(holes).detections == ()
-    assert len(Observer(NoiseConfig.none(), encoder=encoder, min_points=10, min_voxels=1).observe(holes).detections) == 1
+    loose = Observer(NoiseConfig.none(), encoder=encoder, min_points=10, min_voxels=1)
+    assert len(loose.observe(holes).detections) == 1
 
 
 def test_detection_probability_falls_with_size_distance_and_slenderness():

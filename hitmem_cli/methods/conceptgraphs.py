@@ -5,8 +5,8 @@ What is kept from the public code (REFERENCE.md section 4; ``conceptgraph/slam/u
 ----------------------------------------------------------------------------------------------------------------
 * Detection filters: mask area >= ``mask_area_threshold`` = 25 px, >= ``min_points_threshold`` = 16 points (the
   code uses max(16, 5)), counted on the raw back-projected points before downsampling as the public code counts
-  them (``Detection.raw_count``), box volume >= ``min_bbox_volume`` = 1e-6 m^3 (``bbox.volume() < 1e-6`` is dropped). The
-  third 2-D filter (box <= 50% of the image) is applied by perception already (``perception.observer``).
+  them (``Detection.raw_count``), box volume >= ``min_bbox_volume`` = 1e-6 m^3 (``bbox.volume() < 1e-6`` is
+  dropped). The third 2-D filter (box <= 50% of the image) is applied by perception already (``perception.observer``).
 * A detection's cloud is processed as ``init_process_pcd`` does: voxel downsampling at ``downsample_voxel_size`` =
   0.025 m, then DBSCAN (``dbscan_eps`` = 0.1 m, ``dbscan_min_points`` = 10; open3d's ``cluster_dbscan``, the call
   the public code makes) keeping the largest cluster; no cluster, or a largest cluster under 5 points, leaves the

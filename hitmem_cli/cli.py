@@ -348,8 +348,12 @@ def explore(scene: SceneArg,
 
 
 def main(argv: list[str] | None = None) -> None:
-    """Console entry point: user errors become one line and exit code 2."""
+    """Console entry point: user errors become one line and exit code 2. The native libraries run one thread
+    each here too, as in pool workers (``worker_init``; an OMP_NUM_THREADS etc. set by the user wins)."""
+    from .bench.executors import worker_init
     from .errors import HitmemError
+
+    worker_init()
 
     try:
         app(args=argv, standalone_mode=True)

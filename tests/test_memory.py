@@ -284,6 +284,42 @@ def test_partial_view_cut_by_the_image_border_fuses():
         assert len(mem) == (1 if fused else 2)
 
 
+def test_zbuffer_hides_points_behind_any_surface_and_outside_the_image():
+    # camera at the origin looking along -y (world), 100 x 100 px, 90 deg; a wall (not a detection) 1 m away
+    # fills the half of the image that sees world x < 0 (the camera's +x is the world's -x); the other half sees
+    # nothing (depth 0)
+    rot = look_at((0.0, 0.0, 0.0), (0.0, -1.0, 0.0))
+    K = np.array([[50.0, 0.0, 50.0], [0.0, 50.0, 50.0], [0.0, 0.0, 1.0]])
+    depth = np.zeros((100, 100), np.float32)
+    depth[:, 50:] = 1.0
+    occ = FrameOcclusion(np.zeros(3), [], 0.025, 0.05, cam_rot=rot, depth=depth, intrinsics=K)
+    q = np.array([[-0.5, -2.0, 0.0],   # behind the wall: hidden
+                  [-0.2, -0.9, 0.0],   # in front of the wall: seen
+                  [0.5, -2.0, 0.0],    # the other side, nothing in the way: seen
+                  [3.0, -1.0, 0.0],    # outside the 90 deg view: hidden
+                  [0.0, 1.0, 0.0]])    # behind the camera: hidden
+    assert occ.hidden(q).tolist() == [True, False, False, True, True]
+    no_occ = FrameOcclusion(np.zeros(3), [], 0.025, 0.05, cam_rot=rot, depth=depth, intrinsics=K, occlusion=False)
+    assert no_occ.hidden(q).tolist() == [False, False, False, True, True]
+    # without the depth image only detected surfaces occlude: the wall is not one
+    assert not FrameOcclusion(np.zeros(3), [], 0.025, 0.05, cam_rot=rot, fov_deg=90.0).hidden(q[:1]).any()
+
+
+def test_merge_adds_only_points_in_unoccupied_voxels_and_keeps_the_keys():
+    from hitmem_cli.memory.fusion import merge_points, voxel_keys
+    v = 0.025
+    node = box((0.0, 0.0, 0.0), (0.3, 0.2, 0.25), step=v) + v / 2  # one point per voxel centre
+    keys = np.unique(voxel_keys(node, v))
+    pts, vox, added, k = merge_points(node, keys, node + 0.004, v, 3000)  # a few mm off: the same voxels
+    assert added == 0 and pts is node and vox == v
+    grown = node + np.array([0.0, 0.0, 0.1])  # 10 cm up: the top 4 voxel layers are new
+    pts, vox, added, k = merge_points(node, keys, grown, v, 3000)
+    assert 0 < added < len(grown) and len(pts) == len(node) + added
+    assert np.array_equal(k, np.unique(voxel_keys(pts, v)))
+    pts, vox, added, k = merge_points(node, keys, grown, v, 400)  # over the cap: re-voxelised coarser
+    assert len(pts) <= 400 and vox > v and np.array_equal(k, np.unique(voxel_keys(pts, vox)))
+
+
 def test_icp_refines_a_misaligned_reobservation():
     # a 4.5 cm pose error on a box: identity already passes (every point is within eps = 5 cm) but would add ~30%
     # "new" points (a smeared copy), so open3d ICP runs, finds the offset, and the merge is aligned

@@ -7,7 +7,9 @@ memories use points, labels and embeddings; nothing acts on a pixel of a past fr
 Only explorations that ended back on the start pose are kept: then the world after the replay is the world after
 the real run, and only the clock moved on.
 
-Two levels. First a small in-process LRU (a hit costs nothing but the method's own updates). Under it a folder of
+Two levels. First an in-process LRU of the last exploration (a hit costs nothing but the method's own updates;
+one entry holds 30-100 MB of depth images and points, and the episodes of a run rarely ask a process for the
+same key twice: each task has its own start pose). Under it a folder of
 files, one per key, shared by every process of the user (``hitmem run`` pool workers, later runs):
 ``$HITMEM_CACHE_DIR/explore/`` if set, else ``$XDG_CACHE_HOME/hitmem/explore/`` or ``~/.cache/hitmem/explore/``;
 ``HITMEM_CACHE_DIR=off`` (or ``none``) turns the disk level off. The folder is read at every call, so setting the
@@ -227,7 +229,7 @@ class ExplorationCache:
     """A small LRU of pre-explorations (``size`` entries) over the on-disk folder. ``hits`` / ``misses`` count
     the LRU, ``disk_hits`` / ``disk_misses`` the folder (asked on LRU misses only, while it is on)."""
 
-    def __init__(self, size: int = 4):
+    def __init__(self, size: int = 1):
         self.size = size
         self._store: OrderedDict = OrderedDict()
         self.hits = self.misses = 0

@@ -32,7 +32,8 @@ def default_workers() -> int:
 def worker_init() -> None:
     """One thread per worker for the native libraries (open3d's ICP, BLAS, torch): N workers on N cores with
     their own thread pools oversubscribe the machine (measured: kitchen_2 memory update 17.6 ms with one OpenMP
-    thread vs 37.6 ms with two, on the 2-core machine under load). Set before any of them is imported."""
+    thread vs 37.6 ms with two, on the 2-core machine under load). Set before any of them is imported; the CLI's
+    own process calls it too (``cli.main``), so a serial run and ``hitmem explore`` time what a worker does."""
     for var in _THREAD_VARS:
         os.environ.setdefault(var, "1")
 

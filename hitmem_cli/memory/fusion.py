@@ -14,10 +14,13 @@ P' = T(P), eps = ``eps_m`` = 0.05 m (two 0.025 m voxels), m = ``bwd_margin_m`` =
       R     = {q in Q : q inside AABB(P') grown by m}           the node points in the region the detection claims
       H     = {q in R : q is hidden from c in this frame}      (see below)
       S_bwd = |{q in R \\ H : min_{p in P'} |q - p| > eps}| / max(1, |R \\ H|)
-  Hidden: q is outside the camera's view frustum (field of view ``fov_deg`` = 90 deg, the ego camera's; the
-  detection was cut at the image border there), or some point f of this frame's detections (this one included)
-  lies on nearly the same camera ray, |u_f - u_q| <= voxel / |f - c| with u = unit direction from c, and is nearer
-  the camera, |f - c| < |q - c| - eps (occluded by a detected surface).
+  Hidden: q is outside the camera's view (its pixel is outside the image, or it is behind the camera; the
+  detection was cut at the image border there), or the frame's depth image at q's pixel is a hit nearer than
+  q's depth - eps (occluded by whatever surface is there). That is a z-buffer test with the frame's depth and
+  intrinsics (``FrameOcclusion``). Percepts without a depth image (synthetic ones) use the view frustum of
+  ``fov_deg`` = 90 deg and occlusion by detected surfaces only: some point f of this frame's detections (this
+  one included) lies on nearly the same camera ray, |u_f - u_q| <= voxel / |f - c| with u = unit direction from
+  c, and is nearer the camera, |f - c| < |q - c| - eps.
   Low is good: match iff S_fwd >= 0.6 and S_bwd <= 0.3.
 
 Why these definitions do what the method needs:
@@ -38,9 +41,9 @@ Why these definitions do what the method needs:
 * An object moved by 1 m: it never gets here (the centroid gate in the memory: |c_P - c_Q| <= 0.5 m + half the
   larger box diagonal; and ICP with max correspondence eps cannot slide it 1 m), so it becomes a new node and the
   stale node stays until retrieval verifies and prunes it.
-* Known limit: node points inside the region occluded by something that is not a detection (a wall, an
-  undetected object) count as unexplained; a heavily occluded re-observation may then make a duplicate node.
-  ``Percept`` carries no intrinsics, so the frustum uses the configured field of view (square image).
+* Known limit, synthetic percepts only (no depth image): node points occluded by something that is not a
+  detection (a wall, an undetected object) count as unexplained; a heavily occluded re-observation may then make
+  a duplicate node. The z-buffer test has no such gap.
 
 Alignment T. Camera poses come straight from the renderer (no odometry drift), so the identity is the right
 initial guess and ICP only corrects depth-noise-sized offsets. With ``icp_refine = "ambiguous"`` (default) the
@@ -62,11 +65,12 @@ Sampling. Both scores are fractions; they are estimated on deterministic subsamp
 and the query cost no longer grows with the detection's size (a 3000-point table costs about what a 300-point
 cup does).
 
-Merge (after a match): Q <- Q u {p in P' : min_q |p - q| > v}, v = the node's voxel (0.025 m). That is concat +
-voxel downsample in effect (a new point within a voxel of a stored one adds nothing), but it keeps the stored
-points, and their KD-tree, unchanged when a view adds no new surface, which is the common case; when no sampled
-point of the forward score lies farther than v from the node (``novel_fraction`` = 0) the view is taken to add
-nothing and the full novelty query is skipped (a new patch of 2% of the points escapes 256 samples with
+Merge (after a match): Q <- Q u {p in P' : the voxel of size v holding p holds no point of Q}, v = the node's
+voxel (0.025 m). That is concat + voxel downsample in effect (a new point in an occupied voxel adds
+nothing), but it keeps the stored points, and their KD-tree, unchanged when a view adds no new surface, which is
+the common case. Occupancy is a lookup of packed voxel keys (sorted per node, ``voxel_keys``), not a tree query.
+When no sampled point of the forward score lies farther than v from the node (``novel_fraction`` = 0) the view
+is taken to add nothing and the merge is skipped (a new patch of 2% of the points escapes 256 samples with
 probability 0.6%, and is merged at a later sighting). If |Q| exceeds the cap, the union is voxel-downsampled
 (voxel centroids) at v' = v * clip(sqrt(|Q| / cap), 1.05, 1.25), v' growing step by step until it fits (surface
 point counts scale about as 1 / voxel^2), and v' is kept as the node's voxel.
@@ -130,6 +134,14 @@ class MatchResult:
         return self.forward - self.backward
 
 
+def bounds(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(min, max) per axis of (N, 3) points, the same values as ``points.min(axis=0)`` / ``max``, about 10x faster
+    (numpy reduces an (N, 3) array along axis 0 with a slow strided loop; along the rows of its transpose it
+    does not)."""
+    t = np.ascontiguousarray(np.asarray(points).reshape(-1, 3).T)
+    return t.min(axis=1), t.max(axis=1)
+
+
 def fast_tree(points: np.ndarray) -> cKDTree:
     """cKDTree without the median-balanced build: 5-10x faster to build here, queries as fast for our sizes."""
     return cKDTree(points, balanced_tree=False, compact_nodes=False)
@@ -152,11 +164,18 @@ def sample_points(points: np.ndarray, n: int) -> np.ndarray:
 
 
 class LazyTree:
-    """A tree over a point set, built on first use (most detections never need theirs)."""
+    """A tree over a point set, built on first use (most detections never need theirs), and its bounds."""
 
     def __init__(self, points: np.ndarray):
         self.points = points
         self._tree: cKDTree | None = None
+        self._bounds: tuple[np.ndarray, np.ndarray] | None = None
+
+    @property
+    def bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        if self._bounds is None:
+            self._bounds = bounds(self.points)
+        return self._bounds
 
     @property
     def tree(self) -> cKDTree:
@@ -169,11 +188,18 @@ class FrameOcclusion:
     """Which stored points this frame's camera could not have seen: outside its view frustum, or behind a detected
     surface.
 
-    Built from the camera pose and all detection point clouds of one percept. Frustum: a point q is in view iff,
-    with q_c = R^T (q - c) (R camera-to-world, the camera looks along its -z), -q_c.z > 0 and
-    |q_c.x|, |q_c.y| <= tan(fov / 2) (-q_c.z); ``fov_deg = None`` (or no rotation) switches the test off.
-    Occlusion (``occlusion = True``): see the module docstring; its direction tree is made lazily, only if some
-    backward score needs it.
+    With the frame's depth image and intrinsics (a rendered or sensed frame), a z-buffer test: with
+    q_c = R^T (q - c) (R camera-to-world, the camera looks along its -z), z = -q_c.z, pixel
+    (col, row) = floor(q_c.x fx / z + cx, -q_c.y fy / z + cy); q is out of view iff z <= 0 or the pixel is outside
+    the image, and occluded iff the depth there is a hit nearer than z - eps (whatever surface it is: a wall or an
+    undetected object hides points too). O(1) per point, nothing to build.
+
+    Without them (synthetic percepts), from the camera pose and all detection point clouds of one percept.
+    Frustum: q is in view iff z > 0 and |q_c.x|, |q_c.y| <= tan(fov / 2) z; ``fov_deg = None`` (or no rotation)
+    switches the test off. Occlusion: see the module docstring (only detected surfaces hide points); its direction
+    tree is made lazily, only if some backward score needs it.
+
+    ``occlusion = False`` switches the occlusion test off in both (the frustum test stays).
     """
 
     def __init__(
@@ -185,7 +211,13 @@ class FrameOcclusion:
         cam_rot: np.ndarray | None = None,
         fov_deg: float | None = None,
         occlusion: bool = True,
+        depth: np.ndarray | None = None,
+        intrinsics: np.ndarray | None = None,
     ):
+        self.depth = None
+        if depth is not None and intrinsics is not None and cam_pos is not None and cam_rot is not None:
+            self.depth = np.asarray(depth, dtype=np.float64)
+            self.K = np.asarray(intrinsics, dtype=np.float64).reshape(3, 3)
         self.cam = None if cam_pos is None else np.asarray(cam_pos, dtype=np.float64).reshape(3)
         self.rot = None if cam_rot is None else np.asarray(cam_rot, dtype=np.float64).reshape(3, 3)
         self.tan_half = None if fov_deg is None else float(np.tan(np.radians(fov_deg) / 2.0))
@@ -229,9 +261,26 @@ class FrameOcclusion:
         occ = (d <= self._alpha[i]) & (self._r[i] < r[:, None] - self.eps_m)
         return occ.any(axis=1)
 
+    def _zbuffer_hidden(self, q: np.ndarray) -> np.ndarray:
+        qc = (q - self.cam) @ self.rot
+        z = -qc[:, 2]
+        h, w = self.depth.shape
+        front = z > 1e-6
+        zs = np.where(front, z, 1.0)
+        col = np.floor(qc[:, 0] * self.K[0, 0] / zs + self.K[0, 2])
+        row = np.floor(-qc[:, 1] * self.K[1, 1] / zs + self.K[1, 2])
+        inside = front & (col >= 0) & (col < w) & (row >= 0) & (row < h)
+        out = ~inside
+        if self.occlusion and inside.any():
+            d = self.depth[row[inside].astype(np.intp), col[inside].astype(np.intp)]
+            out[inside] = (d > 0) & (d < z[inside] - self.eps_m)
+        return out
+
     def hidden(self, q: np.ndarray) -> np.ndarray:
         """(K,) bool: the camera could not have seen q in this frame (out of view, or occluded)."""
         q = np.asarray(q, dtype=np.float64).reshape(-1, 3)
+        if self.depth is not None:
+            return self._zbuffer_hidden(q)
         out = self.out_of_view(q)
         if (~out).any():
             out[~out] = self.occluded(q[~out])
@@ -244,8 +293,8 @@ def voxel_downsample(points: np.ndarray, voxel_m: float) -> np.ndarray:
     if len(pts) == 0:
         return pts
     k = np.floor(pts / voxel_m).astype(np.int64)
-    k -= k.min(axis=0)
-    dims = k.max(axis=0) + 1
+    k -= bounds(k)[0]
+    dims = bounds(k)[1] + 1
     key = (k[:, 0] * dims[1] + k[:, 1]) * dims[2] + k[:, 2]
     _, inv, cnt = np.unique(key, return_inverse=True, return_counts=True)
     inv = inv.ravel()
@@ -260,8 +309,7 @@ def forward_score(points: np.ndarray, node_tree: cKDTree, eps_m: float) -> tuple
 
 
 def backward_score(
-    aligned: np.ndarray,
-    new_tree: cKDTree,
+    aligned: LazyTree,
     node_points: np.ndarray,
     eps_m: float,
     margin_m: float,
@@ -270,13 +318,14 @@ def backward_score(
 ) -> float:
     """S_bwd: fraction of the node's visible points in the detection's grown AABB that it does not explain.
 
-    ``new_tree`` is over all of ``aligned``; the region is subsampled to ``max_points`` (0 = all)."""
-    lo = aligned.min(axis=0) - margin_m
-    hi = aligned.max(axis=0) + margin_m
+    ``aligned``: the detection's points (aligned to the node) with their tree; the region is subsampled to
+    ``max_points`` (0 = all)."""
+    lo, hi = aligned.bounds
+    lo, hi = lo - margin_m, hi + margin_m
     region = sample_points(node_points[np.all((node_points >= lo) & (node_points <= hi), axis=1)], max_points)
     if len(region) == 0:
         return 0.0
-    d, _ = new_tree.query(region, k=1, distance_upper_bound=eps_m)
+    d, _ = aligned.tree.query(region, k=1, distance_upper_bound=eps_m)
     unexplained = ~np.isfinite(d)
     n_considered = len(region)
     if occlusion is not None and unexplained.any():
@@ -352,7 +401,7 @@ def bidirectional_match(
         novel = float((~(d <= novel_m)).mean()) if len(d) else 1.0
         if f < floor_f:
             return f, 1.0, novel  # hopeless forward: skip the backward work
-        b = backward_score(aligned, tree.tree, node_points, p.eps_m, p.bwd_margin_m, occ, n_s)
+        b = backward_score(tree, node_points, p.eps_m, p.bwd_margin_m, occ, n_s)
         return f, b, novel
 
     def verdict(f: float, b: float, nov: float, T: np.ndarray, aligned: np.ndarray, ran: bool) -> MatchResult:
@@ -387,28 +436,48 @@ def bidirectional_match(
     return refined
 
 
-def merge_points(
-    node_points: np.ndarray, node_tree: cKDTree | None, aligned: np.ndarray, voxel_m: float, cap: int
-) -> tuple[np.ndarray, float, int]:
-    """Union of the node's points and the new points farther than a voxel from them, capped.
+_KEY_BITS = 21
+_KEY_OFF = 1 << (_KEY_BITS - 1)  # voxel coordinates in [-2^20, 2^20): +-26 km at 2.5 cm
 
-    Returns (points, voxel actually used, number of points added before capping).
+
+def voxel_keys(points: np.ndarray, voxel_m: float) -> np.ndarray:
+    """One int64 per point: its voxel (floor(p / voxel_m) per axis) packed into 3 x 21 bits."""
+    k = np.clip(np.floor(points / voxel_m), -_KEY_OFF, _KEY_OFF - 1).astype(np.int64) + _KEY_OFF
+    return (k[:, 0] << (2 * _KEY_BITS)) | (k[:, 1] << _KEY_BITS) | k[:, 2]
+
+
+def merge_points(
+    node_points: np.ndarray, node_keys: np.ndarray | None, aligned: np.ndarray, voxel_m: float, cap: int
+) -> tuple[np.ndarray, float, int, np.ndarray]:
+    """Union of the node's points and the new points in voxels the node does not occupy yet, capped.
+
+    ``node_keys``: the sorted unique ``voxel_keys`` of ``node_points`` at ``voxel_m`` (None: the node is empty).
+    Returns (points, voxel actually used, number of points added before capping, the sorted unique keys of the
+    returned points).
     """
-    if node_tree is None or len(node_points) == 0:
-        novel = aligned
-    else:
-        d, _ = node_tree.query(aligned, k=1, distance_upper_bound=voxel_m)
-        novel = aligned[~np.isfinite(d)]
+    keys = voxel_keys(aligned, voxel_m)
+    novel = aligned
+    if node_keys is not None and len(node_keys):
+        at = np.minimum(np.searchsorted(node_keys, keys), len(node_keys) - 1)
+        empty = node_keys[at] != keys
+        keys, novel = keys[empty], aligned[empty]
     if len(novel) == 0:
-        return node_points, voxel_m, 0
-    pts = np.concatenate([node_points, novel], axis=0) if len(node_points) else novel
+        return node_points, voxel_m, 0, node_keys
+    new_keys = np.unique(keys)
+    if node_keys is None or len(node_points) == 0:
+        pts, all_keys = novel, new_keys
+    else:
+        # the new keys are not in node_keys: insert them in order (a union without re-sorting)
+        pts = np.concatenate([node_points, novel], axis=0)
+        all_keys = np.insert(node_keys, np.searchsorted(node_keys, new_keys), new_keys)
     v = voxel_m
     if len(pts) > cap:
         union = pts
         while len(pts) > cap:  # gentle steps: thin double-sided panels collapse faster than 1 / voxel^2
             v *= min(1.25, max(1.05, float(np.sqrt(len(pts) / cap))))
             pts = voxel_downsample(union, v)
-    return pts, v, len(novel)
+        all_keys = np.unique(voxel_keys(pts, v))
+    return pts, v, len(novel), all_keys
 
 
 def fuse_feature(feature: np.ndarray, n_obs: int, new: np.ndarray) -> np.ndarray:

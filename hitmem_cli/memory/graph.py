@@ -50,9 +50,11 @@ from hitmem_cli.memory.fusion import (
     FusionParams,
     LazyTree,
     bidirectional_match,
+    bounds,
     fast_tree,
     fuse_feature,
     merge_points,
+    voxel_keys,
 )
 from hitmem_cli.memory.support import CarrierGeometry, SupportParams, support_terms
 
@@ -92,7 +94,7 @@ class MemoryConfig:
     sigma_bwd: float = 0.3  # paper: backward ICP score threshold (<=)
     match_eps_m: float = 0.05  # inlier distance of both ICP scores (two voxels)
     bwd_margin_m: float = 0.15  # detection region growth for the backward score
-    bwd_visibility: bool = True  # node points occluded by this frame's detections do not count against a match
+    bwd_visibility: bool = True  # node points occluded in this frame (depth image) do not count against a match
     fov_deg: float | None = 90.0  # camera field of view (square image); node points outside it do not count
     #                               either (None: no frustum test). Taken from the percept's intrinsics when
     #                               it has them; this value is for percepts without (synthetic ones).
@@ -166,6 +168,7 @@ class Node:
     children: set[int] = field(default_factory=set)  # carried ids (carriers only)
     voxel_m: float = 0.025
     _tree: cKDTree | None = field(default=None, repr=False, compare=False)
+    _keys: np.ndarray | None = field(default=None, repr=False, compare=False)
     _geom: CarrierGeometry | None = field(default=None, repr=False, compare=False)
 
     @property
@@ -187,15 +190,22 @@ class Node:
             self._tree = fast_tree(self.points)
         return self._tree
 
+    @property
+    def keys(self) -> np.ndarray:
+        """Sorted unique voxel keys of the points at ``voxel_m`` (``fusion.voxel_keys``), for merging."""
+        if self._keys is None:
+            self._keys = np.unique(voxel_keys(self.points, self.voxel_m))
+        return self._keys
+
     def geometry(self, params: SupportParams) -> CarrierGeometry:
         if self._geom is None:
             self._geom = CarrierGeometry(self.points, params, self.voxel_m)
         return self._geom
 
-    def _set_points(self, pts: np.ndarray) -> None:
+    def _set_points(self, pts: np.ndarray, keys: np.ndarray | None = None) -> None:
         self.points = pts
-        self.bbox_min = pts.min(axis=0)
-        self.bbox_max = pts.max(axis=0)
+        self._keys = keys
+        self.bbox_min, self.bbox_max = bounds(pts)
         self.position = pts.mean(axis=0)
         self.dims = self.bbox_max - self.bbox_min
         self._tree = None
@@ -347,6 +357,8 @@ class HierarchicalMemory:
             cam_rot=percept.cam_rot,
             fov_deg=self._fov(percept),
             occlusion=cfg.bwd_visibility,
+            depth=getattr(percept, "depth", None),
+            intrinsics=getattr(percept, "intrinsics", None),
         )
 
         touched: set[int] = set()
@@ -420,7 +432,7 @@ class HierarchicalMemory:
         cfg = self.config
         if cfg.same_box_overlap >= 1.0 or float(node.feature @ emb) < cfg.same_label_cos:
             return False
-        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        lo, hi = bounds(pts)
         pad = cfg.voxel_m / 2  # boxes of sparse, thin clouds: give each side half a voxel
         a_lo, a_hi, b_lo, b_hi = lo - pad, hi + pad, node.bbox_min - pad, node.bbox_max + pad
         inter = np.prod(np.clip(np.minimum(a_hi, b_hi) - np.maximum(a_lo, b_lo), 0.0, None))
@@ -430,7 +442,7 @@ class HierarchicalMemory:
     def _fusion_candidates(self, pts: np.ndarray, emb: np.ndarray, exclude: set[int], st: UpdateStats) -> list[Node]:
         cfg = self.config
         eps = cfg.match_eps_m
-        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        lo, hi = bounds(pts)
         c = pts.mean(axis=0)
         diag = float(np.linalg.norm(hi - lo))
         ids = self._grid.query(lo[:2] - eps, hi[:2] + eps)
@@ -454,7 +466,7 @@ class HierarchicalMemory:
         cfg = self.config
         voxel = cfg.voxel_m
         if len(pts) > cfg.max_points_per_node:
-            pts, voxel, _ = merge_points(pts[:0], None, pts, voxel, cfg.max_points_per_node)
+            pts, voxel, _, _ = merge_points(pts[:0], None, pts, voxel, cfg.max_points_per_node)
         z = np.zeros(3)
         node = Node(
             id=self._next_id,
@@ -467,7 +479,7 @@ class HierarchicalMemory:
             first_seen=tick,
             last_seen=tick,
             n_obs=1,
-            role=CARRIER if self._is_carrier(emb, pts.max(axis=0) - pts.min(axis=0)) else CARRIED,
+            role=CARRIER if self._is_carrier(emb, np.subtract(*bounds(pts)[::-1])) else CARRIED,
             label_counts={str(det.label): 1},
             voxel_m=voxel,
         )
@@ -483,10 +495,11 @@ class HierarchicalMemory:
         cfg = self.config
         added = 0
         if res.novel_fraction > 0.0:  # no sampled point was new: the view adds no surface (fusion.py)
-            pts, voxel, added = merge_points(node.points, node.tree, res.aligned, node.voxel_m, cfg.max_points_per_node)
+            pts, voxel, added, keys = merge_points(node.points, node.keys, res.aligned, node.voxel_m,
+                                                   cfg.max_points_per_node)
         if added:
             node.voxel_m = voxel
-            node._set_points(pts)
+            node._set_points(pts, keys)
             self._grid.put(node.id, node.bbox_min[:2], node.bbox_max[:2])
             self._add_area_box(node)
         node.feature = fuse_feature(node.feature, node.n_obs, emb)

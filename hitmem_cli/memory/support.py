@@ -58,6 +58,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError, cKDTree
 
+from hitmem_cli.memory.fusion import bounds
+
 
 @dataclass(frozen=True)
 class SupportParams:
@@ -118,8 +120,7 @@ class CarrierGeometry:
         order = np.argsort(pts[:, 2], kind="stable")
         self.points = pts[order]
         self.z = self.points[:, 2]
-        self.lo = pts.min(axis=0)
-        self.hi = pts.max(axis=0)
+        self.lo, self.hi = bounds(pts)
         self.hull_eq = _hull_halfplanes(self.points[:, :2], self.lo[:2], self.hi[:2])  # (H, 3): a x + b y + c <= 0
         self.levels = support_levels(self.z, p, voxel_m, self.points[:, :2])
 

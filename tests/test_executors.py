@@ -82,6 +82,31 @@ def test_a_pool_run_resumes_under_the_serial_executor(tasks, tmp_path):
     assert json.loads((out / "config.json").read_text()) == config
 
 
+def _encode_in_worker(texts):
+    from hitmem_cli.perception import get_encoder
+
+    enc = get_encoder()
+    return type(enc).__name__, enc.encode(texts), "torch" in sys.modules
+
+
+def test_pool_workers_share_one_encoder_process_and_get_its_exact_vectors():
+    import numpy as np
+    import torch
+
+    from hitmem_cli.perception.embeddings import MiniLMEncoder
+
+    texts = ["a photo of a cup", "a photo of a mug", "the thing I wear on my wrist"]
+    ((name, vecs, torch_in_worker),) = list(PoolExecutor(1).map(_encode_in_worker, [(texts,)]))
+    assert name == "RemoteEncoder" and not torch_in_worker  # the worker never loaded the model
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)  # the service runs one thread, as workers and the CLI do (worker_init)
+    try:
+        local = MiniLMEncoder().encode(texts)
+    finally:
+        torch.set_num_threads(threads)
+    assert vecs.dtype == np.float32 and np.array_equal(vecs, local)
+
+
 def test_make_executor_names_aliases_and_worker_counts(monkeypatch):
     assert isinstance(make_executor("auto", 1), SerialExecutor)
     assert isinstance(make_executor("auto", 3), PoolExecutor) and make_executor("auto", 3).workers == 3

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable, Iterator
+from multiprocessing.managers import BaseManager
 
 from ..errors import HitmemError
 
@@ -27,6 +28,50 @@ _RAY_OBJECT_STORE_BYTES = 200 * 2**20  # rows are a few kB; Ray's default (30% o
 def default_workers() -> int:
     """What ``--workers 0`` (the default) means: the core count, at most 8."""
     return min(os.cpu_count() or 1, 8)
+
+
+def pool_worker_init(encoder=None) -> None:
+    """A pool worker's start: ``worker_init``, then the run's shared encoder (a proxy to the encoder service) as
+    this process's ``get_encoder``, so the worker never loads torch."""
+    worker_init()
+    if encoder is not None:
+        from ..perception.embeddings import RemoteEncoder, use_encoder
+
+        use_encoder(RemoteEncoder(encoder))
+
+
+def _service_encoder():
+    from ..perception.embeddings import MiniLMEncoder
+
+    return _SerialEncoder(MiniLMEncoder())
+
+
+class _SerialEncoder:
+    """The encoder service's object: one ``encode`` at a time (the manager serves each worker on a thread)."""
+
+    def __init__(self, encoder):
+        import threading
+
+        self._encoder, self._lock = encoder, threading.Lock()
+
+    def encode(self, texts: list[str]):
+        with self._lock:
+            return self._encoder.encode(texts)
+
+
+class EncoderService(BaseManager):
+    """A manager process holding the one MiniLM of a pool run (loaded at the first request)."""
+
+
+EncoderService.register("Encoder", callable=_service_encoder, exposed=("encode",))
+
+
+def start_encoder_service(ctx) -> tuple[EncoderService, object]:
+    """Start the service in a ``ctx`` process (one thread for the native libraries, as workers); returns it and a
+    proxy to its encoder (picklable: workers get it as an initializer argument). ``service.shutdown()`` ends it."""
+    service = EncoderService(ctx=ctx)
+    service.start(initializer=worker_init)
+    return service, service.Encoder()
 
 
 def worker_init() -> None:
@@ -75,9 +120,10 @@ class PoolExecutor(Executor):
         from concurrent.futures import ProcessPoolExecutor, as_completed
 
         # spawn: a forked child would inherit the parent's GL context and MuJoCo state
-        pool = ProcessPoolExecutor(max_workers=max(1, min(self.workers, len(jobs))),  # each loads torch
-                                   mp_context=mp.get_context("spawn"),
-                                   initializer=worker_init)
+        ctx = mp.get_context("spawn")
+        service, encoder = start_encoder_service(ctx)  # one torch + model for the run, not one per worker
+        pool = ProcessPoolExecutor(max_workers=max(1, min(self.workers, len(jobs))), mp_context=ctx,
+                                   initializer=pool_worker_init, initargs=(encoder,))
         try:
             pending = {pool.submit(fn, *args) for args in jobs}
             for fut in as_completed(list(pending)):
@@ -88,6 +134,7 @@ class PoolExecutor(Executor):
                 yield fut.result()
         finally:
             pool.shutdown(wait=True, cancel_futures=True)
+            service.shutdown()
 
 
 class RayExecutor(Executor):

@@ -75,6 +75,14 @@ def test_set_params_route_and_reject(smoke, kitchen_env):
     assert mem == {"lambda_base": 0.05} and ret == {"alpha1": 2.0} and other == {"hierarchy": False}
     with pytest.raises(HitmemError, match="unknown parameter 'lamda_base'"):
         HitMem(get_encoder(), {"lamda_base": 0.05})
+    for bad, needle in (({"lambda_base": "abc"}, "'lambda_base' for hitmem must be a number, got 'abc'"),
+                        ({"top_k": 2.5}, "'top_k' for hitmem must be an integer"),
+                        ({"hierarchy": "no"}, "'hierarchy' for hitmem must be true or false"),
+                        ({"icp_refine": 3}, "'icp_refine' for hitmem must be a string"),
+                        ({"theta_sup": 2.0}, "theta_sup must be in \\[0, 1\\]")):
+        with pytest.raises(HitmemError, match=needle):
+            HitMem(get_encoder(), bad)
+    assert split_params({"lambda_base": 0, "fov_deg": None})[0] == {"lambda_base": 0.0, "fov_deg": None}
     assert parse_sets(["theta_sem=0.3", "hierarchy=false", "name=x"]) == {"theta_sem": 0.3, "hierarchy": False,
                                                                           "name": "x"}
     with pytest.raises(HitmemError, match="key=value"):

@@ -507,7 +507,8 @@ RUN_OPTIONS = {
 }
 SETS = {"lambda_base=0.0": ("lambda_base", 0.0), "hierarchy=false": ("hierarchy", False),
         "theta_sem=0.75": ("theta_sem", 0.75), "confusion_p=0.1": ("confusion_p", 0.1)}
-BAD_SETS = ["=1", "a", "a==b", "nope=1", " =3", "confusion_p=abc", "confusion_p=[1]"]
+BAD_SETS = ["=1", "a", "a==b", "nope=1", " =3", "confusion_p=abc", "confusion_p=[1]", "lambda_base=abc",
+            "hierarchy=2", "top_k=1.5"]
 
 
 @st.composite
@@ -557,7 +558,8 @@ def test_regression_bad_method_paths_and_noise_values(recorder, tmp_path):
     """Were a ValueError (empty module name), a TypeError (relative import) and a ValueError from float('abc')
     with a traceback; an unknown --noise reached the runner."""
     for argv in (["--method", ":"], ["--method", "..x:Y"], ["--method", "hitmem", "--set", "confusion_p=abc"],
-                 ["--noise", "loud"], ["--method", "hitmem", "--set", "confusion_p=[1]"]):
+                 ["--noise", "loud"], ["--method", "hitmem", "--set", "confusion_p=[1]"],
+                 ["--method", "hitmem", "--set", "lambda_base=abc"]):  # was an error inside every episode
         code, _, err = _cli(["run", "--tasks", "smoke_kitchen", "--out", str(tmp_path), *argv])
         assert code == 2 and err.startswith("error: ") and len(err.strip().splitlines()) == 1, (argv, err)
     assert not recorder.calls

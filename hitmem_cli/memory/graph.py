@@ -320,7 +320,6 @@ class HierarchicalMemory:
         self._area_pts: dict[tuple[int, int], tuple[float, float]] = {}  # first xy seen per 0.5 m cell
         self._area_dirty = False
         self._now = 0
-        self._version = 0  # bumps on any change of node set, geometry or features
         self._rows = FeatureRows()
         self._dirty: set[int] = set()  # nodes whose feature, T_last or role changed, or that were pruned
         self._area_cache: float | None = None
@@ -411,8 +410,6 @@ class HierarchicalMemory:
         for s in percept.agents:
             self._add_sighting(int(s.tick), np.asarray(s.position, dtype=np.float64).ravel()[:3])
             st.agents += 1
-        if st.fused or st.created:
-            self._version += 1
         st.ms = (time.perf_counter() - t0) * 1e3
         return st
 
@@ -467,6 +464,7 @@ class HierarchicalMemory:
         voxel = cfg.voxel_m
         if len(pts) > cfg.max_points_per_node:
             pts, voxel, _, _ = merge_points(pts[:0], None, pts, voxel, cfg.max_points_per_node)
+        lo, hi = bounds(pts)
         z = np.zeros(3)
         node = Node(
             id=self._next_id,
@@ -479,7 +477,7 @@ class HierarchicalMemory:
             first_seen=tick,
             last_seen=tick,
             n_obs=1,
-            role=CARRIER if self._is_carrier(emb, np.subtract(*bounds(pts)[::-1])) else CARRIED,
+            role=CARRIER if self._is_carrier(emb, hi - lo) else CARRIED,
             label_counts={str(det.label): 1},
             voxel_m=voxel,
         )
@@ -764,7 +762,6 @@ class HierarchicalMemory:
             self._unassigned.add(cid)
         node.children = set()
         self._assign(orphans)
-        self._version += 1
         self._pruned_since_update += 1
         return node
 

@@ -25,8 +25,11 @@ Methods never see the simulator (the honesty rule of DESIGN.md): this package mu
 from __future__ import annotations
 
 import abc
+import dataclasses
+import math
 from typing import Any
 
+from hitmem_cli.errors import HitmemError
 from hitmem_cli.methods.retrieval import Candidate
 from hitmem_cli.perception.types import Percept
 
@@ -79,3 +82,46 @@ class MemoryMethod(abc.ABC):
         world frame), ``activeness`` (A(v, now) in [0, 1], or None for a memory without decay) and ``parent``
         (the carrier's id or None). Reading it must not change the memory. Default: nothing to draw."""
         return []
+
+
+def check_params(cls, params: dict[str, Any], method: str) -> dict[str, Any]:
+    """``--set`` overrides for the fields of the config dataclass ``cls``, typed by each field's default: bools take
+    only booleans, ints integral numbers, floats finite numbers, strings strings, optional fields also null;
+    other fields (None defaults, callables) take the value as it is. Unknown names and wrong types are one-line HitmemErrors naming the
+    parameter, raised before any episode runs (``bench.runner.check_method_options`` builds the method)."""
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    out: dict[str, Any] = {}
+    for key, value in params.items():
+        if key not in fields:
+            raise HitmemError(f"--set: unknown parameter '{key}' for {method} (known: {', '.join(sorted(fields))})")
+        default = fields[key].default
+        if value is None and "None" in str(fields[key].type):  # an optional field switched off (fov_deg: null)
+            out[key] = None
+            continue
+        number = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+        if isinstance(default, bool):
+            ok, kind = isinstance(value, bool), "true or false"
+        elif isinstance(default, int):
+            ok, kind = number and float(value).is_integer(), "an integer"
+            value = int(value) if ok else value
+        elif isinstance(default, float):
+            ok, kind = number, "a number"
+            value = float(value) if ok else value
+        elif isinstance(default, str):
+            ok, kind = isinstance(value, str), "a string"
+        else:
+            ok, kind = True, ""
+        if not ok:
+            raise HitmemError(f"--set: parameter '{key}' for {method} must be {kind}, got {value!r}")
+        out[key] = value
+    return out
+
+
+def config_from_params(cls, params: dict[str, Any] | None, method: str):
+    """The config dataclass ``cls`` with ``--set`` overrides (``check_params``); its own validation errors become
+    HitmemErrors too."""
+    kw = check_params(cls, dict(params or {}), method)
+    try:
+        return cls(**kw)
+    except ValueError as e:
+        raise HitmemError(f"--set: {method}: {e}") from None

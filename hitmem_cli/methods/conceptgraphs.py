@@ -80,7 +80,6 @@ Imports: numpy, scipy, open3d (lazily, for DBSCAN), ``hitmem_cli.memory.fusion``
 
 from __future__ import annotations
 
-import dataclasses
 import statistics
 import time
 from collections import Counter
@@ -91,9 +90,8 @@ from typing import Any
 import numpy as np
 from scipy.spatial import cKDTree
 
-from hitmem_cli.errors import HitmemError
 from hitmem_cli.memory.fusion import fast_tree, voxel_downsample
-from hitmem_cli.methods.base import MemoryMethod, Search
+from hitmem_cli.methods.base import MemoryMethod, Search, config_from_params
 from hitmem_cli.methods.retrieval import Candidate
 from hitmem_cli.perception.embeddings import label_text
 from hitmem_cli.perception.types import Detection, Percept
@@ -134,34 +132,6 @@ class ConceptGraphsConfig:
             raise ValueError("dbscan_min_points and obj_min_detections must be >= 1")
         if self.mask_area_threshold < 0 or self.min_points_threshold < 0 or self.min_bbox_volume < 0:
             raise ValueError("mask_area_threshold, min_points_threshold and min_bbox_volume must be >= 0")
-
-
-def config_from_params(cls, method: str, params: dict[str, Any] | None):
-    """A frozen config dataclass from ``--set`` overrides: unknown keys and values of the wrong type are
-    HitmemErrors naming the parameter (ints accept integral numbers, floats any number, bools only booleans)."""
-    fields = {f.name: f for f in dataclasses.fields(cls)}
-    kw: dict[str, Any] = {}
-    for key, value in dict(params or {}).items():
-        if key not in fields:
-            raise HitmemError(f"--set: unknown parameter '{key}' for {method} (known: {', '.join(sorted(fields))})")
-        default = fields[key].default
-        ok = True
-        if isinstance(default, bool):
-            ok = isinstance(value, bool)
-        elif isinstance(default, int):
-            ok = isinstance(value, (int, float)) and not isinstance(value, bool) and float(value).is_integer()
-            value = int(value) if ok else value
-        elif isinstance(default, float):
-            ok = isinstance(value, (int, float)) and not isinstance(value, bool) and np.isfinite(value)
-            value = float(value) if ok else value
-        if not ok:
-            kind = type(default).__name__
-            raise HitmemError(f"--set: parameter '{key}' for {method} must be a {kind}, got {value!r}")
-        kw[key] = value
-    try:
-        return cls(**kw)
-    except ValueError as e:
-        raise HitmemError(f"--set: {e} (method {method})") from None
 
 
 _o3d = None
@@ -255,7 +225,7 @@ class ConceptGraphs(MemoryMethod):
     name = "conceptgraphs"
 
     def __init__(self, encoder, params: dict[str, Any] | None = None):
-        self.config: ConceptGraphsConfig = config_from_params(ConceptGraphsConfig, self.name, params)
+        self.config: ConceptGraphsConfig = config_from_params(ConceptGraphsConfig, params, self.name)
         self.encoder = encoder
         self.objects: list[MapObject] = []
         self.frames = 0

@@ -59,8 +59,7 @@ from typing import Any
 import numpy as np
 
 from hitmem_cli.memory.fusion import voxel_downsample
-from hitmem_cli.methods.base import MemoryMethod, Search
-from hitmem_cli.methods.conceptgraphs import config_from_params
+from hitmem_cli.methods.base import MemoryMethod, Search, config_from_params
 from hitmem_cli.methods.retrieval import Candidate
 from hitmem_cli.perception.types import Detection, Percept
 from hitmem_cli.vocabulary import CATEGORIES
@@ -151,7 +150,7 @@ class Delta(MemoryMethod):
     name = "delta"
 
     def __init__(self, encoder, params: dict[str, Any] | None = None):
-        self.config: DeltaConfig = config_from_params(DeltaConfig, self.name, params)
+        self.config: DeltaConfig = config_from_params(DeltaConfig, params, self.name)
         self.encoder = encoder  # unused: the graph is label-only
         self.instances: list[Instance] = []
         self.frames_used = 0

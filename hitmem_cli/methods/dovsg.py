@@ -81,8 +81,8 @@ import numpy as np
 from scipy import ndimage
 from scipy.spatial import ConvexHull, QhullError
 
-from hitmem_cli.methods.base import MemoryMethod, Search
-from hitmem_cli.methods.dynamem import config_from_params, project_to_image
+from hitmem_cli.methods.base import MemoryMethod, Search, config_from_params
+from hitmem_cli.methods.dynamem import project_to_image
 from hitmem_cli.methods.retrieval import Candidate
 from hitmem_cli.perception.embeddings import label_text
 from hitmem_cli.perception.types import Detection, Percept

@@ -73,7 +73,6 @@ numpy, scipy, ``hitmem_cli.perception`` (types, label phrasing), ``hitmem_cli.me
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import statistics
 import time
@@ -84,8 +83,7 @@ import numpy as np
 from scipy import ndimage
 from scipy.spatial import cKDTree
 
-from hitmem_cli.errors import HitmemError
-from hitmem_cli.methods.base import MemoryMethod, Search
+from hitmem_cli.methods.base import MemoryMethod, Search, config_from_params
 from hitmem_cli.methods.retrieval import Candidate
 from hitmem_cli.perception.embeddings import label_text
 from hitmem_cli.perception.types import Percept
@@ -95,37 +93,6 @@ STAGE_EXPLORE = "explore"
 
 
 # ---------------------------------------------------------------------------------------------- shared helpers
-
-
-def config_from_params(config_cls, params: dict[str, Any] | None, method: str):
-    """A frozen config dataclass from ``--set`` overrides; unknown names and non-numbers raise HitmemError."""
-    fields = {f.name: f for f in dataclasses.fields(config_cls)}
-    values: dict[str, Any] = {}
-    for key, value in dict(params or {}).items():
-        if key not in fields:
-            raise HitmemError(f"--set: unknown parameter '{key}' for {method} (known: {', '.join(sorted(fields))})")
-        default = fields[key].default
-        try:
-            if isinstance(default, bool):
-                if not isinstance(value, bool):
-                    raise ValueError
-                values[key] = value
-            elif isinstance(default, int):
-                if isinstance(value, bool) or float(value) != int(float(value)):
-                    raise ValueError
-                values[key] = int(float(value))
-            else:
-                if isinstance(value, bool):
-                    raise ValueError
-                values[key] = float(value)
-        except (TypeError, ValueError):
-            kind = "true or false" if isinstance(default, bool) else "an integer" if isinstance(default, int) \
-                else "a number"
-            raise HitmemError(f"--set: parameter '{key}' for {method} must be {kind}, got {value!r}") from None
-    try:
-        return config_cls(**values)
-    except ValueError as e:
-        raise HitmemError(f"--set: {method}: {e}") from None
 
 
 def project_to_image(points: np.ndarray, percept: Percept) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:

@@ -23,7 +23,7 @@ import numpy as np
 
 from hitmem_cli.errors import HitmemError
 from hitmem_cli.memory import HierarchicalMemory, MemoryConfig
-from hitmem_cli.methods.base import MemoryMethod, Search
+from hitmem_cli.methods.base import MemoryMethod, Search, check_params
 from hitmem_cli.methods.retrieval import Candidate, HitMemSearch, RetrievalConfig
 from hitmem_cli.perception.embeddings import CARRIER_PROMPT, THETA_SEM, label_text
 from hitmem_cli.perception.types import Percept
@@ -33,7 +33,8 @@ NEAR_MIN_SIM = 0.9  # a node is the landmark when its feature is this close to t
 
 
 def split_params(params: dict[str, Any], extra: tuple[str, ...] = ()) -> tuple[dict, dict, dict]:
-    """Route ``--set`` overrides to (MemoryConfig, RetrievalConfig, other) by field name; unknown keys raise."""
+    """Route ``--set`` overrides to (MemoryConfig, RetrievalConfig, other) by field name, typed by each field's
+    default (``check_params``; the ``extra`` names take booleans); unknown keys and wrong types raise."""
     mem_fields = {f.name for f in dataclasses.fields(MemoryConfig)} - {"carrier_embedding", "is_carrier", "support"}
     ret_fields = {f.name for f in dataclasses.fields(RetrievalConfig)}
     mem, ret, other = {}, {}, {}
@@ -43,11 +44,13 @@ def split_params(params: dict[str, Any], extra: tuple[str, ...] = ()) -> tuple[d
         elif k in ret_fields:
             ret[k] = v
         elif k in extra:
+            if not isinstance(v, bool):
+                raise HitmemError(f"--set: parameter '{k}' for hitmem must be true or false, got {v!r}")
             other[k] = v
         else:
             known = ", ".join(sorted(mem_fields | ret_fields | set(extra)))
             raise HitmemError(f"--set: unknown parameter '{k}' for hitmem (known: {known})")
-    return mem, ret, other
+    return check_params(MemoryConfig, mem, "hitmem"), check_params(RetrievalConfig, ret, "hitmem"), other
 
 
 def memory_snapshot(memory: HierarchicalMemory) -> list[dict[str, Any]]:
@@ -126,8 +129,12 @@ class HitMem(MemoryMethod):
         mem, ret, other = split_params(dict(params or {}), extra=("hierarchy",))
         self.encoder = encoder
         mem.setdefault("theta_sem", THETA_SEM)
-        self.memory = HierarchicalMemory(MemoryConfig(carrier_embedding=encoder.encode([CARRIER_PROMPT])[0], **mem))
-        self.retrieval = RetrievalConfig(**ret)
+        try:
+            self.memory = HierarchicalMemory(MemoryConfig(carrier_embedding=encoder.encode([CARRIER_PROMPT])[0],
+                                                          **mem))
+            self.retrieval = RetrievalConfig(**ret)
+        except ValueError as e:
+            raise HitmemError(f"--set: hitmem: {e}") from None
         self.hierarchy = bool(other.get("hierarchy", True))
         self._update_ms: list[float] = []
 

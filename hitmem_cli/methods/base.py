@@ -87,8 +87,9 @@ class MemoryMethod(abc.ABC):
 def check_params(cls, params: dict[str, Any], method: str) -> dict[str, Any]:
     """``--set`` overrides for the fields of the config dataclass ``cls``, typed by each field's default: bools take
     only booleans, ints integral numbers, floats finite numbers, strings strings, optional fields also null;
-    other fields (None defaults, callables) take the value as it is. Unknown names and wrong types are one-line HitmemErrors naming the
-    parameter, raised before any episode runs (``bench.runner.check_method_options`` builds the method)."""
+    other fields (None defaults, callables) take the value as it is. Unknown names and wrong types are one-line
+    HitmemErrors naming the parameter, raised before any episode runs (``bench.runner.check_method_options``
+    builds the method)."""
     fields = {f.name: f for f in dataclasses.fields(cls)}
     out: dict[str, Any] = {}
     for key, value in params.items():

@@ -8,7 +8,9 @@ In order, each in a fresh temporary run folder:
 2. the full runs: every method of ``--methods`` on ``--tasks`` with ``--workers``, one after the other, sharing
    a fresh exploration cache: the first method pays for the pre-explorations, the others replay them (as
    ``hitmem run --method all`` does);
-3. peak RSS: the largest resident set of any worker process (``getrusage(RUSAGE_CHILDREN)``).
+3. peak RSS: the largest resident set (``VmHWM``) of each kind of process the runs start, sampled from
+   ``/proc`` every second while they run: the pool workers, and the encoder service (the one process of a run
+   with torch mapped; ``bench.executors``). ``getrusage(RUSAGE_CHILDREN)`` gives the largest of all, as a check.
 
 Prints the figures and, with ``--json``, writes them for ``benchmarks/report.py``.
 """
@@ -20,11 +22,60 @@ import json
 import os
 import resource
 import tempfile
+import threading
 import time
 from pathlib import Path
 
 from hitmem_cli.bench.runner import load_tasks, run
 from hitmem_cli.registry import MEMORY_METHODS
+
+
+class PeakRSS:
+    """Samples the peak resident set of this process's descendants every ``period`` seconds from ``/proc``
+    (Linux), by kind: "encoder" for a process with libtorch mapped (the run's encoder service), else "worker"."""
+
+    def __init__(self, period: float = 1.0):
+        self.peak_mb = {"worker": 0.0, "encoder": 0.0}
+        self._period, self._stop = period, threading.Event()
+        self._thread = threading.Thread(target=self._loop, daemon=True)
+
+    def __enter__(self):
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc):
+        self._stop.set()
+        self._thread.join()
+
+    @staticmethod
+    def _children() -> dict[int, list[int]]:
+        kids: dict[int, list[int]] = {}
+        for stat in Path("/proc").glob("[0-9]*/stat"):
+            try:
+                fields = stat.read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            kids.setdefault(int(fields[1]), []).append(int(stat.parent.name))
+        return kids
+
+    def sample(self) -> None:
+        kids, todo, seen = self._children(), [os.getpid()], []
+        while todo:
+            for c in kids.get(todo.pop(), []):
+                seen.append(c)
+                todo.append(c)
+        for pid in seen:
+            try:
+                status = Path(f"/proc/{pid}/status").read_text()
+                kind = "encoder" if "libtorch" in Path(f"/proc/{pid}/maps").read_text() else "worker"
+            except OSError:  # it ended meanwhile
+                continue
+            hwm = next((int(line.split()[1]) for line in status.splitlines() if line.startswith("VmHWM:")), 0)
+            self.peak_mb[kind] = max(self.peak_mb[kind], hwm / 1024)
+
+    def _loop(self) -> None:
+        while not self._stop.wait(self._period):
+            self.sample()
 
 
 def timed_run(method: str, tasks, workers: int) -> dict:
@@ -61,16 +112,20 @@ def main() -> None:
     os.environ["HITMEM_CACHE_DIR"] = tempfile.mkdtemp(prefix="hitmem_bench_cache_")
     out["runs"] = []
     for m in methods:
-        r = timed_run(m, tasks, a.workers)
+        with PeakRSS() as rss:
+            r = timed_run(m, tasks, a.workers)
+        r["peak_rss_mb"] = {k: round(v, 1) for k, v in rss.peak_mb.items()}
         out["runs"].append(r)
         print(f"[run] {m} on {a.tasks}: {r['episodes']} episodes, {a.workers} workers, wall {r['wall_s'] / 60:.1f} min "
               f"({r['episodes'] / r['wall_s'] * 60:.1f} episodes/min), SR {r['sr']:.1f}%, {r['errors']} errors "
               f"-> {r['out']}", flush=True)
     total = sum(r["wall_s"] for r in out["runs"])
     out["total_wall_s"] = round(total, 1)
-    out["peak_rss_mb"] = round(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024, 1)
+    out["peak_rss_mb"] = {k: max(r["peak_rss_mb"][k] for r in out["runs"]) for k in ("worker", "encoder")}
+    out["peak_rss_any_child_mb"] = round(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024, 1)
     print(f"[run] {len(methods)} methods x {len(tasks)} tasks: {total / 60:.1f} min on {a.workers} workers; "
-          f"peak RSS of a worker {out['peak_rss_mb']:.0f} MB")
+          f"peak RSS of a worker {out['peak_rss_mb']['worker']:.0f} MB, of the encoder service "
+          f"{out['peak_rss_mb']['encoder']:.0f} MB (any child: {out['peak_rss_any_child_mb']:.0f} MB)")
     if a.json:
         a.json.write_text(json.dumps(out, indent=2))
 

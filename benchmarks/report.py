@@ -75,15 +75,22 @@ def render(d: Path, cmd: str) -> str:
         sp = runs["speedup"]
         lines += ["## Benchmark runs (targets: 5 methods x 60 tasks <= 20 min on 2 workers; 2 workers >= 1.8x one; "
                   "peak RSS <= 1.5 GB per worker)", ""]
-        lines += _table(["method", "episodes", "workers", "wall (min)", "SR %", "errors"],
+        rss = runs["peak_rss_mb"]
+        if not isinstance(rss, dict):  # a run.json of before the per-kind sampler
+            rss = {"worker": rss, "encoder": 0.0}
+        lines += _table(["method", "episodes", "workers", "wall (min)", "SR %", "errors", "peak RSS worker / "
+                         "encoder (MB)"],
                         [[r["method"], str(r["episodes"]), str(r["workers"]), f"{r['wall_s'] / 60:.1f}",
-                          f"{r['sr']:.2f}", str(r["errors"])] for r in runs["runs"]])
+                          f"{r['sr']:.2f}", str(r["errors"]),
+                          "/".join(f"{v:.0f}" for v in r.get("peak_rss_mb", {}).values()) or "-"]
+                         for r in runs["runs"]])
         lines += ["", f"- all methods: {runs['total_wall_s'] / 60:.1f} min on {runs['workers']} workers (the first "
                   "method pays for the pre-explorations, the others replay them from the exploration cache)",
                   f"- speed-up, HitMem on {sp['episodes']} episodes, exploration cache off: 1 worker "
                   f"{sp['one_worker_s']:.0f} s, {runs['workers']} workers {sp['n_workers_s']:.0f} s: "
                   f"{sp['speedup']:.2f}x",
-                  f"- peak RSS of a worker process: {runs['peak_rss_mb']:.0f} MB", ""]
+                  f"- peak RSS of a worker process: {rss['worker']:.0f} MB; of the encoder service (the one "
+                  f"process of a run that loads torch and MiniLM): {rss['encoder']:.0f} MB", ""]
     return "\n".join(lines)
 
 

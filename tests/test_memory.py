@@ -469,6 +469,7 @@ def test_queries_and_summary():
     sel = rows.select()
     assert sorted(rows.ids[sel]) == [tab.id, c.id] and rows.F.shape[1] == D and rows.F.dtype == np.float64
     assert list(rows.ids[rows.select(carriers=True)]) == [tab.id] and list(rows.ids[rows.select(False)]) == [c.id]
+    assert list(rows.ids[rows.rows_of([c.id, tab.id, c.id])]) == [c.id, tab.id]  # each once, in the order given
     assert np.array_equal(rows.F[sel][list(rows.ids[sel]).index(c.id)], c.feature.astype(np.float64))
     assert [n.id for n in mem.nodes_near((0.3, 0.1, 0.8), 0.06)] == [c.id, tab.id]  # inside the cup's box first
     assert [n.id for n in mem.nodes_near((0.0, 0.0, 0.8), 0.2, role="carrier")] == [tab.id]

@@ -875,6 +875,10 @@ class FeatureRows:
             self._dots.popitem(last=False)
         return out
 
+    def rows_of(self, ids: Iterable[int]) -> np.ndarray:
+        """The rows of the nodes ``ids`` (each once, in the order given)."""
+        return np.array([self._row[i] for i in dict.fromkeys(int(i) for i in ids)], dtype=np.intp)
+
     def select(self, carriers: bool | None = None) -> np.ndarray:
         """Indices of the used rows (among 0..n-1), of carrier nodes only, of the others only, or all (None)."""
         live = self.ids[: self.n] >= 0

@@ -103,7 +103,7 @@ from typing import Any
 import numpy as np
 
 from hitmem_cli.memory import decay
-from hitmem_cli.memory.graph import HierarchicalMemory, Node, row_dots
+from hitmem_cli.memory.graph import HierarchicalMemory, Node
 from hitmem_cli.perception.embeddings import TextEncoder, class_affinity_prompt, label_text, natural_label
 from hitmem_cli.vocabulary import CARRIED_CATEGORIES
 
@@ -261,24 +261,21 @@ def semantic_query(memory: HierarchicalMemory, query_emb: np.ndarray, *, config:
     3. Still nothing and ``carriers_as_targets``: score the carrier nodes themselves, with the floor
        ``carrier_filter_min_sim`` instead of ``min_sim``.
     In each pass S = alpha1 minmax(sim) + alpha2 minmax(A) over that pass's scored set (``exclude``d ids are not
-    part of it); kept: S > theta_target and sim >= the floor; order: S desc, then newer, then id. Passes 2 and 3
-    read the memory's ``feature_rows`` (one product for both); every cosine is ``row_dots``', so a node's score
+    part of it); kept: S > theta_target and sim >= the floor; order: S desc, then newer, then id. Every pass
+    reads the memory's ``feature_rows`` (one product for all); every cosine is ``row_dots``', so a node's score
     does not depend on which pass, or which other nodes, it is scored with.
     """
     q = _unit(query_emb)
     excl = {int(i) for i in exclude}
     rate = memory.carried_rate()
-    if carrier_emb is not None:
-        pool = {k.id: k for c, _ in named_carriers(memory, carrier_emb, config=config) for k in memory.children(c.id)}
-        if pool:
-            kids = list(pool.values())
-            sim = row_dots(np.stack([k.feature for k in kids]).astype(np.float64), q)
-            out = _score(memory, np.array(list(pool), dtype=np.int64), sim,
-                         np.array([k.last_seen for k in kids], dtype=np.float64), config, excl, config.min_sim, rate)
-            if out:
-                return out
     rows = memory.feature_rows()
     sim = rows.dots(q)
+    if carrier_emb is not None:
+        kids = [k.id for c, _ in named_carriers(memory, carrier_emb, config=config) for k in memory.children(c.id)]
+        sel = rows.rows_of(kids)
+        out = _score(memory, rows.ids[sel], sim[sel], rows.last[sel], config, excl, config.min_sim, rate)
+        if out:
+            return out
     sel = rows.select(carriers=False)
     out = _score(memory, rows.ids[sel], sim[sel], rows.last[sel], config, excl, config.min_sim, rate)
     if out or not config.carriers_as_targets:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -154,6 +155,22 @@ def test_a_plan_the_checker_rejects_ends_the_episode_as_a_plan_error(smoke, kitc
     assert row["steps"] == row["exploration_steps"] + 1
 
 
+def _stat(pid) -> list[str]:
+    """Fields of /proc/PID/stat after the command name ([0] state, [1] parent pid); [] when it is gone."""
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return []
+
+
+def _children(pid: int) -> list[int]:
+    return [int(p.name) for p in Path("/proc").iterdir() if p.name.isdigit() and _stat(p.name)[1:2] == [str(pid)]]
+
+
+def _running(pid: int) -> bool:
+    return _stat(pid)[:1] not in ([], ["Z"])  # a zombie has ended
+
+
 def test_a_killed_run_resumes_without_losing_or_repeating_episodes(tmp_path):
     import os
     import signal
@@ -168,8 +185,12 @@ def test_a_killed_run_resumes_without_losing_or_repeating_episodes(tmp_path):
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and not (path.exists() and path.read_text().count("\n") >= 2):
         time.sleep(0.05)
+    children = _children(proc.pid)
     os.kill(proc.pid, signal.SIGKILL)  # mid-run, no chance to clean up
     proc.wait()
+    while time.monotonic() < deadline and any(_running(c) for c in children):
+        time.sleep(0.1)  # its pool workers and encoder service notice and end (exit_with_parent)
+    assert children and not [c for c in children if _running(c)]
     kept = path.read_text().count("\n")
     assert 2 <= kept < 12
     done = subprocess.run([*exe, "--out", str(out), "--resume"], capture_output=True, text=True)

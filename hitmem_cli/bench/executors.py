@@ -30,10 +30,32 @@ def default_workers() -> int:
     return min(os.cpu_count() or 1, 8)
 
 
-def pool_worker_init(encoder=None) -> None:
-    """A pool worker's start: ``worker_init``, then the run's shared encoder (a proxy to the encoder service) as
-    this process's ``get_encoder``, so the worker never loads torch."""
+def exit_with_parent() -> None:
+    """End this process when its parent dies: a parent killed by SIGKILL (or the OOM killer) cannot stop its pool
+    workers or the encoder service, which would otherwise wait forever. A daemon thread polls ``os.getppid``."""
+    import threading
+    import time
+
+    parent = os.getppid()
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(1.0)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="exit-with-parent", daemon=True).start()
+
+
+def service_init() -> None:
+    """The encoder service's start: ``worker_init`` and ``exit_with_parent``."""
     worker_init()
+    exit_with_parent()
+
+
+def pool_worker_init(encoder=None) -> None:
+    """A pool worker's start: ``service_init``, then the run's shared encoder (a proxy to the encoder service) as
+    this process's ``get_encoder``, so the worker never loads torch."""
+    service_init()
     if encoder is not None:
         from ..perception.embeddings import RemoteEncoder, use_encoder
 
@@ -70,7 +92,7 @@ def start_encoder_service(ctx) -> tuple[EncoderService, object]:
     """Start the service in a ``ctx`` process (one thread for the native libraries, as workers); returns it and a
     proxy to its encoder (picklable: workers get it as an initializer argument). ``service.shutdown()`` ends it."""
     service = EncoderService(ctx=ctx)
-    service.start(initializer=worker_init)
+    service.start(initializer=service_init)
     return service, service.Encoder()
 
 

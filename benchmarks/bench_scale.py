@@ -2,6 +2,8 @@
 
 Two measurements, medians over repeats, nothing asserted:
 
+Both run with a pool worker's thread settings (``worker_init``), as a worker of ``hitmem run`` does.
+
 * ``pipeline``: the ego step pipeline as ``hitmem run`` has it: an action, the depth + segmentation pass (no RGB:
   no one reads it), perception (default noise) and HitMem's memory update, per step, on one scene per category;
   with the raw ``mujoco.Renderer`` three-pass fps of the same views (``bench_sim.py``'s definition) and the ratio.
@@ -24,6 +26,10 @@ import time
 from pathlib import Path
 
 import numpy as np
+
+from hitmem_cli.bench.executors import worker_init
+
+worker_init()  # a worker's thread settings (one OpenMP/BLAS/torch thread, llvmpipe in the calling thread)
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_sim import raw_all3_fps  # noqa: E402

@@ -35,6 +35,19 @@ def test_rgb_is_off_when_not_asked_for(tiny_scene):
     assert v.rgb is None and v.depth is not None and v.geom_ids is not None
 
 
+def test_a_seg_map_is_folded_into_the_segmentation(tiny_scene):
+    m = tiny_scene.model
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    seg_map = np.arange(m.ngeom + 1, dtype=np.int32) * 7 + 3
+    seg_map[-1] = -5  # background (index -1)
+    with Renderer(m, camera=EGO_CAMERA) as r:
+        plain = r.render(d, rgb=False).geom_ids
+        mapped = r.render(d, rgb=False, seg_map=seg_map).geom_ids
+    assert len(np.unique(plain)) > 3
+    np.testing.assert_array_equal(mapped, seg_map[plain])
+
+
 def test_floor_pixels_back_project_to_height_zero(tiny_env):
     obs, *_ = tiny_env.step(__import__("hitmem_cli.sim.actions", fromlist=["Action"]).Action("LookDown"))
     floor = [tiny_env.scene.catalog.index[e.id] for e in tiny_env.scene.catalog.entries.values()

@@ -21,7 +21,10 @@ from ..errors import HitmemError
 
 NAMES = ("serial", "pool", "ray")
 _ALIASES = {"local": "pool"}
-_THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+# One thread for OpenMP, BLAS and torch; Mesa's llvmpipe rasterizes in the calling thread at 0 (its default is a
+# thread per core): measured on the 2-core machine, the kitchen's depth + segmentation frame took 5.6-6.1 ms with 0
+# and 8.2-9.5 ms with 1 or 2 threads, with the same pixels
+_THREAD_ENV = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "LP_NUM_THREADS": "0"}
 _RAY_OBJECT_STORE_BYTES = 200 * 2**20  # rows are a few kB; Ray's default (30% of RAM) would crowd the episodes
 
 
@@ -97,12 +100,12 @@ def start_encoder_service(ctx) -> tuple[EncoderService, object]:
 
 
 def worker_init() -> None:
-    """One thread per worker for the native libraries (open3d's ICP, BLAS, torch): N workers on N cores with
+    """One thread per worker for the native libraries (open3d's ICP, BLAS, torch, llvmpipe): N workers on N cores with
     their own thread pools oversubscribe the machine (measured: kitchen_2 memory update 17.6 ms with one OpenMP
     thread vs 37.6 ms with two, on the 2-core machine under load). Set before any of them is imported; the CLI's
     own process calls it too (``cli.main``), so a serial run and ``hitmem explore`` time what a worker does."""
-    for var in _THREAD_VARS:
-        os.environ.setdefault(var, "1")
+    for var, value in _THREAD_ENV.items():
+        os.environ.setdefault(var, value)
 
 
 class Executor:
@@ -219,7 +222,7 @@ class RayExecutor(Executor):
 def _ray_env() -> dict[str, str]:
     """A Ray task's environment: ``worker_init``'s threads, and this process's ``HITMEM_*`` settings (cache
     folder, LLM endpoint), which a cluster's workers do not inherit."""
-    env = {var: os.environ.get(var, "1") for var in _THREAD_VARS}
+    env = {var: os.environ.get(var, value) for var, value in _THREAD_ENV.items()}
     return env | {k: v for k, v in os.environ.items() if k.startswith("HITMEM_")}
 
 

@@ -52,8 +52,8 @@ class CameraView:
     """One rendered view. Arrays are (H, W[, 3]); units metres; pose in the world frame.
 
     rgb: uint8 or None when not rendered; depth: float32 z-depth (0 where nothing was hit);
-    geom_ids: int32 MuJoCo geom id per pixel, -1 for background (simulator-internal: ``env`` maps it to object
-    indices before anything leaves ``sim/``).
+    geom_ids: int32 MuJoCo geom id per pixel, -1 for background, or what ``render``'s ``seg_map`` maps geom ids
+    to (simulator-internal: ``env`` has it map them to object indices before anything leaves ``sim/``).
     """
 
     rgb: np.ndarray | None
@@ -112,8 +112,14 @@ class Renderer:
     def K(self) -> np.ndarray:
         return intrinsics(self.width, self.height, float(self.model.cam_fovy[self.cam_id]))
 
-    def render(self, data: mujoco.MjData, *, rgb: bool = True, depth: bool = True, seg: bool = True) -> CameraView:
-        """Render the camera's view of ``data`` (kinematics must be current)."""
+    def render(self, data: mujoco.MjData, *, rgb: bool = True, depth: bool = True, seg: bool = True,
+               seg_map: np.ndarray | None = None) -> CameraView:
+        """Render the camera's view of ``data`` (kinematics must be current).
+
+        ``seg_map`` (int32, ``ngeom + 1`` entries, the last one for background) maps geom ids to what the
+        segmentation image holds instead of geom ids: it is folded into the per-frame lookup table, so the image
+        is indexed once.
+        """
         if self._con is None:
             raise RuntimeError("renderer is closed")
         self._gl.make_current()
@@ -139,21 +145,27 @@ class Renderer:
                 z[self._zbuf <= 0] = 0.0  # nothing hit: the far plane maps to zero depth
                 out_depth = np.flipud(z).astype(np.float32)
             if seg:
-                out_ids = self._decode_ids()
+                out_ids = self._decode_ids(seg_map)
         rot = data.cam_xmat[self.cam_id].reshape(3, 3).copy()
         return CameraView(out_rgb, out_depth, out_ids, self.K, data.cam_xpos[self.cam_id].copy(), rot)
 
-    def _decode_ids(self) -> np.ndarray:
-        ids = self._ids.astype(np.int32)
-        segid = ids[..., 0] | (ids[..., 1] << 8) | (ids[..., 2] << 16)
+    def _decode_ids(self, seg_map: np.ndarray | None) -> np.ndarray:
+        # the id colour is segid + 1 in 24 bits; with fewer than 65535 scene geoms the blue byte is always 0
         n = self._scene.ngeom
+        segid = self._ids[..., 0].astype(np.int32)
+        segid |= self._ids[..., 1].astype(np.int32) << 8
+        if n >= 0xFFFF:
+            segid |= self._ids[..., 2].astype(np.int32) << 16
         lut = np.full(n + 1, -1, dtype=np.int32)
         geom_type = int(mujoco.mjtObj.mjOBJ_GEOM)
         for k in range(n):
             g = self._scene.geoms[k]
             if g.objtype == geom_type and g.segid >= 0:
                 lut[g.segid + 1] = g.objid
-        return np.flipud(lut[np.clip(segid, 0, n)])
+        if seg_map is not None:
+            lut = seg_map[lut]
+        np.minimum(segid, n, out=segid)  # never out of the table's range
+        return lut[segid[::-1]]
 
     def close(self) -> None:
         if self._con is not None:

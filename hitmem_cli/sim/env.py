@@ -250,8 +250,8 @@ class DynaEnv:
         return self._observe(action.name, result)
 
     def _observe(self, name: str, result: ActionResult) -> Observation:
-        view = self._renderer.render(self.world.data, rgb=self.render_rgb)
-        seg = self.scene.catalog.geom_object[view.geom_ids]
+        view = self._renderer.render(self.world.data, rgb=self.render_rgb, seg_map=self.scene.catalog.geom_object)
+        seg = view.geom_ids  # object indices: seg_map folded them in
         st = self.world.agents["ego"]
         x, y = self.scene.grid.center(*st.cell)
         obs = Observation(view.rgb, view.depth, seg, self._labels, view.intrinsics, view.cam_pos, view.cam_rot,

@@ -150,12 +150,12 @@ class Renderer:
         return CameraView(out_rgb, out_depth, out_ids, self.K, data.cam_xpos[self.cam_id].copy(), rot)
 
     def _decode_ids(self, seg_map: np.ndarray | None) -> np.ndarray:
-        # the id colour is segid + 1 in 24 bits; with fewer than 65535 scene geoms the blue byte is always 0
+        # the id colour is segid + 1 in 24 bits, low byte first: read only the bytes that can be non-zero
         n = self._scene.ngeom
-        segid = self._ids[..., 0].astype(np.int32)
-        segid |= self._ids[..., 1].astype(np.int32) << 8
-        if n >= 0xFFFF:
-            segid |= self._ids[..., 2].astype(np.int32) << 16
+        ids = self._ids[::-1]
+        segid = ids[..., 0].astype(np.intp)
+        for byte in range(1, 1 + max(n.bit_length() - 1, 0) // 8):  # the bytes the largest colour, n, uses
+            segid |= ids[..., byte].astype(np.intp) << (8 * byte)
         lut = np.full(n + 1, -1, dtype=np.int32)
         geom_type = int(mujoco.mjtObj.mjOBJ_GEOM)
         for k in range(n):
@@ -164,8 +164,7 @@ class Renderer:
                 lut[g.segid + 1] = g.objid
         if seg_map is not None:
             lut = seg_map[lut]
-        np.minimum(segid, n, out=segid)  # never out of the table's range
-        return lut[segid[::-1]]
+        return np.take(lut, segid, mode="clip")  # clip: never out of the table's range
 
     def close(self) -> None:
         if self._con is not None:

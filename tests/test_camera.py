@@ -27,6 +27,24 @@ def test_depth_and_segmentation_match_mujoco_renderer(tiny_scene):
     assert (view.geom_ids == np.where(seg[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM), seg[..., 0], -1)).mean() > 0.999
 
 
+def test_segmentation_decodes_ids_above_255():
+    """house_4's view holds more than 255 scene geoms, so its id colours use a second byte."""
+    from hitmem_cli.sim.env import DynaEnv
+
+    with DynaEnv("house_4", render_rgb=False) as env:
+        env.reset()
+        m, d = env.world.model, env.world.data
+        r = env._renderer
+        view = r.render(d, rgb=False)
+        assert r._scene.ngeom > 255
+        with mujoco.Renderer(m, 400, 400) as ref:
+            ref.update_scene(d, EGO_CAMERA, scene_option=r._opt)
+            ref.enable_segmentation_rendering()
+            seg = ref.render()
+    expected = np.where(seg[..., 1] == int(mujoco.mjtObj.mjOBJ_GEOM), seg[..., 0], -1)
+    assert (view.geom_ids == expected).mean() > 0.999  # fails when the second colour byte is ignored
+
+
 def test_rgb_is_off_when_not_asked_for(tiny_scene):
     d = mujoco.MjData(tiny_scene.model)
     mujoco.mj_forward(tiny_scene.model, d)

@@ -142,6 +142,12 @@ def bounds(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return t.min(axis=1), t.max(axis=1)
 
 
+def in_box(points: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """(N,) bool: lo <= p <= hi on every axis (column by column: about 3x faster than a (N, 3) test and a reduce)."""
+    x, y, z = points[:, 0], points[:, 1], points[:, 2]
+    return (x >= lo[0]) & (x <= hi[0]) & (y >= lo[1]) & (y <= hi[1]) & (z >= lo[2]) & (z <= hi[2])
+
+
 def fast_tree(points: np.ndarray) -> cKDTree:
     """cKDTree without the median-balanced build: 5-10x faster to build here, queries as fast for our sizes."""
     return cKDTree(points, balanced_tree=False, compact_nodes=False)
@@ -216,7 +222,7 @@ class FrameOcclusion:
     ):
         self.depth = None
         if depth is not None and intrinsics is not None and cam_pos is not None and cam_rot is not None:
-            self.depth = np.asarray(depth, dtype=np.float64)
+            self.depth = np.asarray(depth)  # compared in float64, gathered pixel by pixel (no per-frame copy)
             self.K = np.asarray(intrinsics, dtype=np.float64).reshape(3, 3)
         self.cam = None if cam_pos is None else np.asarray(cam_pos, dtype=np.float64).reshape(3)
         self.rot = None if cam_rot is None else np.asarray(cam_rot, dtype=np.float64).reshape(3, 3)
@@ -272,7 +278,7 @@ class FrameOcclusion:
         inside = front & (col >= 0) & (col < w) & (row >= 0) & (row < h)
         out = ~inside
         if self.occlusion and inside.any():
-            d = self.depth[row[inside].astype(np.intp), col[inside].astype(np.intp)]
+            d = self.depth[row[inside].astype(np.intp), col[inside].astype(np.intp)].astype(np.float64)
             out[inside] = (d > 0) & (d < z[inside] - self.eps_m)
         return out
 
@@ -322,7 +328,7 @@ def backward_score(
     ``max_points`` (0 = all)."""
     lo, hi = aligned.bounds
     lo, hi = lo - margin_m, hi + margin_m
-    region = sample_points(node_points[np.all((node_points >= lo) & (node_points <= hi), axis=1)], max_points)
+    region = sample_points(node_points[in_box(node_points, lo, hi)], max_points)
     if len(region) == 0:
         return 0.0
     d, _ = aligned.tree.query(region, k=1, distance_upper_bound=eps_m)

@@ -190,15 +190,20 @@ class Observer:
         emb = noise.perturb_embeddings(rng, self._embeddings(perceived)) if len(det) else None
         if emb is not None:
             emb.setflags(write=False)
+        # centroids of all groups at once: per group a sequential sum of its voxel points, as mean(axis=0) adds rows
+        centroids = np.empty((n_grp, 3))
+        for a in range(3):
+            centroids[:, a] = np.bincount(vox_group, weights=vox_pts[:, a], minlength=n_grp)
+        centroids /= np.maximum(n_pts, 1)[:, None]
+        centroids.setflags(write=False)
         detections = []
         for j, k in enumerate(det):
             mask = np.zeros(h * w, bool)
             mask[idx[starts[k]:ends[k]]] = True
             mask = mask.reshape(h, w)
             points = vox_pts[pt_start[k]:pt_end[k]]
-            centroid = points.mean(axis=0)
-            for arr in (mask, centroid):
-                arr.setflags(write=False)
+            centroid = centroids[k]
+            mask.setflags(write=False)
             detections.append(Detection(
                 label=perceived[j], score=float(p[k]), mask=mask,
                 bbox=(int(u0[k]), int(v0[k]), int(u1[k]), int(v1[k])), points=points,
@@ -240,7 +245,8 @@ class Observer:
             # mixed-radix (group, x, y, z) key with the pixel index in the low bits: one plain sort gives the
             # order (stable: ties broken by pixel index) and the keys
             key = ((g * span[0] + vox[0]) * span[1] + vox[1]) * span[2] + vox[2]
-            key = np.where(valid, key, g * vol + (vol - 1))
+            bad = np.flatnonzero(~valid)
+            key[bad] = g[bad] * vol + (vol - 1)
             packed = np.sort((key << ibits) | np.arange(n, dtype=np.int64))
             order = packed & ((1 << ibits) - 1)
             sk = packed >> ibits
@@ -258,10 +264,11 @@ class Observer:
             new = np.r_[True, np.any(sk[1:] != sk[:-1], axis=1)]
             vstart = np.flatnonzero(new)
             vgroup, vvalid = sk[vstart, 0], ~sk[vstart, 1].astype(bool)
-        vid = np.cumsum(new, dtype=np.int32) - 1
         m = len(vstart)
         cnt = np.diff(np.append(vstart, n))
-        means = np.empty((m, 3))
+        vid = np.repeat(np.arange(m), cnt)  # voxel of each sorted pixel
+        keep = np.flatnonzero(vvalid)
+        means = np.empty((len(keep), 3))
         for a in range(3):
-            means[:, a] = np.bincount(vid, weights=pts[a][order], minlength=m) / cnt
-        return order, vgroup[vvalid].astype(np.int64), means[vvalid]
+            means[:, a] = (np.bincount(vid, weights=pts[a][order], minlength=m) / cnt)[keep]
+        return order, vgroup[keep].astype(np.int64), means

@@ -7,7 +7,8 @@ Both run with a pool worker's thread settings (``worker_init``), as a worker of 
 * ``pipeline``: the ego step pipeline as ``hitmem run`` has it: an action, the depth + segmentation pass (no RGB:
   no one reads it), perception (default noise) and HitMem's memory update, per step, on one scene per category;
   with the raw ``mujoco.Renderer`` three-pass fps of the same views (``bench_sim.py``'s definition) and the ratio.
-  The ego walks a fixed loop (MoveAhead when it can, else RotateLeft), so every scene sees varied views.
+  The ego walks a fixed loop (MoveAhead; RotateLeft after a MoveAhead that was blocked), so every scene sees
+  varied views. Every action is a step, with its frame perceived and remembered, as in an episode.
 * ``scale``: HitMem's memory update (a 10-detection frame of a small scene, re-observed) and retrieval (the first
   candidate of a search for an object in that scene, right after the update, so it pays for any cache the
   update invalidated) with 50 / 200 / 1000 / 5000 other nodes in memory, built from real text embeddings of
@@ -58,9 +59,8 @@ def pipeline(scene: str, frames: int, repeats: int) -> dict[str, float]:
             """One pipeline step; the seconds of its three parts (action + render, perception, memory)."""
             nonlocal obs
             t0 = time.perf_counter()
-            obs, *_ = env.step(Action("MoveAhead"))
-            if not obs.last_success:
-                obs, *_ = env.step(Action("RotateLeft"))
+            blocked = obs.last_action == "MoveAhead" and not obs.last_success
+            obs, *_ = env.step(Action("RotateLeft" if blocked else "MoveAhead"))
             t1 = time.perf_counter()
             percept = observer.observe(Frame.from_observation(obs))
             t2 = time.perf_counter()

@@ -4,7 +4,7 @@ For each scene: frames per second of raw ``mujoco.Renderer`` (RGB, depth, segmen
 passes), of our renderer (RGB pass; the one depth + segmentation pass; all three), and the ego step rate
 (an action, then RGB + depth + segmentation), with its ratio to raw all-three fps. Every column cycles the ego
 through the same four headings at its spawn point (the ego step column by RotateLeft), so all see the same views.
-Medians over repeats; nothing here asserts a time.
+Medians over repeats, with a pool worker's thread settings (``worker_init``); nothing here asserts a time.
 Usage: python benchmarks/bench_sim.py [--repeats 5] [--frames 40] [SCENE ...]
 """
 
@@ -18,8 +18,10 @@ import statistics
 import time
 from pathlib import Path
 
+from hitmem_cli.bench.executors import worker_init
 from hitmem_cli.sim import gl
 
+worker_init()  # a pool worker's thread settings (llvmpipe rasterizes in the calling thread), as in hitmem run
 gl.configure()
 
 import mujoco  # noqa: E402

@@ -56,7 +56,8 @@ def render(d: Path, cmd: str) -> str:
     if scale and "pipeline" in scale:
         lines += ["## Ego step pipeline (target >= 40 steps/s per worker)", "",
                   "An action, the depth + segmentation pass (no RGB), perception with the default noise and "
-                  "HitMem's memory update, per step, during a walk through the room.", ""]
+                  "HitMem's memory update, per step (every action is one, as in an episode), during a walk through "
+                  "the room, with a pool worker's thread settings.", ""]
         lines += _table(["scene", "steps/s", "raw 3-pass fps", "ratio", "render ms", "perception ms", "memory ms"],
                         [[s, f"{r['steps_per_s']:.1f}", f"{r['raw_all3_fps']:.0f}", f"{r['ratio']:.2f}",
                           f"{r['render_ms']:.1f}", f"{r['perception_ms']:.1f}", f"{r['memory_ms']:.1f}"]

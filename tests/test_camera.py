@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+
 import mujoco
 import numpy as np
 
@@ -83,3 +87,28 @@ def test_floor_pixels_back_project_to_height_zero(tiny_env):
 def test_intrinsics_for_a_90_degree_camera():
     K = intrinsics(400, 400, 90.0)
     assert np.isclose(K[0, 0], 200.0) and np.isclose(K[1, 1], 200.0) and K[0, 2] == 200 and K[1, 2] == 200
+
+
+_DIGEST = """
+import hashlib
+from hitmem_cli.sim.env import DynaEnv
+from hitmem_cli.sim.actions import Action
+with DynaEnv("kitchen_1", render_rgb=False) as env:
+    obs, _ = env.reset()
+    h = hashlib.sha256(obs.depth.tobytes() + obs.seg.tobytes())
+    for _ in range(3):
+        obs, *_ = env.step(Action("RotateLeft"))
+        h.update(obs.depth.tobytes() + obs.seg.tobytes())
+print(h.hexdigest())
+"""
+
+
+def test_the_rasterizer_thread_count_does_not_change_pixels():
+    """Workers rasterize in the calling thread (``worker_init``: LP_NUM_THREADS=0); frames must not depend on it."""
+    digests = set()
+    for threads in ("0", "2"):
+        env = {**os.environ, "LP_NUM_THREADS": threads}
+        out = subprocess.run([sys.executable, "-c", _DIGEST], capture_output=True, text=True, env=env, timeout=300)
+        assert out.returncode == 0, out.stderr[-2000:]
+        digests.add(out.stdout.strip())
+    assert len(digests) == 1

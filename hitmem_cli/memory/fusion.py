@@ -308,10 +308,16 @@ def voxel_downsample(points: np.ndarray, voxel_m: float) -> np.ndarray:
     return out / cnt[:, None]
 
 
+def _fraction(flags: np.ndarray) -> float:
+    """``float(flags.mean())`` of a bool array (0.0 when empty): the same integer count over the same length,
+    without ``mean``'s overhead (about 8 us, and the scores take several per pair)."""
+    return np.count_nonzero(flags) / len(flags) if len(flags) else 0.0
+
+
 def forward_score(points: np.ndarray, node_tree: cKDTree, eps_m: float) -> tuple[float, np.ndarray]:
     """S_fwd and the per-point distances to the node (inf beyond eps)."""
     d, _ = node_tree.query(points, k=1, distance_upper_bound=eps_m)
-    return float(np.isfinite(d).mean()) if len(d) else 0.0, d
+    return _fraction(np.isfinite(d)), d
 
 
 def backward_score(
@@ -404,7 +410,7 @@ def bidirectional_match(
 
     def scores(aligned: np.ndarray, tree: LazyTree) -> tuple[float, float, float]:
         f, d = forward_score(sample_points(aligned, n_s), node_tree, p.eps_m)
-        novel = float((~(d <= novel_m)).mean()) if len(d) else 1.0
+        novel = _fraction(~(d <= novel_m)) if len(d) else 1.0
         if f < floor_f:
             return f, 1.0, novel  # hopeless forward: skip the backward work
         b = backward_score(tree, node_points, p.eps_m, p.bwd_margin_m, occ, n_s)

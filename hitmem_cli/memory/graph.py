@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import bisect
 import dataclasses
+import math
 import time
 from collections import OrderedDict
 from collections.abc import Callable, Iterable, Mapping
@@ -294,6 +295,11 @@ class _XYGrid:
         return out
 
 
+def _norm(v: np.ndarray) -> float:
+    """``float(np.linalg.norm(v))`` of a float64 vector (the same sqrt of the same dot), without its overhead."""
+    return math.sqrt(v.dot(v))
+
+
 def _unit(v: np.ndarray) -> np.ndarray:
     v = np.asarray(v, dtype=np.float64).ravel()
     n = float(np.linalg.norm(v))
@@ -441,18 +447,19 @@ class HierarchicalMemory:
         eps = cfg.match_eps_m
         lo, hi = bounds(pts)
         c = pts.mean(axis=0)
-        diag = float(np.linalg.norm(hi - lo))
-        ids = self._grid.query(lo[:2] - eps, hi[:2] + eps)
+        diag = _norm(hi - lo)
+        lo_e, hi_e = lo - eps, hi + eps
+        ids = self._grid.query(lo_e[:2], hi_e[:2])
         st.candidates += len(ids)
         out = []
         for nid in sorted(ids):
             if nid in exclude:
                 continue
             n = self._nodes[nid]
-            if np.any(n.bbox_max < lo - eps) or np.any(n.bbox_min > hi + eps):
+            if (n.bbox_max < lo_e).any() or (n.bbox_min > hi_e).any():
                 continue  # boxes apart by more than eps: forward score would be 0
-            gate = cfg.gate_m + 0.5 * max(diag, float(np.linalg.norm(n.dims)))
-            if float(np.linalg.norm(n.position - c)) > gate:
+            gate = cfg.gate_m + 0.5 * max(diag, _norm(n.dims))
+            if _norm(n.position - c) > gate:
                 continue
             if float(n.feature @ emb) < cfg.fuse_min_cos:
                 continue

@@ -1,8 +1,7 @@
 """Per-frame cost of the ego's pipeline and of HitMem at scale (``make bench``; figures for BENCHMARKS.md).
 
-Two measurements, medians over repeats, nothing asserted:
-
-Both run with a pool worker's thread settings (``worker_init``), as a worker of ``hitmem run`` does.
+Two measurements, medians over repeats, nothing asserted, both with a pool worker's thread settings
+(``worker_init``), as a worker of ``hitmem run`` has them:
 
 * ``pipeline``: the ego step pipeline as ``hitmem run`` has it: an action, the depth + segmentation pass (no RGB:
   no one reads it), perception (default noise) and HitMem's memory update, per step, on one scene per category;

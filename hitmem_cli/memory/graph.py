@@ -302,7 +302,7 @@ def _norm(v: np.ndarray) -> float:
 
 def _unit(v: np.ndarray) -> np.ndarray:
     v = np.asarray(v, dtype=np.float64).ravel()
-    n = float(np.linalg.norm(v))
+    n = _norm(v)
     return (v / n if n > 0 else v).astype(np.float32)
 
 

@@ -65,8 +65,8 @@ object now in the hand, whose pixels the controller masks out, so the picked obj
 update (DovSG's wrist views are taken after the arm has moved away). The entry of the placed object is created from
 the frames after the PutObject.
 
-Imports: numpy, scipy, ``hitmem_cli.perception`` (types, label phrasing), ``hitmem_cli.methods`` (the shared helpers
-of ``dynamem``); never ``hitmem_cli.sim``.
+Imports: numpy, scipy, ``hitmem_cli.memory.fusion`` (the box test), ``hitmem_cli.perception`` (types, label
+phrasing), ``hitmem_cli.methods`` (the shared helpers of ``dynamem``); never ``hitmem_cli.sim``.
 """
 
 from __future__ import annotations
@@ -81,6 +81,7 @@ import numpy as np
 from scipy import ndimage
 from scipy.spatial import ConvexHull, QhullError
 
+from hitmem_cli.memory.fusion import in_box
 from hitmem_cli.methods.base import MemoryMethod, Search, config_from_params
 from hitmem_cli.methods.dynamem import project_to_image
 from hitmem_cli.methods.retrieval import Candidate
@@ -497,7 +498,7 @@ class DovSG(MemoryMethod):
                 continue
             _, pid, parent = min(below, key=lambda t: (t[0], t[1]))
             v = cfg.voxel_m  # the box shrunk by a voxel: a plate lying on a table top is not "in" the table
-            inside = np.all((pts >= parent.lo + v) & (pts <= parent.hi - v), axis=1).mean()
+            inside = in_box(pts, parent.lo + v, parent.hi - v).mean()
             graph[o.id] = ("in" if inside > cfg.inside_fraction else "on", pid)
         self._graph = graph
         return graph

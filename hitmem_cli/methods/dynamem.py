@@ -68,7 +68,8 @@ Adapted, and why
 Spatial hash: voxel keys are kept sorted with the 16 x 16-voxel xy chunk in the high bits, so the voxels near the
 camera are a few contiguous key ranges (``_SparseVoxels.near``); per-frame work is vectorised numpy (measured on a
 400 x 400 kitchen exploration stream on this 2-core CPU: ~7-12 ms per frame, HitMem's update ~17-23 ms). Imports:
-numpy, scipy, ``hitmem_cli.perception`` (types, label phrasing), ``hitmem_cli.methods``; never ``hitmem_cli.sim``.
+numpy, scipy, ``hitmem_cli.memory.fusion`` (the box test), ``hitmem_cli.perception`` (types, label phrasing),
+``hitmem_cli.methods``; never ``hitmem_cli.sim``.
 """
 
 from __future__ import annotations
@@ -83,6 +84,7 @@ import numpy as np
 from scipy import ndimage
 from scipy.spatial import cKDTree
 
+from hitmem_cli.memory.fusion import in_box
 from hitmem_cli.methods.base import MemoryMethod, Search, config_from_params
 from hitmem_cli.methods.retrieval import Candidate
 from hitmem_cli.perception.embeddings import label_text
@@ -641,7 +643,7 @@ class DynaMem(MemoryMethod):
         P = sem.pos[rows]
         allowed = np.ones(len(rows), bool)
         for lo, hi in exclude:
-            allowed &= ~np.all((P >= lo) & (P <= hi), axis=1)
+            allowed &= ~in_box(P, lo, hi)
         ok = allowed & (sims > min_sim)
         if not ok.any():
             return None

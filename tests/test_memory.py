@@ -335,6 +335,27 @@ def test_icp_refines_a_misaligned_reobservation():
     assert not never.icp_ran and never.novel_fraction > 0.2  # identity only: would merge a smeared copy
 
 
+def test_a_discarded_icp_transform_leaves_the_identity_scores(monkeypatch):
+    # an ambiguous pair (a box and its copy slid 16 cm: forward about 0.5) runs ICP; a transform too big to be a
+    # re-observation is discarded, and the verdict is what ICP returning the identity gives, marked as having run
+    from scipy.spatial import cKDTree
+
+    from hitmem_cli.memory import fusion
+
+    pts = box((0.0, 0.0, 0.0), (0.3, 0.2, 0.25), step=0.01)
+    moved = pts + np.array([0.16, 0.0, 0.0])
+    monkeypatch.setattr(fusion, "icp_transform", lambda *a: np.eye(4))
+    ident = bidirectional_match(moved, pts, cKDTree(pts), FusionParams(), None)
+    assert ident.icp_ran and 0.4 <= ident.forward < 0.6 and ident.backward < 1.0  # inside the band, both scored
+    slide = np.eye(4)
+    slide[0, 3] = -0.3  # 30 cm: more than icp_max_shift_m
+    monkeypatch.setattr(fusion, "icp_transform", lambda *a: slide)
+    r = bidirectional_match(moved, pts, cKDTree(pts), FusionParams(), None)
+    assert r.icp_ran and np.array_equal(r.transform, np.eye(4)) and np.array_equal(r.aligned, moved)
+    assert (r.forward, r.backward, r.accepted, r.novel_fraction) == (
+        ident.forward, ident.backward, ident.accepted, ident.novel_fraction)
+
+
 def test_semantic_veto():
     mem = HierarchicalMemory(config())
     pts = cup(0, 0, 0.0)

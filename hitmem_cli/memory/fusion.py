@@ -386,6 +386,10 @@ def _small_enough(T: np.ndarray, max_shift: float, max_rot_deg: float) -> bool:
     return shift <= max_shift and np.degrees(np.arccos(cos_a)) <= max_rot_deg
 
 
+_EYE4 = np.eye(4)
+_EYE4.flags.writeable = False  # the transform of every identity match (shared: read-only)
+
+
 def bidirectional_match(
     new_points: np.ndarray,
     node_points: np.ndarray,
@@ -405,7 +409,7 @@ def bidirectional_match(
     occ = occlusion
     n_s = p.max_score_points
     lazy = new_tree if new_tree is not None else LazyTree(P)
-    eye = np.eye(4)
+    eye = _EYE4
     floor_f = p.sigma_fwd - (p.icp_band if p.icp_refine == "ambiguous" else 0.0)
 
     def scores(aligned: np.ndarray, tree: LazyTree) -> tuple[float, float, float]:
@@ -435,6 +439,9 @@ def bidirectional_match(
     T = icp_transform(sample_points(P, p.icp_max_points), node_points, p.eps_m, p.icp_max_iter)
     if not _small_enough(T, p.icp_max_shift_m, p.icp_max_rot_deg):
         T = eye
+    if T is eye and at_identity is not None:  # the transform was discarded: the identity scores stand
+        at_identity.icp_ran = True
+        return at_identity
     if T is eye:
         aligned, tree = P, lazy
     else:

@@ -11,7 +11,8 @@ Two measurements, medians over repeats, nothing asserted, both with a pool worke
 * ``scale``: HitMem's memory update (a 10-detection frame of a small scene, re-observed) and retrieval (the first
   candidate of a search for an object in that scene, right after the update, so it pays for any cache the
   update invalidated) with 50 / 200 / 1000 / 5000 other nodes in memory, built from real text embeddings of
-  carrier and object categories on a lattice far from the scene.
+  carrier and object categories on a lattice far from the scene. The four memories take turns, 10 frames each
+  per round (``--repeats`` rounds), so the machine's slow spells fall on every size alike.
 
 Usage: python benchmarks/bench_scale.py [pipeline|scale|all] [--repeats 5] [--frames 40] [--json FILE]
 """
@@ -100,46 +101,69 @@ def _percept(tick: int, dets: list[Detection], cam) -> Percept:
     return Percept(tick=tick, cam_pos=np.asarray(cam, float), cam_rot=np.eye(3), detections=tuple(dets), agents=())
 
 
-def scale(n: int, repeats: int) -> dict[str, float]:
-    """Update and retrieval medians with ``n`` background nodes in HitMem's memory."""
-    encoder = get_encoder()
-    method = HitMem(encoder)
-    carriers = sorted(c for c, v in CATEGORIES.items() if v.role == "carrier")
-    carried = sorted(c for c, v in CATEGORIES.items() if v.role == "carried" and c != "Mug")
-    emb = dict(zip(carriers + carried + ["Mug"], encoder.encode([label_text(c) for c in carriers + carried + ["Mug"]]),
-                   strict=True))
-    side = int(np.ceil(np.sqrt(n + 200)))
-    cells = [(x, y) for x in range(side) for y in range(side) if not (x < 4 and y < 4)][:n]
-    bg = []
-    for k, (x, y) in enumerate(cells):  # 1 m lattice from the scene at the origin; boxes never touch
-        is_c = k % 2 == 0
-        s, label = (0.5, carriers[k % len(carriers)]) if is_c else (0.1, carried[k % len(carried)])
-        lo = (4.0 + x, 4.0 + y, 0.0)
-        bg.append(_det(_box(lo, (lo[0] + s, lo[1] + s, s), 0.05 if is_c else 0.025), label, emb[label], 0))
-    for i in range(0, len(bg), 25):
-        method.observe(_percept(0, bg[i:i + 25], cam=(0.0, 0.0, 1.5)), "explore")
-    rng = np.random.default_rng(0)
-    scene = [(_box((-0.6, -0.4, 0.0), (0.6, 0.4, 0.75), 0.05), "DiningTable")]
-    scene += [(_box((x, -0.05, 0.75), (x + 0.08, 0.03, 0.85), 0.02), lab)
-              for x, lab in zip(np.linspace(-0.5, 0.4, 9), ["Mug", *carried[:8]], strict=True)]
+class _ScaleCase:
+    """HitMem with ``n`` background nodes and the small scene, re-observed one frame at a time."""
 
-    def frame(tick: int) -> Percept:
-        dets = [_det(p[rng.random(len(p)) < 0.8] + rng.normal(0, 0.003, (1, 3)), lab, emb[lab], tick)
-                for p, lab in scene]
-        return _percept(tick, dets, cam=(0.0, -2.0, 1.6))
+    def __init__(self, n: int, encoder):
+        self.method = method = HitMem(encoder)
+        carriers = sorted(c for c, v in CATEGORIES.items() if v.role == "carrier")
+        carried = sorted(c for c, v in CATEGORIES.items() if v.role == "carried" and c != "Mug")
+        labels = carriers + carried + ["Mug"]
+        self.emb = dict(zip(labels, encoder.encode([label_text(c) for c in labels]), strict=True))
+        side = int(np.ceil(np.sqrt(n + 200)))
+        cells = [(x, y) for x in range(side) for y in range(side) if not (x < 4 and y < 4)][:n]
+        bg = []
+        for k, (x, y) in enumerate(cells):  # 1 m lattice from the scene at the origin; boxes never touch
+            is_c = k % 2 == 0
+            s, label = (0.5, carriers[k % len(carriers)]) if is_c else (0.1, carried[k % len(carried)])
+            lo = (4.0 + x, 4.0 + y, 0.0)
+            bg.append(_det(_box(lo, (lo[0] + s, lo[1] + s, s), 0.05 if is_c else 0.025), label, self.emb[label], 0))
+        for i in range(0, len(bg), 25):
+            method.observe(_percept(0, bg[i:i + 25], cam=(0.0, 0.0, 1.5)), "explore")
+        self.rng = np.random.default_rng(0)
+        self.scene = [(_box((-0.6, -0.4, 0.0), (0.6, 0.4, 0.75), 0.05), "DiningTable")]
+        self.scene += [(_box((x, -0.05, 0.75), (x + 0.08, 0.03, 0.85), 0.02), lab)
+                       for x, lab in zip(np.linspace(-0.5, 0.4, 9), ["Mug", *carried[:8]], strict=True)]
+        self.tick, self.update_ms, self.search_ms = 1, [], []
+        method.observe(self._frame(), "explore")
 
-    method.observe(frame(1), "explore")
-    update_ms, search_ms = [], []
-    for t in range(2, 2 + 10 * repeats):  # as in an episode: a frame, then a query on the memory it changed
+    def _frame(self) -> Percept:
+        dets = [_det(p[self.rng.random(len(p)) < 0.8] + self.rng.normal(0, 0.003, (1, 3)), lab, self.emb[lab],
+                     self.tick) for p, lab in self.scene]
+        return _percept(self.tick, dets, cam=(0.0, -2.0, 1.6))
+
+    def step(self, count: bool = True) -> None:
+        """As in an episode: a frame, then a query on the memory it changed."""
+        self.tick += 1
+        frame = self._frame()
         t0 = time.perf_counter()
-        method.observe(frame(t), "execute")
+        self.method.observe(frame, "execute")
         t1 = time.perf_counter()
-        cand = method.search("Mug").next()
-        update_ms.append(1e3 * (t1 - t0))
-        search_ms.append(1e3 * (time.perf_counter() - t1))
-    assert cand is not None and cand.label == "Mug", cand  # the benchmark measured a real retrieval
-    return {"nodes": len(method.memory), "update_ms": statistics.median(update_ms),
-            "retrieval_ms": statistics.median(search_ms)}
+        cand = self.method.search("Mug").next()
+        t2 = time.perf_counter()
+        assert cand is not None and cand.label == "Mug", cand  # the benchmark measured a real retrieval
+        if count:
+            self.update_ms.append(1e3 * (t1 - t0))
+            self.search_ms.append(1e3 * (t2 - t1))
+
+    def figures(self) -> dict[str, float]:
+        return {"nodes": len(self.method.memory), "frames": len(self.update_ms),
+                "update_ms": statistics.median(self.update_ms), "retrieval_ms": statistics.median(self.search_ms)}
+
+
+def scale(sizes: tuple[int, ...], repeats: int, frames: int = 10) -> dict[int, dict[str, float]]:
+    """Update and retrieval medians with each of ``sizes`` background nodes in HitMem's memory. The memories are
+    built first and then take turns, ``frames`` frames each per round, so a slow spell of a shared machine falls on
+    every size alike; one frame each before the first round is not counted."""
+    encoder = get_encoder()
+    cases = {n: _ScaleCase(n, encoder) for n in sizes}
+    for case in cases.values():
+        case.step(count=False)
+    for _ in range(repeats):
+        for case in cases.values():
+            for _ in range(frames):
+                case.step()
+    return {n: case.figures() for n, case in cases.items()}
 
 
 def main() -> None:
@@ -163,14 +187,12 @@ def main() -> None:
                   f"{r['memory_nodes']:>7}", flush=True)
     if a.part in ("scale", "all"):
         print("--- HitMem with N other nodes in memory: update of a 10-detection frame, first retrieval candidate")
-        out["scale"] = {}
-        base = None
-        for n in SIZES:
-            r = out["scale"][n] = scale(n, a.repeats)
-            base = base or r
+        out["scale"] = scale(SIZES, a.repeats)
+        base = out["scale"][SIZES[0]]
+        for n, r in out["scale"].items():
             print(f"{n:>5} nodes (+scene): update {r['update_ms']:6.2f} ms ({r['update_ms'] / base['update_ms']:.2f}x"
-                  f" the 50-node cost), retrieval {r['retrieval_ms']:6.3f} ms "
-                  f"({r['retrieval_ms'] / base['retrieval_ms']:.2f}x)", flush=True)
+                  f" the {SIZES[0]}-node cost), retrieval {r['retrieval_ms']:6.3f} ms "
+                  f"({r['retrieval_ms'] / base['retrieval_ms']:.2f}x), median of {r['frames']} frames", flush=True)
     if a.json:
         a.json.write_text(json.dumps(out, indent=2))
 

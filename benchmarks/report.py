@@ -66,7 +66,9 @@ def render(d: Path, cmd: str) -> str:
     if scale and "scale" in scale:
         base = next(iter(scale["scale"].values()))
         lines += ["## HitMem at scale (targets at 1000 nodes: update <= 5 ms, retrieval <= 1 ms)", "",
-                  "A 10-detection frame re-observed, then a search for one of its objects, with N other nodes.", ""]
+                  "A 10-detection frame re-observed, then a search for one of its objects, with N other nodes; the "
+                  "four memories take turns, 10 frames each per round, so a slow spell of the machine falls on "
+                  "every size alike.", ""]
         lines += _table(["other nodes", "update ms", "x 50-node", "retrieval ms", "x 50-node"],
                         [[n, f"{r['update_ms']:.2f}", f"{r['update_ms'] / base['update_ms']:.2f}",
                           f"{r['retrieval_ms']:.3f}", f"{r['retrieval_ms'] / base['retrieval_ms']:.2f}"]

@@ -305,6 +305,25 @@ def test_zbuffer_hides_points_behind_any_surface_and_outside_the_image():
     assert not FrameOcclusion(np.zeros(3), [], 0.025, 0.05, cam_rot=rot, fov_deg=90.0).hidden(q[:1]).any()
 
 
+def test_the_near_tree_gives_cKDTree_distances_bit_for_bit():
+    # the scores' trees: the same distances as scipy's, on noisy clouds and on grids whose points lie exactly
+    # eps apart (the bound is strict in both), in float64 whatever the query's dtype; an empty set finds nothing
+    from scipy.spatial import cKDTree
+
+    from hitmem_cli.memory.fusion import NearTree
+
+    rng = np.random.default_rng(3)
+    grid = box((0.0, 0.0, 0.0), (0.3, 0.2, 0.25), step=0.05)
+    for data, q in [(rng.normal(0, 0.2, (700, 3)), rng.normal(0, 0.2, (300, 3))),
+                    (grid, grid + np.array([0.0, 0.0, 0.05])), (grid, (grid + 0.025).astype(np.float32))]:
+        for k, ub in [(1, 0.05), (1, np.inf), (3, 0.08)]:
+            want = cKDTree(data).query(np.asarray(q, np.float64), k=k, distance_upper_bound=ub)[0]
+            got = NearTree(data).query(q, k=k, distance_upper_bound=ub)[0]
+            assert got.dtype == np.float64 and np.array_equal(got, want), (k, ub)
+    assert np.isinf(NearTree(np.zeros((0, 3))).query(grid, k=1, distance_upper_bound=0.05)[0]).all()
+    assert NearTree(grid).query(np.zeros((0, 3)), k=1, distance_upper_bound=0.05)[0].shape == (0,)
+
+
 def test_merge_adds_only_points_in_unoccupied_voxels_and_keeps_the_keys():
     from hitmem_cli.memory.fusion import merge_points, voxel_keys
     v = 0.025

@@ -43,13 +43,13 @@ from types import MappingProxyType
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from hitmem_cli.memory import decay
 from hitmem_cli.memory.fusion import (
     FrameOcclusion,
     FusionParams,
     LazyTree,
+    NearTree,
     bidirectional_match,
     bounds,
     fast_tree,
@@ -168,7 +168,7 @@ class Node:
     parent: int | None = None  # carrier id (carried nodes only)
     children: set[int] = field(default_factory=set)  # carried ids (carriers only)
     voxel_m: float = 0.025
-    _tree: cKDTree | None = field(default=None, repr=False, compare=False)
+    _tree: NearTree | None = field(default=None, repr=False, compare=False)
     _keys: np.ndarray | None = field(default=None, repr=False, compare=False)
     _geom: CarrierGeometry | None = field(default=None, repr=False, compare=False)
 
@@ -186,7 +186,7 @@ class Node:
         return self.role == CARRIER
 
     @property
-    def tree(self) -> cKDTree:
+    def tree(self) -> NearTree:
         if self._tree is None:
             self._tree = fast_tree(self.points)
         return self._tree

@@ -33,8 +33,8 @@ bin = 0.025 m, n_min = 8, rho = 2.0, top_band = 0.02 m, sigma_h = 0.03 m.
   (vertical, no peak) do not pretend to be support; tau_up tolerates noise and a slightly sunken bottom estimate.
 * Vertical support  R_v = (1/N) sum_{o in O} [exists c in C : |c_xy - o_xy| <= r_v and
   z_b - dz_v <= c_z <= z_b + tau_up]: the fraction of the object that has carrier surface right around and just
-  below its bottom (cKDTree on those carrier points' xy). Wide objects score lower here because the surface under
-  their middle is hidden; that is why this term only weighs 0.2.
+  below its bottom (a nearest-neighbour tree on those carrier points' xy). Wide objects score lower here because
+  the surface under their middle is hidden; that is why this term only weighs 0.2.
 * Height consistency  S_h = exp(-(min_{l in L(C)} |z_b - l| / sigma_h)^2), 0 when L(C) is empty: the bottom sits at
   one of the carrier's support heights (a book on a shelf board, a cup on an interior shelf).
 
@@ -56,9 +56,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial import ConvexHull, QhullError, cKDTree
+from scipy.spatial import ConvexHull, QhullError
 
-from hitmem_cli.memory.fusion import bounds
+from hitmem_cli.memory.fusion import bounds, fast_tree
 
 
 @dataclass(frozen=True)
@@ -193,7 +193,7 @@ def support_levels(
 def support_terms(
     object_points: np.ndarray, carrier: CarrierGeometry | np.ndarray, params: SupportParams | None = None
 ) -> SupportTerms:
-    """All four terms and S for one (object, carrier) pair; vectorised (numpy + one cKDTree)."""
+    """All four terms and S for one (object, carrier) pair; vectorised (numpy + one nearest-neighbour tree)."""
     p = params or SupportParams()
     geom = carrier if isinstance(carrier, CarrierGeometry) else CarrierGeometry(carrier, p)
     obj = np.asarray(object_points, dtype=np.float64).reshape(-1, 3)
@@ -220,8 +220,7 @@ def support_terms(
         lo, hi = xy.min(axis=0) - p.r_v, xy.max(axis=0) + p.r_v
         band = band[np.all((band[:, :2] >= lo) & (band[:, :2] <= hi), axis=1)]
     if len(band):
-        tree = cKDTree(band[:, :2], balanced_tree=False, compact_nodes=False)
-        d, _ = tree.query(xy, k=1, distance_upper_bound=p.r_v)
+        d, _ = fast_tree(band[:, :2]).query(xy, k=1, distance_upper_bound=p.r_v)
         r_v = float(np.isfinite(d).mean())
     else:
         r_v = 0.0
@@ -247,7 +246,7 @@ def _hanging_terms(obj: np.ndarray, geom: CarrierGeometry, r_c: float, p: Suppor
     band = geom.band(h - p.dz_v, z_t + p.tau_up)
     r_v = 0.0
     if len(band) and len(top):
-        d, _ = cKDTree(band[:, :2]).query(top, k=1, distance_upper_bound=p.r_v)
+        d, _ = fast_tree(band[:, :2]).query(top, k=1, distance_upper_bound=p.r_v)
         r_v = float(np.isfinite(d).mean())
     s_h = float(np.exp(-(((z_t - h) / p.sigma_h) ** 2)))
     score = p.w_p * r_p + p.w_c * r_c + p.w_v * r_v + p.w_h * s_h

@@ -88,9 +88,8 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-from scipy.spatial import cKDTree
 
-from hitmem_cli.memory.fusion import fast_tree, voxel_downsample
+from hitmem_cli.memory.fusion import NearTree, fast_tree, voxel_downsample
 from hitmem_cli.methods.base import MemoryMethod, Search, config_from_params
 from hitmem_cli.methods.retrieval import Candidate
 from hitmem_cli.perception.embeddings import label_text
@@ -191,7 +190,7 @@ class MapObject:
     denoised: bool = False  # the cloud is unchanged since it was last denoised
     bbox_min: np.ndarray = field(init=False, repr=False)
     bbox_max: np.ndarray = field(init=False, repr=False)
-    _tree: cKDTree | None = field(default=None, init=False, repr=False)
+    _tree: NearTree | None = field(default=None, init=False, repr=False)
 
     def __post_init__(self) -> None:
         self.set_points(self.points, denoised=self.denoised)
@@ -204,7 +203,7 @@ class MapObject:
         self.denoised = denoised
 
     @property
-    def tree(self) -> cKDTree:
+    def tree(self) -> NearTree:
         if self._tree is None:
             self._tree = fast_tree(self.points)
         return self._tree

@@ -107,6 +107,22 @@ def test_pool_workers_share_one_encoder_process_and_get_its_exact_vectors():
     assert vecs.dtype == np.float32 and np.array_equal(vecs, local)
 
 
+def test_the_encoder_service_loads_its_model_before_the_first_request(monkeypatch):
+    # the workers' imports and the model's load overlap; the load runs on its own thread of the service
+    import threading
+
+    from hitmem_cli.bench import executors
+    from hitmem_cli.perception.embeddings import MiniLMEncoder
+
+    loads = []
+    monkeypatch.setattr(MiniLMEncoder, "load", lambda self: loads.append(threading.current_thread().name))
+    executors._service_encoder()
+    for t in threading.enumerate():
+        if t.name == "encoder-load":
+            t.join(timeout=10)
+    assert loads == ["encoder-load"]
+
+
 def test_make_executor_names_aliases_and_worker_counts(monkeypatch):
     assert isinstance(make_executor("auto", 1), SerialExecutor)
     assert isinstance(make_executor("auto", 3), PoolExecutor) and make_executor("auto", 3).workers == 3

@@ -14,6 +14,7 @@ its errors.
 from __future__ import annotations
 
 import os
+import sys
 from collections.abc import Callable, Iterator
 from multiprocessing.managers import BaseManager
 
@@ -66,9 +67,15 @@ def pool_worker_init(encoder=None) -> None:
 
 
 def _service_encoder():
+    import threading
+
     from ..perception.embeddings import MiniLMEncoder
 
-    return _SerialEncoder(MiniLMEncoder())
+    encoder = MiniLMEncoder()
+    # load while the pool's workers start and import: their first encode waits for it anyway (measured on the
+    # 2-core machine: 6.3 s to load, 1.6 s for a worker's imports)
+    threading.Thread(target=encoder.load, name="encoder-load", daemon=True).start()
+    return _SerialEncoder(encoder)
 
 
 class _SerialEncoder:
@@ -85,7 +92,7 @@ class _SerialEncoder:
 
 
 class EncoderService(BaseManager):
-    """A manager process holding the one MiniLM of a pool run (loaded at the first request)."""
+    """A manager process holding the one MiniLM of a pool run (loaded as soon as the service starts)."""
 
 
 EncoderService.register("Encoder", callable=_service_encoder, exposed=("encode",))
@@ -94,7 +101,10 @@ EncoderService.register("Encoder", callable=_service_encoder, exposed=("encode",
 def start_encoder_service(ctx) -> tuple[EncoderService, object]:
     """Start the service in a ``ctx`` process (one thread for the native libraries, as workers); returns it and a
     proxy to its encoder (picklable: workers get it as an initializer argument). ``service.shutdown()`` ends it."""
-    service = EncoderService(ctx=ctx)
+    # at shutdown the service has nothing left to do, but its interpreter (torch loaded) takes over a second to
+    # exit, which the manager would wait out: terminate it after 0.1 s (the parameter is Python >= 3.11's)
+    quick = {"shutdown_timeout": 0.1} if sys.version_info >= (3, 11) else {}
+    service = EncoderService(ctx=ctx, **quick)
     service.start(initializer=service_init)
     return service, service.Encoder()
 

@@ -161,6 +161,10 @@ class MiniLMEncoder(_CachedEncoder):
     def loaded(self) -> bool:
         return self._model is not None
 
+    def load(self) -> None:
+        """Load the model now rather than at the first ``encode`` (thread-safe; a no-op once loaded)."""
+        self._load()
+
     def _load(self):
         if self._model is None:
             with self._lock:

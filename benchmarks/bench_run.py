@@ -3,11 +3,14 @@ of N workers over one; the peak RSS of a worker.
 
 In order, each in a fresh temporary run folder:
 
-1. speed-up: HitMem on ``--speedup-tasks`` tasks (the first of each scene by default: 12 episodes) with one
-   worker, then with ``--workers``, with the on-disk exploration cache off, so both do the same work;
+1. speed-up, one worker: HitMem on ``--speedup-tasks`` (default ``--tasks``: the full 60-task run) with one
+   worker and a fresh exploration cache, so it pays for every pre-exploration. This process has a worker's thread
+   settings (``worker_init``), as ``hitmem run``'s has, so the one-worker run (serial, in this process) is what
+   ``hitmem run --workers 1`` does;
 2. the full runs: every method of ``--methods`` on ``--tasks`` with ``--workers``, one after the other, sharing
    a fresh exploration cache: the first method pays for the pre-explorations, the others replay them (as
-   ``hitmem run --method all`` does);
+   ``hitmem run --method all`` does). The first, HitMem's, is the same work as step 1 on N workers: the speed-up
+   is the ratio of the two walls (with other ``--speedup-tasks`` or methods, HitMem runs once more on N workers);
 3. peak RSS: the largest resident set (``VmHWM``) of each kind of process the runs start, sampled from
    ``/proc`` every second while they run: the pool workers, and the encoder service (the one process of a run
    with torch mapped; ``bench.executors``). ``getrusage(RUSAGE_CHILDREN)`` gives the largest of all, as a check.
@@ -21,13 +24,18 @@ import argparse
 import json
 import os
 import resource
+import shutil
 import tempfile
 import threading
 import time
 from pathlib import Path
 
-from hitmem_cli.bench.runner import load_tasks, run
-from hitmem_cli.registry import MEMORY_METHODS
+from hitmem_cli.bench.executors import worker_init
+
+worker_init()  # as `hitmem run` (cli.main): the one-worker run is serial, in this process, on one thread
+
+from hitmem_cli.bench.runner import load_tasks, run  # noqa: E402
+from hitmem_cli.registry import MEMORY_METHODS  # noqa: E402
 
 
 class PeakRSS:
@@ -93,21 +101,20 @@ def main() -> None:
     ap.add_argument("--methods", default="all", help="comma list, or all (the five memory methods)")
     ap.add_argument("--tasks", default="dyna")
     ap.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
-    ap.add_argument("--speedup-tasks", default="", help="task selector for the 1-vs-N comparison "
-                                                        "(default: the first task of each scene)")
+    ap.add_argument("--speedup-tasks", default="", help="task selector for the 1-vs-N comparison (default: --tasks)")
     ap.add_argument("--json", type=Path, help="also write the figures here")
     a = ap.parse_args()
     methods = list(MEMORY_METHODS) if a.methods == "all" else a.methods.split(",")
     tasks = load_tasks(a.tasks)
-    sub = load_tasks(a.speedup_tasks) if a.speedup_tasks else [t for t in tasks if t.id.endswith("_t1")]
+    sub = load_tasks(a.speedup_tasks) if a.speedup_tasks else tasks
     out: dict = {"tasks": a.tasks, "workers": a.workers}
 
-    os.environ["HITMEM_CACHE_DIR"] = "off"
-    one, many = timed_run("hitmem", sub, 1), timed_run("hitmem", sub, a.workers)
-    out["speedup"] = {"episodes": len(sub), "one_worker_s": one["wall_s"], "n_workers_s": many["wall_s"],
-                      "speedup": round(one["wall_s"] / many["wall_s"], 2)}
-    print(f"[speed-up] hitmem, {len(sub)} episodes, no exploration cache: 1 worker {one['wall_s']:.0f} s, "
-          f"{a.workers} workers {many['wall_s']:.0f} s -> {out['speedup']['speedup']:.2f}x", flush=True)
+    one_cache = tempfile.mkdtemp(prefix="hitmem_bench_cache1_")
+    os.environ["HITMEM_CACHE_DIR"] = one_cache
+    one = timed_run("hitmem", sub, 1)
+    shutil.rmtree(one_cache, ignore_errors=True)  # a few GB of explorations, read by no one else
+    print(f"[speed-up] hitmem, {len(sub)} episodes, 1 worker, fresh exploration cache: {one['wall_s']:.0f} s",
+          flush=True)
 
     os.environ["HITMEM_CACHE_DIR"] = tempfile.mkdtemp(prefix="hitmem_bench_cache_")
     out["runs"] = []
@@ -119,6 +126,14 @@ def main() -> None:
         print(f"[run] {m} on {a.tasks}: {r['episodes']} episodes, {a.workers} workers, wall {r['wall_s'] / 60:.1f} min "
               f"({r['episodes'] / r['wall_s'] * 60:.1f} episodes/min), SR {r['sr']:.1f}%, {r['errors']} errors "
               f"-> {r['out']}", flush=True)
+    many = out["runs"][0] if methods[0] == "hitmem" and [t.id for t in sub] == [t.id for t in tasks] else None
+    if many is None:  # not the first full run: the same work with N workers and a fresh cache of its own
+        os.environ["HITMEM_CACHE_DIR"] = tempfile.mkdtemp(prefix="hitmem_bench_cache_")
+        many = timed_run("hitmem", sub, a.workers)
+    out["speedup"] = {"episodes": len(sub), "one_worker_s": one["wall_s"], "n_workers_s": many["wall_s"],
+                      "speedup": round(one["wall_s"] / many["wall_s"], 2)}
+    print(f"[speed-up] hitmem, {len(sub)} episodes, fresh exploration cache: 1 worker {one['wall_s']:.0f} s, "
+          f"{a.workers} workers {many['wall_s']:.0f} s -> {out['speedup']['speedup']:.2f}x", flush=True)
     total = sum(r["wall_s"] for r in out["runs"])
     out["total_wall_s"] = round(total, 1)
     out["peak_rss_mb"] = {k: max(r["peak_rss_mb"][k] for r in out["runs"]) for k in ("worker", "encoder")}

@@ -89,9 +89,9 @@ def render(d: Path, cmd: str) -> str:
                          for r in runs["runs"]])
         lines += ["", f"- all methods: {runs['total_wall_s'] / 60:.1f} min on {runs['workers']} workers (the first "
                   "method pays for the pre-explorations, the others replay them from the exploration cache)",
-                  f"- speed-up, HitMem on {sp['episodes']} episodes, exploration cache off: 1 worker "
-                  f"{sp['one_worker_s']:.0f} s, {runs['workers']} workers {sp['n_workers_s']:.0f} s: "
-                  f"{sp['speedup']:.2f}x",
+                  f"- speed-up, HitMem on {sp['episodes']} episodes with a fresh exploration cache (every "
+                  f"pre-exploration paid): 1 worker {sp['one_worker_s']:.0f} s, {runs['workers']} workers "
+                  f"{sp['n_workers_s']:.0f} s: {sp['speedup']:.2f}x",
                   f"- peak RSS of a worker process: {rss['worker']:.0f} MB; of the encoder service (the one "
                   f"process of a run that loads torch and MiniLM): {rss['encoder']:.0f} MB", ""]
     return "\n".join(lines)

@@ -171,6 +171,8 @@ class Node:
     _tree: NearTree | None = field(default=None, repr=False, compare=False)
     _keys: np.ndarray | None = field(default=None, repr=False, compare=False)
     _geom: CarrierGeometry | None = field(default=None, repr=False, compare=False)
+    box: tuple = field(default=((0.0,) * 3, (0.0,) * 3), init=False, repr=False, compare=False)  # bbox as floats
+    diag: float = field(default=0.0, init=False, repr=False, compare=False)  # |dims|
 
     @property
     def F(self) -> np.ndarray:
@@ -209,6 +211,8 @@ class Node:
         self.bbox_min, self.bbox_max = bounds(pts)
         self.position = pts.mean(axis=0)
         self.dims = self.bbox_max - self.bbox_min
+        self.box = (tuple(self.bbox_min.tolist()), tuple(self.bbox_max.tolist()))
+        self.diag = _norm(self.dims)
         self._tree = None
         self._geom = None
 
@@ -372,8 +376,8 @@ class HierarchicalMemory:
         for det, pts in usable:
             emb = _unit(det.embedding)
             best: tuple[Node, Any] | None = None
-            cands = self._fusion_candidates(pts, emb, touched if cfg.one_detection_per_node else set(), st)
-            lazy = LazyTree(pts)  # shared by this detection's candidates
+            lazy = LazyTree(pts)  # its tree and bounds, shared by the gate and this detection's candidates
+            cands = self._fusion_candidates(lazy, emb, touched if cfg.one_detection_per_node else set(), st)
             for node in cands:
                 st.icp_evals += 1
                 res = bidirectional_match(pts, node.points, node.tree, self._fusion, occ, lazy, node.voxel_m)
@@ -442,23 +446,25 @@ class HierarchicalMemory:
         smaller = min(np.prod(a_hi - a_lo), np.prod(b_hi - b_lo))
         return bool(smaller > 0 and inter / smaller >= cfg.same_box_overlap)
 
-    def _fusion_candidates(self, pts: np.ndarray, emb: np.ndarray, exclude: set[int], st: UpdateStats) -> list[Node]:
+    def _fusion_candidates(self, det: LazyTree, emb: np.ndarray, exclude: set[int], st: UpdateStats) -> list[Node]:
         cfg = self.config
         eps = cfg.match_eps_m
-        lo, hi = bounds(pts)
-        c = pts.mean(axis=0)
+        lo, hi = det.bounds
+        c = det.points.mean(axis=0)
         diag = _norm(hi - lo)
         lo_e, hi_e = lo - eps, hi + eps
         ids = self._grid.query(lo_e[:2], hi_e[:2])
         st.candidates += len(ids)
+        (lx, ly, lz), (hx, hy, hz) = lo_e.tolist(), hi_e.tolist()
         out = []
         for nid in sorted(ids):
             if nid in exclude:
                 continue
             n = self._nodes[nid]
-            if (n.bbox_max < lo_e).any() or (n.bbox_min > hi_e).any():
+            (ax, ay, az), (bx, by, bz) = n.box
+            if bx < lx or by < ly or bz < lz or ax > hx or ay > hy or az > hz:
                 continue  # boxes apart by more than eps: forward score would be 0
-            gate = cfg.gate_m + 0.5 * max(diag, _norm(n.dims))
+            gate = cfg.gate_m + 0.5 * max(diag, n.diag)
             if _norm(n.position - c) > gate:
                 continue
             if float(n.feature @ emb) < cfg.fuse_min_cos:

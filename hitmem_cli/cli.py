@@ -52,9 +52,10 @@ def scenes_list(as_json: Annotated[bool, typer.Option("--json", help="print JSON
     if as_json:
         _echo_json_lines(rows)
         return
-    typer.echo(f"{'scene':<16}{'category':<13}{'rooms':>6}{'carriers':>10}{'objects':>9}")
+    w = max([len("scene"), *(len(r.name) for r in rows)]) + 2  # generated scenes have long names
+    typer.echo(f"{'scene':<{w}}{'category':<13}{'rooms':>6}{'carriers':>10}{'objects':>9}")
     for r in rows:
-        typer.echo(f"{r.name:<16}{r.category:<13}{r.rooms:>6}{r.carriers:>10}{r.objects:>9}")
+        typer.echo(f"{r.name:<{w}}{r.category:<13}{r.rooms:>6}{r.carriers:>10}{r.objects:>9}")
 
 
 @scenes_app.command("render")

@@ -28,6 +28,15 @@ def test_scenes_list_json_has_every_scene(capsys):
     assert k1["category"] == "kitchen" and k1["rooms"] == 1 and k1["carriers"] >= 8 and k1["objects"] >= 12
 
 
+def test_scenes_list_table_keeps_its_columns_apart(capsys):
+    # the longest names (generated scenes) still leave a space before the category
+    header, *rows = _ok(capsys, "scenes", "list").splitlines()
+    gen = next(line for line in rows if line.startswith("gen_living_room_1"))
+    assert gen.split()[:3] == ["gen_living_room_1", "living_room", "1"]
+    col = header.index("category")  # every row's category starts under the header's
+    assert all(line[col - 1] == " " and line[col] != " " for line in rows)
+
+
 def test_render_writes_three_400px_images(capsys, tmp_path):
     _ok(capsys, "scenes", "render", "kitchen_1", "--out", str(tmp_path))
     imgs = {n: np.asarray(Image.open(tmp_path / f"{n}.png")) for n in ("rgb", "depth", "seg")}

@@ -172,11 +172,6 @@ class NearTree:
         return self._tree.query(q, k=k, distance_upper_bound=ub if ub < np.inf else None)
 
 
-def fast_tree(points: np.ndarray) -> NearTree:
-    """The tree every distance-only query uses (``NearTree``)."""
-    return NearTree(points)
-
-
 _GOLDEN = 0.6180339887498949
 
 
@@ -210,7 +205,7 @@ class LazyTree:
     @property
     def tree(self) -> NearTree:
         if self._tree is None:
-            self._tree = fast_tree(self.points)
+            self._tree = NearTree(self.points)
         return self._tree
 
 

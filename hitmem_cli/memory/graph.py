@@ -52,7 +52,6 @@ from hitmem_cli.memory.fusion import (
     NearTree,
     bidirectional_match,
     bounds,
-    fast_tree,
     fuse_feature,
     merge_points,
     voxel_keys,
@@ -190,7 +189,7 @@ class Node:
     @property
     def tree(self) -> NearTree:
         if self._tree is None:
-            self._tree = fast_tree(self.points)
+            self._tree = NearTree(self.points)
         return self._tree
 
     @property

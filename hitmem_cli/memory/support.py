@@ -58,7 +58,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
-from hitmem_cli.memory.fusion import bounds, fast_tree
+from hitmem_cli.memory.fusion import NearTree, bounds
 
 
 @dataclass(frozen=True)
@@ -220,7 +220,7 @@ def support_terms(
         lo, hi = xy.min(axis=0) - p.r_v, xy.max(axis=0) + p.r_v
         band = band[np.all((band[:, :2] >= lo) & (band[:, :2] <= hi), axis=1)]
     if len(band):
-        d, _ = fast_tree(band[:, :2]).query(xy, k=1, distance_upper_bound=p.r_v)
+        d, _ = NearTree(band[:, :2]).query(xy, k=1, distance_upper_bound=p.r_v)
         r_v = float(np.isfinite(d).mean())
     else:
         r_v = 0.0
@@ -246,7 +246,7 @@ def _hanging_terms(obj: np.ndarray, geom: CarrierGeometry, r_c: float, p: Suppor
     band = geom.band(h - p.dz_v, z_t + p.tau_up)
     r_v = 0.0
     if len(band) and len(top):
-        d, _ = fast_tree(band[:, :2]).query(top, k=1, distance_upper_bound=p.r_v)
+        d, _ = NearTree(band[:, :2]).query(top, k=1, distance_upper_bound=p.r_v)
         r_v = float(np.isfinite(d).mean())
     s_h = float(np.exp(-(((z_t - h) / p.sigma_h) ** 2)))
     score = p.w_p * r_p + p.w_c * r_c + p.w_v * r_v + p.w_h * s_h

@@ -89,7 +89,7 @@ from typing import Any
 
 import numpy as np
 
-from hitmem_cli.memory.fusion import NearTree, fast_tree, voxel_downsample
+from hitmem_cli.memory.fusion import NearTree, voxel_downsample
 from hitmem_cli.methods.base import MemoryMethod, Search, config_from_params
 from hitmem_cli.methods.retrieval import Candidate
 from hitmem_cli.perception.embeddings import label_text
@@ -205,7 +205,7 @@ class MapObject:
     @property
     def tree(self) -> NearTree:
         if self._tree is None:
-            self._tree = fast_tree(self.points)
+            self._tree = NearTree(self.points)
         return self._tree
 
     @property

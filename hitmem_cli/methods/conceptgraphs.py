@@ -8,9 +8,9 @@ What is kept from the public code (REFERENCE.md section 4; ``conceptgraph/slam/u
   them (``Detection.raw_count``), box volume >= ``min_bbox_volume`` = 1e-6 m^3 (``bbox.volume() < 1e-6`` is
   dropped). The third 2-D filter (box <= 50% of the image) is applied by perception already (``perception.observer``).
 * A detection's cloud is processed as ``init_process_pcd`` does: voxel downsampling at ``downsample_voxel_size`` =
-  0.025 m, then DBSCAN (``dbscan_eps`` = 0.1 m, ``dbscan_min_points`` = 10; open3d's ``cluster_dbscan``, the call
-  the public code makes) keeping the largest cluster; no cluster, or a largest cluster under 5 points, leaves the
-  cloud as it was.
+  0.025 m, then DBSCAN (``dbscan_eps`` = 0.1 m, ``dbscan_min_points`` = 10; the labels of open3d's
+  ``cluster_dbscan``, the call the public code makes, computed by ``memory.dbscan``) keeping the largest cluster;
+  no cluster, or a largest cluster under 5 points, leaves the cloud as it was.
 * An object = point cloud + box + mean visual feature + mean text feature + detection count + label counts.
 * Association ("overlap" spatial similarity, ``match_method: sim_sum``, ``phys_bias: 0``): every detection of a
   frame is scored against the map as it was before the frame. spatial = the fraction of the detection's points
@@ -71,10 +71,11 @@ What is adapted, and why
    Raw detections are not capped at ``obj_pcd_max_points`` (5000): perception's clouds are voxelised already.
 
 Cost: the per-detection DBSCAN is most of the mapping time, as the public config warns ("This operation is
-heavy"): measured 90-200 ms per frame (median) on the four smoke tasks' frames on this 2-core CPU, against ~20 ms for
-HitMem's update. ``--set dbscan_remove_noise=false`` skips it (not the public default).
+heavy"). open3d's own ``cluster_dbscan`` took half of a long episode (living_room_2_t2: 22 of 45 s, 14 ms a call);
+``memory.dbscan`` gives its labels in less than half the time (no reference row changed). ``--set
+dbscan_remove_noise=false`` skips it (not the public default).
 
-Imports: numpy, scipy, open3d (lazily, for DBSCAN), ``hitmem_cli.memory.fusion`` (voxel downsampling, KD-trees),
+Imports: numpy, scipy, ``hitmem_cli.memory`` (DBSCAN, voxel downsampling, KD-trees),
 ``hitmem_cli.perception`` (types, label phrasing). Never ``hitmem_cli.sim`` (the honesty rule; a test enforces it).
 """
 
@@ -89,6 +90,7 @@ from typing import Any
 
 import numpy as np
 
+from hitmem_cli.memory.dbscan import dbscan_labels
 from hitmem_cli.memory.fusion import NearTree, voxel_downsample
 from hitmem_cli.methods.base import MemoryMethod, Search, config_from_params
 from hitmem_cli.methods.retrieval import Candidate
@@ -133,32 +135,17 @@ class ConceptGraphsConfig:
             raise ValueError("mask_area_threshold, min_points_threshold and min_bbox_volume must be >= 0")
 
 
-_o3d = None
-
-
-def _open3d():
-    global _o3d
-    if _o3d is None:  # slow to import; only DBSCAN needs it
-        import open3d
-
-        _o3d = open3d
-    return _o3d
-
-
 def largest_cluster(points: np.ndarray, eps: float, min_points: int) -> np.ndarray:
     """``pcd_denoise_dbscan``: the points of the largest DBSCAN cluster (ties: the cluster found first); the input
-    itself when every point is noise or the largest cluster has fewer than 5 points."""
+    itself when every point is noise or the largest cluster has fewer than 5 points. The labels are open3d's
+    ``cluster_dbscan``'s (``memory.dbscan``)."""
     pts = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 3)
-    if len(pts) == 0:
-        return pts
-    o3d = _open3d()
-    pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts))
-    lab = np.asarray(pc.cluster_dbscan(eps=float(eps), min_points=int(min_points), print_progress=False))
+    lab = dbscan_labels(pts, eps, min_points)
     valid = lab[lab >= 0]
     if valid.size == 0:
         return pts
     counts = np.bincount(valid)
-    keep = lab == int(np.argmax(counts))  # argmax: the first of equal clusters (open3d numbers them as found)
+    keep = lab == int(np.argmax(counts))  # argmax: the first of equal clusters (numbered as open3d finds them)
     if int(keep.sum()) < _MIN_CLUSTER:
         return pts
     return pts[keep]

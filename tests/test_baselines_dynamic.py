@@ -7,6 +7,10 @@ z-depth d back-projects to cam_pos + cam_rot @ [(u + 0.5 - cx) d / fx, -(v + 0.5
 from __future__ import annotations
 
 import math
+import os
+import platform
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -326,6 +330,44 @@ def test_dovsg_a_on_b_query_and_no_lost_object_search(enc):
                    "Box": ("on", "floor"), "Pen": ("in", "Box")}
     st = m.stats()
     assert st["graph_in"] == 1 and st["graph_on"] == 1 and st["graph_floor"] == 3
+
+
+_KERNEL_SCRIPT = """
+import hashlib, numpy as np
+from hitmem_cli.methods import dynamem
+from hitmem_cli.perception.types import Percept
+rng = np.random.default_rng(7)
+P = rng.normal(0, 3, (20000, 3))
+R, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+E = rng.normal(size=(40, 384))
+K = np.array([[200.0, 0, 200], [0, 200.0, 200], [0, 0, 1]])
+pc = Percept(tick=0, cam_pos=np.array([0.3, -0.2, 1.5]), cam_rot=R, detections=(), agents=(),
+             depth=np.ones((400, 400), np.float32), intrinsics=K)
+atoms = dynamem._Atoms(0.99)
+ids = atoms.assign(E)
+ours = [*dynamem.project_to_image(P, pc), dynamem.camera_depth(P, pc), dynamem._times3(P, R), atoms.G,
+        atoms.cosines_to(ids[:, None], np.ones((40, 1)), E[0] / np.linalg.norm(E[0]))]
+control = [P @ R, E @ E[0]]
+print(*(hashlib.sha1(b"".join(np.ascontiguousarray(a).tobytes() for a in x)).hexdigest() for x in (ours, control)))
+"""
+
+
+@pytest.mark.skipif(platform.machine() not in ("x86_64", "AMD64"), reason="OpenBLAS core types are x86's")
+def test_dynamem_geometry_does_not_depend_on_the_blas_kernel():
+    """DynaMem's projections, back-projection and feature table are the same bits under two of OpenBLAS's CPU
+    kernels (SSE3 and AVX2 + FMA), where BLAS's own products differ (the control)."""
+    out = {}
+    for core in ("Prescott", "Haswell"):
+        env = {**os.environ, "OPENBLAS_CORETYPE": core, "OPENBLAS_VERBOSE": "0"}
+        res = subprocess.run([sys.executable, "-c", _KERNEL_SCRIPT], env=env, capture_output=True, text=True,
+                             cwd=ROOT, timeout=120)
+        if res.returncode < 0:  # killed by a signal: an illegal instruction on a CPU without the kernel's
+            pytest.skip(f"OpenBLAS's {core} kernel cannot run on this CPU")
+        assert res.returncode == 0, res.stderr
+        out[core] = res.stdout.split()
+    if out["Prescott"][1] == out["Haswell"][1]:
+        pytest.skip("this CPU's OpenBLAS gives one result for both kernels (no Haswell kernel?)")
+    assert out["Prescott"][0] == out["Haswell"][0]
 
 
 # ------------------------------------------------------------------------------------------------ both

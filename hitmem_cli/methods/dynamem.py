@@ -85,6 +85,7 @@ from scipy import ndimage
 from scipy.spatial import cKDTree
 
 from hitmem_cli.memory.fusion import in_box
+from hitmem_cli.memory.graph import row_dots
 from hitmem_cli.methods.base import MemoryMethod, Search, config_from_params
 from hitmem_cli.methods.retrieval import Candidate
 from hitmem_cli.perception.embeddings import label_text
@@ -97,6 +98,14 @@ STAGE_EXPLORE = "explore"
 # ---------------------------------------------------------------------------------------------- shared helpers
 
 
+def _times3(X: np.ndarray, M: np.ndarray) -> np.ndarray:
+    """X @ M for (N, 3) rows and a 3 x 3 matrix, as elementwise products and sums: the same bits on every CPU.
+    BLAS's product is not (its kernels differ by CPU in their order and fused multiply-adds: with OpenBLAS's
+    Sandybridge kernel forced, DynaMem's voxel map came out different from the one with the Haswell kernel it
+    picks on an AMD EPYC, and both from the Intel Xeon's that made results/reference before this change)."""
+    return np.stack([(X[:, 0] * M[0, j] + X[:, 1] * M[1, j]) + X[:, 2] * M[2, j] for j in range(3)], axis=1)
+
+
 def project_to_image(points: np.ndarray, percept: Percept) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """World points (N, 3) -> (u, v, z-depth, in_image) for the percept's camera and depth image.
 
@@ -105,7 +114,7 @@ def project_to_image(points: np.ndarray, percept: Percept) -> tuple[np.ndarray, 
     inside the image; u and v are clipped to the image so they can index it either way."""
     P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     R = np.asarray(percept.cam_rot, dtype=np.float64).reshape(3, 3)
-    q = (P - np.asarray(percept.cam_pos, dtype=np.float64).reshape(1, 3)) @ R  # rows: R^T (p - c)
+    q = _times3(P - np.asarray(percept.cam_pos, dtype=np.float64).reshape(1, 3), R)  # rows: R^T (p - c)
     d = -q[:, 2]
     K = np.asarray(percept.intrinsics, dtype=np.float64)
     h, w = percept.depth.shape
@@ -123,7 +132,7 @@ def camera_depth(points: np.ndarray, percept: Percept) -> np.ndarray:
     """z-depth (m, along the optical axis) of world points (N, 3) in the percept's camera."""
     R = np.asarray(percept.cam_rot, dtype=np.float64).reshape(3, 3)
     c = np.asarray(percept.cam_pos, dtype=np.float64).reshape(1, 3)
-    return -((np.asarray(points, dtype=np.float64).reshape(-1, 3) - c) @ R[:, 2])
+    return -_times3(np.asarray(points, dtype=np.float64).reshape(-1, 3) - c, R)[:, 2]
 
 
 def _sigmoid(x):
@@ -306,9 +315,9 @@ class _Atoms:
     def assign(self, emb: np.ndarray) -> np.ndarray:
         ids = np.empty(len(emb), np.int64)
         for n, e in enumerate(np.asarray(emb, np.float64)):
-            e = e / max(float(np.linalg.norm(e)), 1e-12)
+            e = e / max(math.sqrt(float(np.einsum("i,i->", e, e))), 1e-12)
             if len(self.A):
-                s = self.A @ e
+                s = row_dots(self.A, e)
                 k = int(np.argmax(s))
                 if s[k] >= self.merge_sim:
                     ids[n] = k
@@ -339,7 +348,7 @@ class _Atoms:
         """Cosine of each voxel's mean feature to a unit query vector (D,) -> (M,)."""
         if len(self.A) == 0:
             return np.zeros(len(atom))
-        aq = self.A @ np.asarray(query, np.float64)
+        aq = row_dots(self.A, np.asarray(query, np.float64))
         w = np.where(atom >= 0, aw, 0.0)
         return (w * aq[np.maximum(atom, 0)]).sum(axis=1) / self.voxel_norms(atom, aw)
 
@@ -539,7 +548,7 @@ class DynaMem(MemoryMethod):
         K = np.asarray(percept.intrinsics, dtype=np.float64)
         d, uu, vv = d[ok], uu.ravel()[ok], vv.ravel()[ok]
         cam = np.stack([(uu + 0.5 - K[0, 2]) * d / K[0, 0], -(vv + 0.5 - K[1, 2]) * d / K[1, 1], -d], axis=1)
-        world = cam @ np.asarray(percept.cam_rot, dtype=np.float64).T + np.asarray(percept.cam_pos, float)
+        world = _times3(cam, np.asarray(percept.cam_rot, dtype=np.float64).T) + np.asarray(percept.cam_pos, float)
         z = world[:, 2]
         low = z < cfg.obs_max_height_m
         self.grid.mark("explored", np.unique(self.grid.cells(world[low, :2]), axis=0))

@@ -21,7 +21,7 @@ demo: setup
 	$(VENV)/bin/hitmem run --method expert --tasks smoke --out $(OUT)/expert --overwrite
 	$(VENV)/bin/hitmem run --method hitmem --tasks smoke --out $(OUT)/hitmem --overwrite
 
-bench: setup  # every figure of BENCHMARKS.md, in one run (about half an hour on 2 cores)
+bench: setup  # every figure of BENCHMARKS.md, in one run (about 22 minutes on 2 cores)
 	mkdir -p $(BENCH)
 	$(PY) benchmarks/bench_sim.py --json $(BENCH)/sim.json
 	$(PY) benchmarks/bench_scale.py --json $(BENCH)/scale.json

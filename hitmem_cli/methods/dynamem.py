@@ -68,7 +68,7 @@ Adapted, and why
 Spatial hash: voxel keys are kept sorted with the 16 x 16-voxel xy chunk in the high bits, so the voxels near the
 camera are a few contiguous key ranges (``_SparseVoxels.near``); per-frame work is vectorised numpy (measured on a
 400 x 400 kitchen exploration stream on this 2-core CPU: ~7-12 ms per frame, HitMem's update ~17-23 ms). Imports:
-numpy, scipy, ``hitmem_cli.memory.fusion`` (the box test), ``hitmem_cli.perception`` (types, label phrasing),
+numpy, scipy, ``hitmem_cli.memory`` (the box test, ``row_dots``), ``hitmem_cli.perception`` (types, label phrasing),
 ``hitmem_cli.methods``; never ``hitmem_cli.sim``.
 """
 

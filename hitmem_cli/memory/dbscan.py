@@ -101,15 +101,21 @@ def _rank_by_first(comp: np.ndarray, k: int, index: np.ndarray, n: int) -> np.nd
     return rank[comp]
 
 
+def _numbering(core: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(the core points' indices, each point's number among the core points or -1)."""
+    ci = np.flatnonzero(core)
+    at = np.full(len(core), -1, dtype=np.int64)
+    at[ci] = np.arange(len(ci))
+    return ci, at
+
+
 def _labels_from_pairs(pts: np.ndarray, core: np.ndarray, eps: float) -> np.ndarray:
     """The general path: clusters and border points from every neighbour pair."""
     n = len(pts)
     labels = np.full(n, -1, dtype=np.int64)
     i, j = _exact_pairs(pts, eps)
     both = core[i] & core[j]
-    ci = np.flatnonzero(core)
-    at = np.full(n, -1, dtype=np.int64)
-    at[ci] = np.arange(len(ci))
+    ci, at = _numbering(core)
     k, comp = _components(len(ci), at[i[both]], at[j[both]])
     labels[ci] = _rank_by_first(comp, k, ci, n)
     border = np.full(n, np.iinfo(np.int64).max)
@@ -128,14 +134,11 @@ def dbscan_labels(points: np.ndarray, eps: float, min_points: int) -> np.ndarray
     labels = np.full(n, -1, dtype=np.int64)
     if n == 0 or min_points > n:
         return labels
-    within = _Within(pts, eps)
-    nearest = within.knn(pts, max(int(min_points), 1))
+    nearest = _Within(pts, eps).knn(pts, max(int(min_points), 1))
     core = (nearest >= 0).sum(axis=1) >= min_points
     if not core.any():
         return labels
-    ci = np.flatnonzero(core)
-    at = np.full(n, -1, dtype=np.int64)
-    at[ci] = np.arange(len(ci))
+    ci, at = _numbering(core)
     nb = nearest[ci]
     edge = (nb >= 0) & core[np.maximum(nb, 0)]
     rows = np.broadcast_to(np.arange(len(ci))[:, None], nb.shape)

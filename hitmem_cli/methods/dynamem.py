@@ -98,12 +98,17 @@ STAGE_EXPLORE = "explore"
 # ---------------------------------------------------------------------------------------------- shared helpers
 
 
-def _times3(X: np.ndarray, M: np.ndarray) -> np.ndarray:
-    """X @ M for (N, 3) rows and a 3 x 3 matrix, as elementwise products and sums: the same bits on every CPU.
+def _dot3(X: np.ndarray, m: np.ndarray) -> np.ndarray:
+    """X @ m for (N, 3) rows and a 3-vector, as elementwise products and sums: the same bits on every CPU.
     BLAS's product is not (its kernels differ by CPU in their order and fused multiply-adds: with OpenBLAS's
     Sandybridge kernel forced, DynaMem's voxel map came out different from the one with the Haswell kernel it
     picks on an AMD EPYC, and both from the Intel Xeon's that made results/reference before this change)."""
-    return np.stack([(X[:, 0] * M[0, j] + X[:, 1] * M[1, j]) + X[:, 2] * M[2, j] for j in range(3)], axis=1)
+    return (X[:, 0] * m[0] + X[:, 1] * m[1]) + X[:, 2] * m[2]
+
+
+def _times3(X: np.ndarray, M: np.ndarray) -> np.ndarray:
+    """X @ M for (N, 3) rows and a 3 x 3 matrix, column by column with ``_dot3``."""
+    return np.stack([_dot3(X, M[:, j]) for j in range(3)], axis=1)
 
 
 def project_to_image(points: np.ndarray, percept: Percept) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -132,7 +137,7 @@ def camera_depth(points: np.ndarray, percept: Percept) -> np.ndarray:
     """z-depth (m, along the optical axis) of world points (N, 3) in the percept's camera."""
     R = np.asarray(percept.cam_rot, dtype=np.float64).reshape(3, 3)
     c = np.asarray(percept.cam_pos, dtype=np.float64).reshape(1, 3)
-    return -_times3(np.asarray(points, dtype=np.float64).reshape(-1, 3) - c, R)[:, 2]
+    return -_dot3(np.asarray(points, dtype=np.float64).reshape(-1, 3) - c, R[:, 2])
 
 
 def _sigmoid(x):

@@ -65,8 +65,10 @@ def scenes_render(scene: SceneArg, out: OutDir,
                   size: Annotated[int, typer.Option(min=1, max=400, help="image width and height, pixels (at most "
                                                     "400: the compiled scene's offscreen buffer)")] = 400):
     """Render the ego view: OUT/rgb.png, OUT/depth.png (colour-mapped), OUT/seg.png."""
+    from .outputs import check_out_dir
     from .scenes_cmd import parse_pose, render_scene
 
+    check_out_dir(out)
     paths = render_scene(scene, out, parse_pose(pose), shadows=shadows, width=size, height=size)
     for p in paths.values():
         typer.echo(str(p))
@@ -75,8 +77,10 @@ def scenes_render(scene: SceneArg, out: OutDir,
 @scenes_app.command("export")
 def scenes_export(scene: SceneArg, out: Annotated[Path, typer.Option("--out", help="MJCF file to write")]):
     """Write the scene as plain MJCF that mujoco.MjModel.from_xml_path and the MuJoCo viewer open."""
+    from .outputs import check_out_file
     from .scenes_cmd import export_scene
 
+    check_out_file(out)
     typer.echo(str(export_scene(scene, out)))
 
 
@@ -85,8 +89,10 @@ def scenes_generate(category: Annotated[str, typer.Argument(help="kitchen, livin
                     seed: Annotated[int, typer.Option(min=0, help="layout seed: same seed, same scene")],
                     out: Annotated[Path, typer.Option("--out", help="scene YAML to write; its name is the file's")]):
     """Write a procedurally generated room scene (unseen layouts for the generalization suite)."""
+    from .outputs import check_out_file
     from .sim.generate import write_scene
 
+    check_out_file(out)
     typer.echo(str(write_scene(category, seed, out)))
 
 
@@ -139,8 +145,12 @@ def tasks_schema():
 @tasks_app.command("compose")
 def tasks_compose(paths: Annotated[list[Path], typer.Argument(help="task files to fill in")]):
     """Write the expert demonstration (and expert_steps) into task files by acting them out with ground truth."""
+    from .outputs import check_out_file
     from .tasks_cmd import compose
 
+    for p in paths:
+        if p.exists():
+            check_out_file(p, "tasks compose")
     for line in compose(paths):
         typer.echo(line)
 
@@ -162,40 +172,57 @@ def run(method: Annotated[str, typer.Option(help="expert, hitmem, delta, concept
         = None, cache_dir: CacheDir = None, no_cache: NoCache = False,
         record: Annotated[bool, typer.Option(help="record every episode: OUT/videos/*.gif, OUT/traces/*.json")]
         = False):
-    """Run a method on tasks; prints one line per episode and the SR / SPL / GCR table."""
+    """Run a method on tasks: a live bar (a line per episode off a terminal), then SR / SPL / GCR per method."""
+    from .bench.progress import RunDisplay
+
+    with RunDisplay(typer.echo) as display:
+        display.phase("checking options and tasks")
+        rows = _run(display, method, tasks, out, seeds, instructions, overwrite, resume, workers, executor, address,
+                    planner, noise, set_ or [], cache_dir, no_cache, record)
+    from .bench.metrics import summary_lines
+
+    typer.echo("")
+    for line in summary_lines(rows):
+        typer.echo(line)
+    errors = sum(bool(r["error"]) for r in rows)
+    folders = f"{out}/<method>" if method == "all" else str(out)
+    typer.echo(f"{len(rows)} episodes, {errors} errors -> {folders}/episodes.jsonl, summary.csv, table.md "
+               "(the per-category table)")
+    if errors:
+        raise typer.Exit(1)
+
+
+def _run(display, method, tasks, out, seeds, instructions, overwrite, resume, workers, executor, address, planner,
+         noise, sets, cache_dir, no_cache, record) -> list[dict]:
+    """``hitmem run``'s work: every check first, then each method's run; returns all rows."""
     from .agent import noise_config
     from .agent.cache import set_cache_dir
     from .bench.executors import make_executor
-    from .bench.runner import check_method_options, load_tasks, parse_levels, parse_sets
+    from .bench.runner import check_method_options, check_planner, load_tasks, parse_levels, parse_sets
     from .bench.runner import run as run_all
-    from .planning import PLANNERS
+    from .outputs import check_out_dir
     from .registry import MEMORY_METHODS
 
+    check_out_dir(out)
     set_cache_dir(cache_dir, no_cache)  # before any episode: pool workers inherit the environment
     methods = list(MEMORY_METHODS) if method == "all" else [method]
-    PLANNERS.get(planner)
+    check_planner(planner)
     noise_config(noise, {})  # an unknown --noise fails here, not in every episode
     levels = parse_levels(instructions)
-    options = {"planner": planner, "noise": noise, "params": parse_sets(set_ or [])}
+    options = {"planner": planner, "noise": noise, "params": parse_sets(sets)}
     make_executor(executor, workers, address)  # unknown executor, --address without ray, no Ray: fail first
     for m in methods:  # unknown method, planner or parameter: fail before loading anything
         check_method_options(m, options)
     selected = load_tasks(tasks)
-    failed = 0
+    rows = []
     for m in methods:
         folder = out / m if method == "all" else out
         if len(methods) > 1:
-            typer.echo(f"--- {m} -> {folder}")
-        rows, table = run_all(m, selected, folder, seeds=seeds, levels=levels, overwrite=overwrite, resume=resume,
-                              workers=workers, executor=executor, address=address, progress=typer.echo,
-                              options=options, record=folder if record else None)
-        typer.echo("")
-        typer.echo(table, nl=False)
-        errors = sum(bool(r["error"]) for r in rows)
-        failed += errors
-        typer.echo(f"{len(rows)} episodes, {errors} errors -> {folder}/episodes.jsonl, summary.csv, table.md")
-    if failed:
-        raise typer.Exit(1)
+            display(f"--- {m} -> {folder}")
+        rows += run_all(m, selected, folder, seeds=seeds, levels=levels, overwrite=overwrite, resume=resume,
+                        workers=workers, executor=executor, address=address, progress=display, options=options,
+                        record=folder if record else None)[0]
+    return rows
 
 
 @app.command("replay")
@@ -207,7 +234,9 @@ def replay(run_dir: Annotated[Path, typer.Argument(help="a run folder (config.js
            = None):
     """Re-run one episode of a finished run with recording on; says whether it reproduces the stored row."""
     from .inspect.replay import replay as run_replay
+    from .outputs import check_out_dir
 
+    check_out_dir(out if out is not None else run_dir, "--out" if out is not None else "RUN_DIR")
     report = run_replay(run_dir, task, seed=seed, level=level, out=out)
     for line in report.lines():
         typer.echo(line)
@@ -227,12 +256,17 @@ def ablate(suite: Annotated[str, typer.Argument(help="components, tracking, deca
     """Run an ablation suite (variants of a method as config overrides) and print its table."""
     from .agent.cache import set_cache_dir
     from .bench.executors import make_executor
+    from .bench.progress import RunDisplay
     from .bench.suites import load_suite, run_suite
+    from .outputs import check_out_dir
 
-    set_cache_dir(cache_dir, no_cache)
-    make_executor(executor, workers, address)
-    table = run_suite(load_suite(suite), out, tasks=tasks, seeds=seeds, workers=workers, executor=executor,
-                      address=address, resume=resume, overwrite=overwrite, progress=typer.echo)
+    with RunDisplay(typer.echo) as display:
+        display.phase("checking the suite, options and tasks")
+        check_out_dir(out)
+        set_cache_dir(cache_dir, no_cache)
+        make_executor(executor, workers, address)
+        table = run_suite(load_suite(suite), out, tasks=tasks, seeds=seeds, workers=workers, executor=executor,
+                          address=address, resume=resume, overwrite=overwrite, progress=display)
     typer.echo("")
     typer.echo(table, nl=False)
 
@@ -273,12 +307,26 @@ def cache_clear(cache_dir: CacheDir = None):
 @app.command("report")
 def report_cmd(dirs: Annotated[list[Path], typer.Argument(help="run or suite folders (searched recursively)")],
                out: Annotated[Path, typer.Option(help="folder for the tables and figures")] = Path("runs/report"),
-               fmt: Annotated[str, typer.Option("--format", help="comma list of md, csv, tex")] = "md,csv,tex"):
-    """Rebuild the paper's tables (Table 2, the suites) and figures from episodes.jsonl files alone."""
+               fmt: Annotated[str, typer.Option("--format", help="comma list of md, csv, tex")] = "md,csv,tex",
+               strict: Annotated[bool, typer.Option(help="exit 1 when a run is incomplete or had a torn line")]
+               = False):
+    """Rebuild the paper's tables (Table 2, the suites) and figures from episodes.jsonl files alone; says what it
+    read (episodes per run against its config) and warns about incomplete runs."""
+    from .outputs import check_out_dir
     from .report import report
 
-    for p in report(dirs, out, formats=tuple(f.strip() for f in fmt.split(",") if f.strip())):
+    check_out_dir(out)
+    notes: list[str] = []
+    files = report(dirs, out, formats=tuple(f.strip() for f in fmt.split(",") if f.strip()), notes=notes)
+    warnings = [n for n in notes if n.startswith("warning:")]
+    for n in notes:
+        typer.echo(n, err=n in warnings)
+    for p in files:
         typer.echo(str(p))
+    if warnings:
+        typer.echo(f"{len(warnings)} warning(s): the tables above rest on the rows that are there", err=True)
+        if strict:
+            raise typer.Exit(1)
 
 
 @app.command("plan")
@@ -324,8 +372,10 @@ def plan_accuracy(tasks: Annotated[str, typer.Option(help="dyna, smoke, houses, 
 def demo(out: Annotated[Path, typer.Option("--out", help="output folder")] = Path("demo"),
          scene: Annotated[str, typer.Option(help="scene to use")] = "kitchen_1"):
     """A short ground-truth pick-and-place: prints each action and writes the frames to OUT."""
+    from .outputs import check_out_dir
     from .scenes_cmd import demo as run
 
+    check_out_dir(out)
     for line in run(out, scene):
         typer.echo(line)
     typer.echo(f"frames in {out}/")
@@ -339,7 +389,10 @@ def explore(scene: SceneArg,
             as_json: Annotated[bool, typer.Option("--json", help="print the report as JSON")] = False):
     """Pre-explore a scene, build HitMem's memory from the frames, report its quality against ground truth."""
     from .explore_cmd import explore as run_explore
+    from .outputs import check_out_dir
 
+    if out is not None:
+        check_out_dir(out)
     report = run_explore(scene, noise=noise, out=out, seed=seed)
     if as_json:
         typer.echo(json.dumps(report))
@@ -348,21 +401,85 @@ def explore(scene: SceneArg,
         typer.echo(f"{k:<24}{v}")
 
 
-def main(argv: list[str] | None = None) -> None:
-    """Console entry point: user errors become one line and exit code 2. The native libraries run one thread
-    each here too, as in pool workers (``worker_init``; an OMP_NUM_THREADS etc. set by the user wins)."""
-    from .bench.executors import worker_init
-    from .errors import HitmemError
-
-    worker_init()
-
+def _click_exceptions():
+    """Click's exception classes: typer >= 0.2x vendors Click (``typer._click``), older typer uses Click itself."""
     try:
-        app(args=argv, standalone_mode=True)
-    except HitmemError as e:
-        from .yamlio import one_line
+        from typer._click import exceptions
+    except ImportError:  # pragma: no cover - older typer
+        from click import exceptions
+    return exceptions
 
+
+def _expected(param) -> str:
+    """What an option accepts, in words: "an integer >= 1", "an integer from 1 to 400", "a number"."""
+    kind = getattr(getattr(param, "type_descriptor", None), "annotation", None)
+    lo, hi = (getattr(param, k, None) for k in ("min", "max"))
+    if lo is None and hi is None:  # Click's own range types (older typer) keep the bounds on the type
+        lo, hi = (getattr(getattr(param, "type", None), k, None) for k in ("min", "max"))
+    name = getattr(getattr(param, "type", None), "name", "")
+    noun = {int: "an integer", float: "a number", bool: "true or false"}.get(kind) or \
+        {"integer": "an integer", "integer range": "an integer", "float": "a number"}.get(name, "")
+    if noun and lo is not None and hi is not None:
+        return f"{noun} from {lo} to {hi}"
+    if noun and (lo is not None or hi is not None):
+        return f"{noun} {'>= ' + str(lo) if lo is not None else '<= ' + str(hi)}"
+    return noun
+
+
+def usage_line(e) -> str:
+    """A Click usage error (a bad, missing or unknown option) as the project's one line: the command, the option,
+    what was given and what it accepts ("hitmem run: --seeds: '0' is not valid: expected an integer >= 1")."""
+    from .yamlio import one_line
+
+    exc = _click_exceptions()
+    where = f"{e.ctx.command_path}: " if getattr(e, "ctx", None) is not None else ""
+    param = getattr(e, "param", None)
+    if isinstance(e, exc.BadParameter) and not isinstance(e, exc.MissingParameter) and param is not None:
+        name = max(param.opts, key=len) if param.param_type_name == "option" else param.human_readable_name
+        cause = e.__cause__
+        given = (cause.errors()[0].get("input") if hasattr(cause, "errors") and cause.errors() else None)
+        expected = _expected(param)
+        if given is not None and expected:
+            return one_line(f"{where}{name}: '{given}' is not valid: expected {expected}")
+        return one_line(f"{where}{name}: {e.message.rstrip('.')}" + (f" (expected {expected})" if expected else ""))
+    text = e.format_message().rstrip(".")
+    return one_line(where + text[:1].lower() + text[1:] + (f"; see {e.ctx.command_path} --help" if where else ""))
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Console entry point. The environment is checked before any command runs (``environment.py``); user errors,
+    an unusable output path or a full disk, and a bad option become one line and exit code 2. The native
+    libraries run one thread each here too, as in pool workers (``worker_init``; an OMP_NUM_THREADS etc. set by
+    the user wins)."""
+    from .bench.executors import worker_init
+    from .environment import check_environment
+    from .errors import HitmemError
+    from .outputs import disk_error, is_disk_error
+    from .yamlio import one_line
+
+    exc = _click_exceptions()
+    worker_init()
+    try:
+        check_environment()
+        code = app(args=argv, prog_name="hitmem", standalone_mode=False)
+    except HitmemError as e:
         typer.echo(f"error: {one_line(e)}", err=True)  # a flag's value may hold a line break
-        sys.exit(2)
+        code = 2
+    except exc.NoArgsIsHelpError as e:  # Click's convention: the help, exit code 2
+        typer.echo(e.ctx.get_help())
+        code = 2
+    except exc.ClickException as e:  # a usage error (bad, missing or unknown option), or a file Click opens
+        typer.echo(f"error: {usage_line(e)}", err=True)
+        code = 2
+    except typer.Abort:
+        typer.echo("aborted", err=True)
+        code = 130
+    except OSError as e:
+        if not is_disk_error(e):
+            raise
+        typer.echo(f"error: {one_line(disk_error(e))}", err=True)
+        code = 2
+    sys.exit(code if isinstance(code, int) else 0)
 
 
 if __name__ == "__main__":

@@ -52,7 +52,9 @@ def _hsv(h: float, s: float, v: float) -> np.ndarray:
 def save_png(path: str | Path, image: np.ndarray) -> Path:
     from PIL import Image
 
+    from .outputs import atomic_path
+
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    Image.fromarray(image).save(path)
+    with atomic_path(path) as tmp:  # a reader never sees half a picture
+        Image.fromarray(image).save(tmp, format=Image.registered_extensions().get(path.suffix.lower(), "PNG"))
     return path

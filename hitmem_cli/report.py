@@ -10,8 +10,13 @@ folders, found recursively), it writes:
   against the suite's ``group_by`` field as curves: the decay-scale plot);
 - ``failures.md``: failure reasons per method, counted from the rows.
 
-Every figure carries a 95% bootstrap interval over seeds when there are several seeds (fixed bootstrap seed).
-Re-running it on the same rows gives byte-identical files (sorted inputs, no timestamps in the PNGs).
+Every figure carries a 95% bootstrap interval over seeds when there are several seeds (fixed bootstrap seed), and
+says its n: every table's footer gives the episodes behind each cell and the seeds, every figure's caption the
+episodes behind each bar or point. It also says what it read (``notes``): per run folder the rows against the
+episodes its ``config.json`` asks for, torn last lines dropped (a run killed mid-write), and a warning per run
+that is incomplete, so a half-finished run never reads as a finished one (``hitmem report --strict`` exits 1 on
+any warning). Re-running it on the same rows gives byte-identical files (sorted inputs, no timestamps in the
+PNGs).
 """
 
 from __future__ import annotations
@@ -21,7 +26,7 @@ from collections import Counter
 from pathlib import Path
 
 from .bench.metrics import CATEGORIES, CATEGORY_TITLES, METRICS, Table, aggregate, cell, main_table
-from .bench.runner import read_rows
+from .bench.runner import read_config, read_rows
 from .bench.suites import suite_rows, suite_table
 from .errors import HitmemError
 
@@ -47,13 +52,34 @@ def find_runs(dirs: list[Path]) -> tuple[list[Path], list[Path]]:
     return sorted(runs), sorted(suites)
 
 
+def read_run(folder: Path, notes: list[str]) -> list[dict]:
+    """A run folder's rows; says in ``notes`` how many against what its config asks for, and warns (a line
+    starting "warning:") about a torn last line or an incomplete run."""
+    path = Path(folder) / "episodes.jsonl"
+    rows = read_rows(path, warn=notes.append)
+    config = read_config(folder)
+    try:
+        expected = len(config["tasks"]) * int(config["seeds"]) * len(config["levels"])
+    except (KeyError, TypeError, ValueError):
+        notes.append(f"{folder}: {len(rows)} episodes (no config.json says how many it should have)")
+        return rows
+    keys = {(t, s, lv) for t in config["tasks"] for s in range(int(config["seeds"])) for lv in config["levels"]}
+    have = sum((r["task"], r["seed"], r["instruction_level"]) in keys for r in rows)
+    if have < expected:
+        notes.append(f"warning: {folder}: {have} of {expected} episodes: the run is incomplete (killed, or still "
+                     "running); hitmem run --resume finishes it")
+    else:
+        notes.append(f"{folder}: {have} of {expected} episodes")
+    return rows
+
+
 def _write(table: Table, out: Path, stem: str, formats) -> list[Path]:
+    from .outputs import write_atomic
+
     paths = []
     for fmt in formats:
-        p = out / f"{stem}.{fmt}"
-        p.write_text(table.markdown(with_title=True) if fmt == "md" else table.csv() if fmt == "csv"
-                     else table.latex())
-        paths.append(p)
+        text = table.markdown(with_title=True) if fmt == "md" else table.csv() if fmt == "csv" else table.latex()
+        paths.append(write_atomic(out / f"{stem}.{fmt}", text))
     return paths
 
 
@@ -67,13 +93,39 @@ def _figure():
     return plt
 
 
-def _save(fig, path: Path) -> Path:
-    fig.tight_layout()
-    fig.savefig(path, dpi=120, metadata={"Software": None})
+def _save(fig, path: Path, caption: str = "") -> Path:
+    """Write the figure (atomically) with ``caption`` under the axes: what the bars or points are and their n."""
+    import textwrap
+
     import matplotlib.pyplot as plt
 
+    from .outputs import atomic_path
+
+    if caption:
+        lines = textwrap.wrap(caption, width=int(fig.get_figwidth() * 15))
+        fig.text(0.01, 0.01, "\n".join(lines), fontsize=6.5, va="bottom", ha="left", color="0.25")
+        fig.tight_layout(rect=(0, 0.035 * len(lines) * 3.2 / fig.get_figheight(), 1, 1))
+    else:
+        fig.tight_layout()
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format="png", dpi=120, metadata={"Software": None})
     plt.close(fig)
     return path
+
+
+def _n_text(cells: list[tuple[str, object]]) -> str:
+    """"Kitchen 15, Overall 60" from (name, Cell) pairs, or "60 each" when they agree."""
+    ns = [c.episodes for _, c in cells]
+    if len(set(ns)) == 1:
+        return f"{ns[0]} each" if ns else "0"
+    return ", ".join(f"{name} {c.episodes}" for name, c in cells)
+
+
+def _seeds_text(cells) -> str:
+    seeds = sorted({c.seeds for c in cells if c.episodes})
+    many = seeds and seeds[-1] > 1
+    return (f"{'/'.join(map(str, seeds)) or '0'} seed(s)" +
+            ("; whiskers: 95% bootstrap interval over seeds" if many else "; one seed: no interval"))
 
 
 def _errbar(c) -> tuple[float, float]:
@@ -88,10 +140,12 @@ def plot_table2(rows: list[dict], path: Path) -> Path:
     cats = [c for c in (*CATEGORIES, "overall") if c == "overall" or any(r["category"] == c for r in rows)]
     fig, ax = plt.subplots(figsize=(1.2 + 1.1 * len(cats), 3.2))
     width = 0.8 / max(1, len(methods))
+    every = []
     for i, m in enumerate(methods):
         mine = [r for r in rows if r["method"] == m and r["instruction_level"] == "clear"] or \
                [r for r in rows if r["method"] == m]
         cells = [cell(mine if c == "overall" else [r for r in mine if r["category"] == c], "SR") for c in cats]
+        every.append(cells)
         xs = [j + (i - (len(methods) - 1) / 2) * width for j in range(len(cats))]
         err = list(zip(*[_errbar(c) for c in cells], strict=True))
         ax.bar(xs, [c.value for c in cells], width, yerr=err, capsize=2, label=m)
@@ -99,7 +153,10 @@ def plot_table2(rows: list[dict], path: Path) -> Path:
     ax.set_ylabel("SR (%)")
     ax.set_ylim(0, 100)
     ax.legend(fontsize=7, ncols=min(5, len(methods)))
-    return _save(fig, path)
+    per_cat = [(CATEGORY_TITLES[c], every[0][j]) for j, c in enumerate(cats)] if every else []
+    same = all([x.episodes for x in cells] == [x.episodes for x in every[0]] for cells in every)
+    n = _n_text(per_cat) if same else "differs by method (see table2.md)"
+    return _save(fig, path, f"SR: mean over seeds. n (episodes per bar): {n}. {_seeds_text(sum(every, []))}.")
 
 
 def plot_suite(root: Path, path: Path) -> Path:
@@ -107,30 +164,45 @@ def plot_suite(root: Path, path: Path) -> Path:
     plt = _figure()
     suite, rows_by = suite_rows(root)
     g = suite.group_by
-    fig, ax = plt.subplots(figsize=(5.0, 3.2))
+    fig, ax = plt.subplots(figsize=(5.0, 3.4))
+    every = []
     if g:
         xs = sorted({r[g] for rows in rows_by.values() for r in rows if g in r})
-        for name, rows in rows_by.items():
+        n_x = {x: sorted({len({r["task"] for r in rows if r.get(g) == x}) for rows in rows_by.values()} - {0})
+               for x in xs}
+        spread = 0.3 if len(xs) < 2 or not all(isinstance(x, int | float) for x in xs) else \
+            0.3 * min(b - a for a, b in zip(xs, xs[1:], strict=False))
+        markers = "osD^vP*X"
+        for i, (name, rows) in enumerate(rows_by.items()):
             pts = [(x, cell([r for r in rows if r.get(g) == x], "SR")) for x in xs]
             pts = [(x, c) for x, c in pts if c.episodes]
-            if pts:
-                ax.errorbar([x for x, _ in pts], [c.value for _, c in pts],
-                            yerr=list(zip(*[_errbar(c) for _, c in pts], strict=True)), marker="o", capsize=2,
-                            label=name, linestyle="--" if "no decay" in name else "-")
+            every += [c for _, c in pts]
+            if pts:  # variants side by side around each x: equal SRs no longer hide each other
+                dx = (i - (len(rows_by) - 1) / 2) * spread / max(1, len(rows_by) - 1) if len(rows_by) > 1 else 0
+                xpos = [x + dx if isinstance(x, int | float) else xs.index(x) + dx for x, _ in pts]
+                ax.errorbar(xpos, [c.value for _, c in pts], yerr=list(zip(*[_errbar(c) for _, c in pts], strict=True)),
+                            marker=markers[i % len(markers)], markersize=4, capsize=2, label=name,
+                            linestyle="--" if "no decay" in name else "-", alpha=0.85)
+        ticks = [x if isinstance(x, int | float) else j for j, x in enumerate(xs)]
+        ax.set_xticks(ticks, [f"{x}\n{'/'.join(map(str, n_x[x]))} task(s)" for x in xs])
         ax.set_xlabel(g)
-        ax.set_xticks(xs)
+        caption = (f"SR against {g}: mean over seeds; variants offset sideways around each {g} so equal values stay "
+                   f"visible. Tasks per point under each {g}: few tasks make a point that cannot separate the "
+                   f"variants. {_seeds_text(every)}.")
     else:
         names = list(rows_by)
-        cells = [cell(rows_by[n], "SR") for n in names]
+        cells = every = [cell(rows_by[n], "SR") for n in names]
         ax.bar(range(len(names)), [c.value for c in cells], yerr=list(zip(*[_errbar(c) for c in cells],
                                                                           strict=True)), capsize=2)
         ax.set_xticks(range(len(names)), names, rotation=20, ha="right")
+        n = _n_text(list(zip(names, cells, strict=True)))
+        caption = f"SR per variant: mean over seeds. n (episodes per bar): {n}. {_seeds_text(cells)}."
     ax.set_ylabel("SR (%)")
     ax.set_ylim(0, 100)
     ax.set_title(suite.title or suite.name, fontsize=9)
     if g:
         ax.legend(fontsize=7)
-    return _save(fig, path)
+    return _save(fig, path, caption)
 
 
 def failure_table(rows: list[dict]) -> Table:
@@ -139,12 +211,16 @@ def failure_table(rows: list[dict]) -> Table:
     counts = {m: Counter(re.sub(r"<[^>]*>: ", "", str(r.get("failure", ""))) for r in rows if r["method"] == m
                          and not r["success"]) for m in methods}
     reasons = sorted({k for c in counts.values() for k in c}, key=lambda k: (-sum(c[k] for c in counts.values()), k))
+    n = ", ".join(f"{m} {sum(counts[m].values())} of {sum(r['method'] == m for r in rows)}" for m in methods)
     return Table("Failure reasons (episodes)", ["Reason", *methods],
-                 [[k, *(str(counts[m][k]) for m in methods)] for k in reasons])
+                 [[k, *(str(counts[m][k]) for m in methods)] for k in reasons],
+                 (f"Failed episodes of all episodes, per method: {n}.",))
 
 
-def report(dirs: list[Path], out: Path, formats=FORMATS) -> list[Path]:
-    """Write every table and figure for the runs under ``dirs`` into ``out``; returns the files written."""
+def report(dirs: list[Path], out: Path, formats=FORMATS, notes: list[str] | None = None) -> list[Path]:
+    """Write every table and figure for the runs under ``dirs`` into ``out``; returns the files written.
+    ``notes`` (a list) gets what was read: a line per run folder, warnings starting with "warning:"."""
+    notes = [] if notes is None else notes
     bad = [f for f in formats if f not in FORMATS]
     if bad:
         raise HitmemError(f"--format: unknown format '{bad[0]}' (md, csv, tex)")
@@ -154,7 +230,7 @@ def report(dirs: list[Path], out: Path, formats=FORMATS) -> list[Path]:
     written = []
     rows, origin = [], {}
     for d in runs:
-        for r in read_rows(d / "episodes.jsonl", warn=lambda s: None):
+        for r in read_run(d, notes):
             key = (r["method"], r["task"], r["seed"], r["instruction_level"])
             if key in origin:
                 raise HitmemError(f"{d}/episodes.jsonl: episode {key} is also in {origin[key]}/episodes.jsonl; "
@@ -169,6 +245,8 @@ def report(dirs: list[Path], out: Path, formats=FORMATS) -> list[Path]:
         written += _write(failure_table(rows), out, "failures", ("md",))
     for root in suites:
         suite, _ = suite_rows(root)
+        for folder in sorted({p.parent for p in root.glob("*/episodes.jsonl")}):
+            read_run(folder, notes)
         written += _write(suite_table(root), out, suite.name, formats)
         written.append(plot_suite(root, out / f"{suite.name}.png"))
     return written

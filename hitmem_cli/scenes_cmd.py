@@ -76,13 +76,14 @@ def export_scene(scene: str, out: Path) -> Path:
     """Write the compiled scene as plain MJCF (meshes inline), checked by re-loading it."""
     import mujoco
 
+    from .outputs import atomic_path
     from .sim.scene import load_scene
 
     xml = load_scene(scene).to_xml()
     out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(xml)
-    mujoco.MjModel.from_xml_path(str(out))
+    with atomic_path(out) as tmp:  # checked before it replaces anything
+        tmp.write_text(xml)
+        mujoco.MjModel.from_xml_path(str(tmp))
     return out
 
 

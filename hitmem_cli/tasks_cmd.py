@@ -91,6 +91,7 @@ def compose(paths: list[Path]) -> list[str]:
     """Fill in ``expert`` and ``expert_steps`` of task files by acting them out with ground truth."""
     from .bench.expert import ExpertError, compose_expert
     from .bench.spec import TaskError, parse_task, read_task_yaml
+    from .outputs import write_atomic
     from .sim.env import DynaEnv
     from .yamlio import read_yaml
 
@@ -108,6 +109,6 @@ def compose(paths: list[Path]) -> list[str]:
             raise HitmemError(f"{p}: expert: {e}") from None
         raw["expert"] = [[list(a) for a in b] for b in blocks]
         raw["expert_steps"] = steps
-        Path(p).write_text(yaml.safe_dump(raw, sort_keys=False, width=110, default_flow_style=None))
+        write_atomic(p, yaml.safe_dump(raw, sort_keys=False, width=110, default_flow_style=None))
         lines.append(f"{p}: {steps} expert steps")
     return lines

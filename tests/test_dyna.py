@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from collections import Counter
 
 import pytest
@@ -82,7 +83,11 @@ def test_smoke_run_reports_full_marks(tmp_path, capsys):
     assert e.value.code == 0
     rows = [json.loads(x) for x in (tmp_path / "episodes.jsonl").read_text().splitlines()]
     assert len(rows) == 4 and all(r["success"] and r["spl"] == 1.0 for r in rows)
-    assert "| expert | 100.00 | 100.00 | 100.00 |" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert re.search(r"^expert +4 +100\.00 +100\.00 +100\.00$", out, re.M), out  # the narrow summary
+    assert all(len(line) <= 100 for line in out.split("\n\n")[-1].splitlines()[:-1]), out  # 100 columns, the
+    # last line (where the files are) aside
+    assert "| expert | 100.00 | 100.00 | 100.00 |" in (tmp_path / "table.md").read_text()
 
 
 def test_tasks_list_json_shows_the_benchmark(capsys):

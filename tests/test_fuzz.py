@@ -465,6 +465,9 @@ def recorder(monkeypatch, tmp_path):
     monkeypatch.setattr(runner, "run", rec)
     monkeypatch.setattr(scene_mod, "load_scene", functools.cache(scene_mod.load_scene))
     monkeypatch.setenv("HITMEM_CACHE_DIR", str(tmp_path / "cache"))
+    # --planner llm is checked before any episode: an endpoint and a model make it valid (nothing is sent)
+    monkeypatch.setenv("HITMEM_LLM_BASE_URL", "http://127.0.0.1:9/v1")
+    monkeypatch.setenv("HITMEM_LLM_MODEL", "test-model")
     return rec
 
 

@@ -25,11 +25,13 @@ def run_episode(factory: Callable[..., Any], env, task: TaskSpec, *, seed: int =
                 cache: ExplorationCache | None = _CACHE, record: str | Path | None = None) -> EpisodeResult:
     """One episode of the method ``factory(encoder, params)`` builds, with a planner name or instance. ``record``:
     a folder for the episode's video and trace; the row is the same with or without it (wall times aside)."""
+    from ..bench.progress import phase
     from ..perception import get_encoder
     from ..planning import make_planner
 
     params = dict(params or {})
     noise_cfg = noise_config(noise, params)
+    phase("text encoder and method")
     method = factory(get_encoder(), params)
     if isinstance(planner, str):
         planner = make_planner(planner)

@@ -43,6 +43,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..bench.episode import MAX_EGO_STEPS, Episode, EpisodeResult, Stopwatch
+from ..bench.progress import phase
 from ..bench.spec import TaskSpec
 from ..explore import EgoMap, FrontierExplorer, step_field
 from ..methods.base import MemoryMethod
@@ -125,7 +126,9 @@ class Controller:
         clock = Stopwatch()
         ep = self.ep = Episode(self.env, self.task, start=False, on_frame=self._on_frame, max_steps=self.max_steps)
         self.obs = ep.obs
+        phase("pre-exploration")
         explore_steps = self._pre_explore()
+        phase("execution")
         self.rec.phases["exploration"] = explore_steps
         self.observer = Observer(self.noise, encoder=self.encoder, rng=np.random.default_rng([self.seed, 1]))
         self._on_frame(self.env.last_observation)

@@ -56,10 +56,15 @@ def service_init() -> None:
     exit_with_parent()
 
 
-def pool_worker_init(encoder=None) -> None:
+def pool_worker_init(encoder=None, phases=None) -> None:
     """A pool worker's start: ``service_init``, then the run's shared encoder (a proxy to the encoder service) as
-    this process's ``get_encoder``, so the worker never loads torch."""
+    this process's ``get_encoder``, so the worker never loads torch; ``phases``: a queue for what the worker is
+    doing (``progress.phase``), which the pool's loop hands to the run's display."""
     service_init()
+    if phases is not None:
+        from .progress import set_sink
+
+        set_sink(lambda pid, text: phases.put_nowait((pid, text)))
     if encoder is not None:
         from ..perception.embeddings import RemoteEncoder, use_encoder
 
@@ -126,6 +131,10 @@ class Executor:
     def map(self, fn: Callable, jobs: list[tuple]) -> Iterator:
         raise NotImplementedError
 
+    def describe(self, jobs: int) -> str:
+        """What starts for ``jobs`` jobs, for the run's display."""
+        return f"{jobs} episode{'s' * (jobs != 1)} in this process"
+
     def _died(self, exc: BaseException) -> HitmemError:
         first = (str(exc).strip().splitlines() or [""])[0]
         return HitmemError(f"--executor {self.name}: a worker died ({type(exc).__name__}: {first}); the episodes "
@@ -150,26 +159,49 @@ class PoolExecutor(Executor):
     def __init__(self, workers: int):
         self.workers = workers
 
+    def describe(self, jobs: int) -> str:
+        return f"{max(1, min(self.workers, jobs))} worker processes and the text encoder"
+
     def map(self, fn: Callable, jobs: list[tuple]) -> Iterator:
         import multiprocessing as mp
-        from concurrent.futures import ProcessPoolExecutor, as_completed
+        from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
         # spawn: a forked child would inherit the parent's GL context and MuJoCo state
         ctx = mp.get_context("spawn")
         service, encoder = start_encoder_service(ctx)  # one torch + model for the run, not one per worker
+        phases = ctx.Queue()
         pool = ProcessPoolExecutor(max_workers=max(1, min(self.workers, len(jobs))), mp_context=ctx,
-                                   initializer=pool_worker_init, initargs=(encoder,))
+                                   initializer=pool_worker_init, initargs=(encoder, phases))
         try:
             pending = {pool.submit(fn, *args) for args in jobs}
-            for fut in as_completed(list(pending)):
-                pending.discard(fut)
-                if fut.exception() is not None:  # the function catches its own errors: the process died
-                    yield from (f.result() for f in pending if f.done() and not f.cancelled() and not f.exception())
-                    raise self._died(fut.exception()) from None
-                yield fut.result()
+            while pending:
+                finished, _ = wait(pending, timeout=0.25, return_when=FIRST_COMPLETED)
+                _drain(phases)
+                for fut in sorted(finished, key=lambda f: not f.exception()):  # a death first: it ends the run
+                    pending.discard(fut)
+                    if fut.exception() is not None:  # the function catches its own errors: the process died
+                        yield from (f.result() for f in pending if f.done() and not f.cancelled()
+                                    and not f.exception())
+                        raise self._died(fut.exception()) from None
+                    yield fut.result()
         finally:
             pool.shutdown(wait=True, cancel_futures=True)
             service.shutdown()
+            phases.close()
+
+
+def _drain(phases) -> None:
+    """Hand the workers' queued phases to this process's display (``progress.phase``'s sink)."""
+    import queue
+
+    from . import progress
+
+    while True:
+        try:
+            pid, text = phases.get_nowait()
+        except (queue.Empty, OSError, ValueError):
+            return
+        progress.forward(pid, text)
 
 
 class RayExecutor(Executor):
@@ -182,6 +214,9 @@ class RayExecutor(Executor):
     def __init__(self, workers: int, address: str | None = None):
         self.workers, self.address = workers, address
         self.ray = _import_ray()
+
+    def describe(self, jobs: int) -> str:
+        return f"Ray at {self.address}" if self.address else f"a local Ray of {self.workers} CPUs"
 
     def map(self, fn: Callable, jobs: list[tuple]) -> Iterator:
         ray = self.ray

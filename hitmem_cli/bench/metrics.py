@@ -31,6 +31,7 @@ class Cell:
     low: float
     high: float
     episodes: int
+    seeds: int = 1
 
     def text(self) -> str:
         """"51.67" with one seed, "51.67 [48.3, 55.0]" (the 95% interval) with several."""
@@ -58,7 +59,24 @@ def cell(rows: list[dict], metric: str, n_boot: int = 1000) -> Cell:
         return Cell(mean, mean, mean, len(rows))
     rng = np.random.default_rng(0)
     boot = rng.choice(per_seed, size=(n_boot, len(per_seed)), replace=True).mean(axis=1)
-    return Cell(mean, float(np.percentile(boot, 2.5)), float(np.percentile(boot, 97.5)), len(rows))
+    return Cell(mean, float(np.percentile(boot, 2.5)), float(np.percentile(boot, 97.5)), len(rows), len(seeds))
+
+
+def n_notes(counts: dict[str, list[tuple[str, Cell]]]) -> tuple[str, ...]:
+    """A table's footer: the episodes (and seeds) behind each cell, one line for all rows when they agree, else
+    a line per row; then what a cell and its interval are. ``counts``: row name -> [(column group, its cell)]."""
+    def text(pairs):
+        return ", ".join(f"{g} {c.episodes}" for g, c in pairs)
+
+    seeds = sorted({c.seeds for pairs in counts.values() for _, c in pairs if c.episodes})
+    texts = {name: text(pairs) for name, pairs in counts.items()}
+    if len(set(texts.values())) == 1:
+        lines = [f"n (episodes per cell, every row): {next(iter(texts.values()))}"]
+    else:
+        lines = [f"n (episodes per cell), {name}: {t}" for name, t in texts.items()]
+    seeds_text = "/".join(map(str, seeds)) or "0"
+    return (*lines, f"{seeds_text} seed(s); a cell is the mean over seeds of the per-seed figure, [low, high] its 95% "
+                    "bootstrap interval over seeds (with 2+ seeds).")
 
 
 def aggregate(rows: list[dict]) -> dict[tuple[str, str, str], dict[str, Cell]]:
@@ -82,11 +100,14 @@ class Table:
     title: str
     header: list[str]
     rows: list[list[str]]
+    notes: tuple[str, ...] = ()  # the footer: the n behind the cells, what the intervals are
 
     def markdown(self, with_title: bool = False) -> str:
         lines = [f"**{self.title}**", ""] if with_title and self.title else []
         lines += ["| " + " | ".join(self.header) + " |", "|---|" + "---:|" * (len(self.header) - 1)]
         lines += ["| " + " | ".join(r) + " |" for r in self.rows]
+        if self.notes:
+            lines += ["", *(f"{n}  " for n in self.notes[:-1]), self.notes[-1]]
         return "\n".join(lines) + "\n"
 
     def csv(self) -> str:
@@ -105,7 +126,9 @@ class Table:
         lines = ["% " + self.title, "\\begin{tabular}{l" + "r" * (len(self.header) - 1) + "}", "\\toprule",
                  " & ".join(esc(h) for h in self.header) + " \\\\", "\\midrule"]
         lines += [" & ".join(esc(c) for c in r) + " \\\\" for r in self.rows]
-        lines += ["\\bottomrule", "\\end{tabular}"]
+        lines += ["\\bottomrule"]
+        lines += [f"\\multicolumn{{{len(self.header)}}}{{l}}{{\\footnotesize {esc(n)}}} \\\\" for n in self.notes]
+        lines += ["\\end{tabular}"]
         return "\n".join(lines) + "\n"
 
 
@@ -113,12 +136,36 @@ def main_table(agg, title: str = "") -> Table:
     """Rows: method (and instruction level); columns: SR / SPL / GCR per room category, then overall (Table 2)."""
     cats = [c for c in (*CATEGORIES, "house", "overall") if any(k[2] == c for k in agg)]
     header = ["Method"] + [f"{CATEGORY_TITLES[c]} {m}" for c in cats for m in METRICS]
-    rows = []
+    rows, counts = [], {}
     for method, level in sorted({(k[0], k[1]) for k in agg}):
         cells = [agg[(method, level, c)][m].text() if (method, level, c) in agg else "-" for c in cats
                  for m in METRICS]
-        rows.append([method if level == "clear" else f"{method} ({level})", *cells])
-    return Table(title, header, rows)
+        name = method if level == "clear" else f"{method} ({level})"
+        rows.append([name, *cells])
+        counts[name] = [(CATEGORY_TITLES[c], agg[(method, level, c)]["SR"]) for c in cats if (method, level, c) in agg]
+    return Table(title, header, rows, n_notes(counts))
+
+
+METRIC_NOTES = (
+    "SR: % of episodes with every goal condition met. GCR: % of all goal conditions met (summed).",
+    "SPL: success x expert steps / ego steps; the ego's pre-exploration counts, so SPL stays low.",
+)
+
+
+def summary_lines(rows: list[dict]) -> list[str]:
+    """A narrow summary of a run (under 100 columns): overall SR / SPL / GCR per method and instruction level,
+    with the episode count, then what the metrics mean. The wide per-category table is table.md's."""
+    agg = aggregate(rows)
+    keys = sorted({(k[0], k[1]) for k in agg})
+    table = [["method", "episodes", *METRICS]]
+    for k in keys:
+        cells = agg[(*k, "overall")]
+        table.append([k[0] if k[1] == "clear" else f"{k[0]} ({k[1]})", str(cells["SR"].episodes),
+                      *(cells[m].text() for m in METRICS)])
+    widths = [max(len(r[i]) for r in table) for i in range(len(table[0]))]
+    lines = ["  ".join(c.ljust(w) if i == 0 else c.rjust(w) for i, (c, w) in enumerate(zip(r, widths, strict=True)))
+             for r in table]
+    return lines + list(METRIC_NOTES)
 
 
 def table_markdown(agg) -> str:
@@ -129,14 +176,19 @@ def write_summary(rows: list[dict], out: Path) -> tuple[Path, Path, str]:
     """summary.csv (one line per method x level x category x metric) and table.md; returns them and the table."""
     agg = aggregate(rows)
     csv_path, md_path = out / "summary.csv", out / "table.md"
-    with csv_path.open("w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(["method", "instruction_level", "category", "metric", "value", "ci_low", "ci_high", "episodes"])
-        for (method, level, cat), cells in sorted(agg.items()):
-            for m, c in cells.items():
-                w.writerow([method, level, cat, m, f"{c.value:.4f}", f"{c.low:.4f}", f"{c.high:.4f}", c.episodes])
+    import io
+
+    from ..outputs import write_atomic
+
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    w.writerow(["method", "instruction_level", "category", "metric", "value", "ci_low", "ci_high", "episodes"])
+    for (method, level, cat), cells in sorted(agg.items()):
+        for m, c in cells.items():
+            w.writerow([method, level, cat, m, f"{c.value:.4f}", f"{c.low:.4f}", f"{c.high:.4f}", c.episodes])
+    write_atomic(csv_path, buf.getvalue())
     table = table_markdown(agg)
     errors = sum(bool(r.get("error")) for r in rows)
-    md_path.write_text(table + f"\n{len(rows)} episodes, {errors} errors. SR, SPL, GCR in percent; GCR summed over "
-                               "episodes; SPL counts exploration steps.\n")
+    write_atomic(md_path, table + f"\n{len(rows)} episodes, {errors} errors. SR, SPL, GCR in percent; GCR summed "
+                                  "over episodes; SPL counts exploration steps.\n")
     return csv_path, md_path, table

@@ -22,10 +22,12 @@ from collections.abc import Callable
 from pathlib import Path
 
 from ..errors import HitmemError
+from ..outputs import disk_error, is_disk_error, write_atomic
 from ..registry import method_episode
 from .episode import EpisodeResult
 from .executors import Executor, SerialExecutor, make_executor
 from .metrics import write_summary
+from .progress import Ticker, episode_label, phase, set_episode
 from .spec import LEVELS, TaskSpec, check_against_scene, load_task_file, resolve_tasks
 
 
@@ -66,6 +68,19 @@ def parse_sets(items: list[str]) -> dict:
             raise HitmemError(f"--set: '{item}' must be key=value")
         out[key.strip()] = yaml.load(value, Loader=YamlLoader) if value.strip() else ""
     return out
+
+
+def check_planner(name: str) -> None:
+    """An unknown planner, or the LLM planner without its endpoint and model, fails here in one line, before any
+    episode (each episode would otherwise become an error row)."""
+    from ..planning import PLANNERS, make_planner
+
+    PLANNERS.get(name)
+    if name == "llm":
+        try:
+            make_planner("llm")
+        except HitmemError as e:
+            raise HitmemError(f"--planner llm: {e}") from None
 
 
 def check_method_options(method: str, options: dict) -> None:
@@ -130,9 +145,11 @@ def _episode(method: str, task: TaskSpec, seed: int, level: str, options: dict) 
     from ..sim.env import DynaEnv
 
     fn = method_episode(method)
+    set_episode(episode_label(task.id, seed, level))
     try:
         env = _ENVS.get(task.scene)
         if env is None:
+            phase(f"building {task.scene}")
             while len(_ENVS) >= 2:  # bound the memory a long run holds: two scenes' environments
                 _ENVS.pop(next(iter(_ENVS))).close()
             env = _ENVS[task.scene] = DynaEnv(task.scene, render_rgb=False)
@@ -167,7 +184,7 @@ def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels
     episode_options = options if record is None else {**options, "record": Path(record).absolute()}
     done: dict[tuple, dict] = {}
     if path.exists() and resume:
-        old = json.loads((out / "config.json").read_text()) if (out / "config.json").exists() else {}
+        old = read_config(out)
         diff = [k for k in config if old.get(k) != config[k]]
         if diff:
             raise HitmemError(f"{out}/config.json: {diff[0]}: the run there was made with "
@@ -176,23 +193,53 @@ def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels
         done = {episode_key(r): r for r in read_rows(path, warn=progress)}
     elif path.exists() and not overwrite:
         raise HitmemError(f"{path}: exists; choose another --out, pass --resume or --overwrite")
+    try:
+        rows = _run_rows(method, tasks, out, path, config, done, seeds, levels, episode_options, runs_on, progress)
+    except OSError as e:  # a full disk or a folder that stopped taking writes: the rows on disk stay
+        if not is_disk_error(e):
+            raise
+        kept = len(read_rows(path, warn=lambda s: None)) if path.exists() else 0
+        raise disk_error(e, f"{kept} episode rows are kept in {path}; free space (or fix the folder) and run again "
+                            "with --resume", where=path) from None
+    _, _, table = write_summary(rows, out)
+    return rows, table
+
+
+def read_config(out: Path) -> dict:
+    """The ``config.json`` of a run folder ({} when there is none); a damaged one is a one-line error."""
+    where = Path(out) / "config.json"
+    if not where.exists():
+        return {}
+    try:
+        config = json.loads(where.read_text(errors="replace"))
+    except json.JSONDecodeError as e:
+        raise HitmemError(f"{where}: not valid JSON (line {e.lineno}): the run's options are unknown; choose "
+                          "another --out, or --overwrite to start it again") from None
+    if not isinstance(config, dict):
+        raise HitmemError(f"{where}: not a run config (a JSON object); choose another --out or --overwrite")
+    return config
+
+
+def _run_rows(method, tasks, out, path, config, done, seeds, levels, episode_options, runs_on, progress):
+    """The body of :func:`run` from the config onwards: returns every row, in key order."""
     out.mkdir(parents=True, exist_ok=True)
-    (out / "config.json").write_text(json.dumps({**config, "command": sys.argv}, indent=2))
+    write_atomic(out / "config.json", json.dumps({**config, "command": sys.argv}, indent=2), fsync=True)
 
     keys = [(t.id, s, lv) for t in tasks for s in range(seeds) for lv in levels]
     by_id = {t.id: t for t in tasks}
     wanted = set(keys)
     done = {k: r for k, r in done.items() if k in wanted}
     todo = [k for k in keys if k not in done]
-    ticker = _Progress(len(keys), len(done), progress)
+    ticker = Ticker(len(keys), len(done), progress)
     for r in done.values():
         ticker.count(r)
     if done:  # the kept rows, torn line gone, before anything new is appended
-        _write_atomic(path, [done[k] for k in keys if k in done])
+        _write_rows(path, [done[k] for k in keys if k in done])
     pending: dict[tuple, dict] = {}
     with path.open("a" if done else "w") as f:  # new rows in key order, each whole, flushed and fsynced
         nxt = 0
-        for row in _execute(method, [(by_id[k[0]], k[1], k[2]) for k in todo], episode_options, runs_on):
+        for row in _execute(method, [(by_id[k[0]], k[1], k[2]) for k in todo], episode_options, runs_on,
+                            progress):
             pending[episode_key(row)] = row
             ticker.done(row)
             while nxt < len(todo) and todo[nxt] in pending:
@@ -203,57 +250,22 @@ def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels
     pending.update(done)
     rows = [pending[k] for k in keys]
     if done and todo:  # a resumed run ends in key order too
-        _write_atomic(path, rows)
+        _write_rows(path, rows)
     for env in _ENVS.values():  # those the episodes run in this process opened
         env.close()
     _ENVS.clear()
-    _, _, table = write_summary(rows, out)
-    return rows, table
+    return rows
 
 
-def _write_atomic(path: Path, rows: list[dict]) -> None:
-    tmp = path.with_suffix(".jsonl.tmp")
-    with tmp.open("w") as f:
-        for r in rows:
-            f.write(json.dumps(r, sort_keys=True) + "\n")
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+def _write_rows(path: Path, rows: list[dict]) -> None:
+    write_atomic(path, "".join(json.dumps(r, sort_keys=True) + "\n" for r in rows), fsync=True)
 
 
-def _execute(method: str, jobs: list, options: dict, executor: Executor):
+def _execute(method: str, jobs: list, options: dict, executor: Executor, progress):
     """Yield finished rows, in any order: from the executor, or in this process for a single episode."""
     if len(jobs) <= 1:
         executor = SerialExecutor()
+    say = getattr(progress, "phase", None)
+    if jobs and say is not None:
+        say(f"starting {executor.describe(len(jobs))}")
     yield from executor.map(_episode, [(method, task, seed, level, options) for task, seed, level in jobs])
-
-
-class _Progress:
-    """One line per finished episode: n/N, verdict, steps, running SR, ETA."""
-
-    def __init__(self, total: int, resumed: int, echo: Callable[[str], None]):
-        import time
-
-        self.total, self.n, self.echo = total, resumed, echo
-        self.ok = 0
-        self.fresh = 0
-        self.t0 = time.perf_counter()
-        if resumed:
-            echo(f"resuming: {resumed} of {total} episodes already done")
-
-    def count(self, row: dict) -> None:
-        self.ok += bool(row["success"])
-
-    def done(self, row: dict) -> None:
-        import time
-
-        self.n += 1
-        self.fresh += 1
-        self.count(row)
-        el = time.perf_counter() - self.t0
-        eta = el / self.fresh * (self.total - self.n)
-        verdict = "ok  " if row["success"] else ("ERR " if row["error"] else "fail")
-        self.echo(f"[{self.n}/{self.total}] {verdict} {row['task']:<22} seed {row['seed']} "
-                  f"{row['instruction_level']:<6} steps {row['steps']:>4} (expert {row['expert_steps']}) "
-                  f"spl {row['spl']:.2f} | SR {100 * self.ok / self.n:.1f}% ETA {int(eta // 60)}m{int(eta % 60):02d}s"
-                  + (f" | {row['failure']}" if not row["success"] else ""))

@@ -30,8 +30,9 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field
 
 from ..errors import HitmemError
+from ..outputs import write_atomic
 from ..yamlio import read_yaml, validate_model
-from .metrics import METRICS, Table, cell
+from .metrics import METRICS, Table, cell, n_notes
 
 SUITE_ROOT = Path(__file__).resolve().parents[2] / "suites"
 
@@ -113,13 +114,14 @@ def run_suite(suite: Suite, out: Path, *, tasks: str | None = None, seeds: int =
               resume: bool = False, overwrite: bool = False, progress=print, executor: str = "auto",
               address: str | None = None) -> str:
     """Run every available variant; returns the suite table (markdown)."""
-    from .runner import check_method_options, load_tasks, run
+    from .runner import check_method_options, check_planner, load_tasks, run
 
     variants = [v for v in suite.variants if _available(v)]
     for v in suite.variants:
         if not _available(v):
             progress(f"skipping '{v.name}': set HITMEM_LLM_BASE_URL and HITMEM_LLM_MODEL to run it")
     for v in variants:
+        check_planner(v.planner)
         check_method_options(v.method_of(suite), v.options())
     tasks = suite.tasks if tasks is None else tasks  # an empty --tasks selects nothing, as in ``hitmem run``
     selected = load_tasks(tasks)
@@ -127,14 +129,14 @@ def run_suite(suite: Suite, out: Path, *, tasks: str | None = None, seeds: int =
     root.mkdir(parents=True, exist_ok=True)
     record = {"suite": suite.model_dump(), "tasks": tasks, "seeds": seeds,
               "variants": [{"name": v.name, "folder": v.slug} for v in variants]}
-    (root / "suite.json").write_text(json.dumps(record, indent=2))
+    write_atomic(root / "suite.json", json.dumps(record, indent=2))
     for i, v in enumerate(variants, 1):
         progress(f"--- [{i}/{len(variants)}] {v.name} -> {root / v.slug}")
         run(v.method_of(suite), selected, root / v.slug, seeds=seeds, levels=(v.instructions,), overwrite=overwrite,
             resume=resume, workers=workers, executor=executor, address=address, progress=progress,
             options=v.options())
     table = suite_table(root).markdown(with_title=True)
-    (root / "table.md").write_text(table)
+    write_atomic(root / "table.md", table)
     return table
 
 
@@ -159,11 +161,13 @@ def suite_table(root: Path) -> Table:
     g = suite.group_by
     groups = sorted({r[g] for rows in rows_by.values() for r in rows if g in r}) if g else []
     header = ["Variant"] + ([f"{g} {x} SR" for x in groups] if g else [*METRICS, "episodes"])
-    body = []
+    body, counts = [], {}
     for name, rows in rows_by.items():
         if g:
             cells = [cell([r for r in rows if r.get(g) == x], "SR") for x in groups]
             body.append([name, *(c.text() if c.episodes else "-" for c in cells)])
+            counts[name] = [(f"{g} {x}", c) for x, c in zip(groups, cells, strict=True)]
         else:
             body.append([name, *(cell(rows, m).text() if rows else "-" for m in METRICS), str(len(rows))])
-    return Table(suite.title or suite.name, header, body)
+            counts[name] = [("all", cell(rows, "SR"))]
+    return Table(suite.title or suite.name, header, body, n_notes(counts))

@@ -15,6 +15,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
+from ..outputs import write_atomic
 from .trace import EpisodeTrace, Tracer, relocation_sector
 from .video import EpisodeVideo, VideoWriter
 
@@ -81,8 +82,7 @@ class Recorder(Tracer):
         vw = self.video.writer
         trace = self.trace.to_json(result, video={"files": [str(p) for p in videos], "fps": vw.fps,
                                                   "scale": vw.scale, "frame_ticks": self.video.ticks})
-        self.trace_path.parent.mkdir(parents=True, exist_ok=True)
-        self.trace_path.write_text(json.dumps(trace, indent=1))
+        write_atomic(self.trace_path, json.dumps(trace, indent=1))
         return [*videos, self.trace_path]
 
 

@@ -93,9 +93,11 @@ class VideoWriter:
         """Write the files; returns their paths (none without frames)."""
         if not self.frames:
             return []
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.frames[0].save(self.path, save_all=True, append_images=self.frames[1:],
-                            duration=round(1000 / self.fps), loop=0)
+        from ..outputs import atomic_path
+
+        with atomic_path(self.path) as tmp:
+            self.frames[0].save(tmp, format="GIF", save_all=True, append_images=self.frames[1:],
+                                duration=round(1000 / self.fps), loop=0)
         paths = [self.path]
         if self._mp4 is not None:
             self._mp4.close()

@@ -613,9 +613,9 @@ def write_scene(category: str, seed: int, out: Path) -> Path:
     out = Path(out)
     if out.suffix not in (".yaml", ".yml"):
         raise SceneError(f"--out: '{out}' must be a .yaml file")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(scene_yaml(generate_scene(category, seed, name=out.stem)))
-    return out
+    from ..outputs import write_atomic
+
+    return write_atomic(out, scene_yaml(generate_scene(category, seed, name=out.stem)))
 
 
 __all__ = ["generate_scene", "scene_yaml", "write_scene", "ROOM_SIZE_M", "SLOTS"]

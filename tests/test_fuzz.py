@@ -17,7 +17,9 @@ import dataclasses
 import functools
 import io
 import json
+import os
 import shutil
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -555,6 +557,67 @@ def test_run_arguments_fail_cleanly_or_reach_the_runner_as_spelled(recorder, tmp
         assert c["options"]["params"] == dict(SETS[s] for s in sets)
         assert c["tasks"] and all(t.startswith("smoke_") for t in c["tasks"])
         assert c["out"] == tmp_path / "out" / (c["method"] if method == "all" else "")
+
+
+# where --out, --cache-dir and HITMEM_CACHE_DIR may point: (kind, valid); made under the test's tmp folder
+WRITE_PLACES = {"new folder": True, "missing parents": True, "existing folder": True, "existing file": False,
+          "under a file": False, "under /proc": False, "read-only folder": False}
+ENV_VALUES = {"MUJOCO_GL": (["egl", "osmesa", " EGL "], ["nonsense", "disable", "egl2"]),
+              "HITMEM_CACHE_MAX_GB": (["0", "4", "0.5"], ["lots", "-1", "nan", "inf", ""]),
+              "HITMEM_LLM_BASE_URL": (["http://127.0.0.1:9/v1", "https://x.example/v1"],
+                                      ["localhost:8000", "ftp://x", "http://"])}
+
+
+def _place(tmp_path: Path, kind: str, stack: contextlib.ExitStack) -> Path:
+    afile = tmp_path / "a_file"
+    afile.write_text("x")
+    if kind == "read-only folder":
+        ro = tmp_path / "ro"
+        ro.mkdir(exist_ok=True)
+        r = subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=64k", "tmpfs", str(ro)], capture_output=True)
+        if r.returncode != 0:  # not root: the permission bits do (root ignores them, so it mounts)
+            ro.chmod(0o555)
+            stack.callback(ro.chmod, 0o755)
+        else:
+            stack.callback(subprocess.run, ["umount", "-l", str(ro)], capture_output=True)
+        return ro / "x"
+    return {"new folder": tmp_path / "new", "missing parents": tmp_path / "a" / "b" / "c",
+            "existing folder": tmp_path, "existing file": afile, "under a file": afile / "x",
+            "under /proc": Path("/proc/hitmem_fuzz")}[kind]
+
+
+@fuzz(60)
+@given(data=st.data())
+def test_run_paths_and_environment_fail_first_or_reach_the_runner(recorder, tmp_path, data):
+    """Every --out, --cache-dir, HITMEM_CACHE_DIR and environment value: exit 0 with the run reaching the runner
+    when all are usable, else one line and exit 2 before the runner."""
+    recorder.calls.clear()
+    where = tmp_path / f"case{len(list(tmp_path.iterdir()))}"
+    where.mkdir()
+    valid = True
+    before = os.environ.get("HITMEM_CACHE_DIR")  # --cache-dir sets it in this process
+    with contextlib.ExitStack() as stack, pytest.MonkeyPatch.context() as monkeypatch:
+        stack.callback(os.environ.__setitem__, "HITMEM_CACHE_DIR", before)
+        out_kind = data.draw(st.sampled_from(sorted(WRITE_PLACES)), label="--out")
+        argv = ["run", "--tasks", "smoke_kitchen", "--out", str(_place(where, out_kind, stack))]
+        valid &= WRITE_PLACES[out_kind]
+        for flag in ("--cache-dir", "HITMEM_CACHE_DIR"):
+            if data.draw(st.booleans(), label=f"with {flag}"):
+                kind = data.draw(st.sampled_from(sorted(WRITE_PLACES)), label=flag)
+                place = str(_place(where, kind, stack))
+                valid &= WRITE_PLACES[kind]
+                if flag == "--cache-dir":
+                    argv += ["--cache-dir", place]
+                else:
+                    monkeypatch.setenv(flag, place)
+        for var, (good, bad) in ENV_VALUES.items():
+            if data.draw(st.booleans(), label=f"with {var}"):
+                ok = data.draw(st.booleans(), label=f"{var} valid")
+                monkeypatch.setenv(var, data.draw(st.sampled_from(good if ok else bad), label=var))
+                valid &= ok
+        code, _, err = _fuzz_cli(argv)
+    assert code == (0 if valid else 2), (argv, err)
+    assert bool(recorder.calls) == valid, (argv, err)
 
 
 def test_regression_bad_method_paths_and_noise_values(recorder, tmp_path):

@@ -34,8 +34,8 @@ from hitmem_cli.bench.executors import worker_init
 
 worker_init()  # as `hitmem run` (cli.main): the one-worker run is serial, in this process, on one thread
 
+from hitmem_cli.bench.methods import MEMORY_METHODS  # noqa: E402
 from hitmem_cli.bench.runner import load_tasks, run  # noqa: E402
-from hitmem_cli.registry import MEMORY_METHODS  # noqa: E402
 
 
 class PeakRSS:

@@ -198,10 +198,10 @@ def _run(display, method, tasks, out, seeds, instructions, overwrite, resume, wo
     from .agent import noise_config
     from .agent.cache import set_cache_dir
     from .bench.executors import make_executor
+    from .bench.methods import MEMORY_METHODS
     from .bench.runner import check_method_options, check_planner, load_tasks, parse_levels, parse_sets
     from .bench.runner import run as run_all
     from .outputs import check_out_dir
-    from .registry import MEMORY_METHODS
 
     check_out_dir(out)
     set_cache_dir(cache_dir, no_cache)  # before any episode: pool workers inherit the environment

@@ -8,7 +8,11 @@ folders, found recursively), it writes:
 - ``<suite>.{md,csv,tex}`` per ablation suite (rows: variants; the paper's Tables 3, 4, 6 and Fig. 5 data);
 - figures as PNG: ``table2_sr.png`` (SR per room category and method), ``<suite>.png`` (SR per variant, or SR
   against the suite's ``group_by`` field as curves: the decay-scale plot);
-- ``failures.md``: failure reasons per method, counted from the rows.
+- ``failures.md``: failure reasons per method, counted from the rows;
+- ``table2_paired.{md,csv,tex}`` and ``<suite>_paired.{md,csv,tex}``: paired differences over the shared
+  (task, seed, level) keys with 95% paired bootstrap intervals and exact McNemar p-values (``bench.paired``):
+  every pair of methods in Table 2 (the higher SR first), each variant of a suite against its first variant (the
+  ``full`` row), and which differences are separable at this n.
 
 Every figure carries a 95% bootstrap interval over seeds when there are several seeds (fixed bootstrap seed), and
 says its n: every table's footer gives the episodes behind each cell and the seeds, every figure's caption the
@@ -26,6 +30,7 @@ from collections import Counter
 from pathlib import Path
 
 from .bench.metrics import CATEGORIES, CATEGORY_TITLES, METRICS, Table, aggregate, cell, main_table
+from .bench.paired import paired, paired_table
 from .bench.runner import read_config, read_rows
 from .bench.suites import suite_rows, suite_table
 from .errors import HitmemError
@@ -243,11 +248,25 @@ def report(dirs: list[Path], out: Path, formats=FORMATS, notes: list[str] | None
         written += _write(main_table(aggregate(rows), title), out, "table2", formats)
         written.append(plot_table2(rows, out / "table2_sr.png"))
         written += _write(failure_table(rows), out, "failures", ("md",))
+        clear = {m: [r for r in rows if r["method"] == m and r["instruction_level"] == "clear"]
+                 for m in sorted({r["method"] for r in rows})}
+        order = sorted((m for m in clear if clear[m]), key=lambda m: -sum(r["success"] for r in clear[m]))
+        pairs = [p for i, a in enumerate(order) for b in order[i + 1:]
+                 if (p := paired(a, clear[a], b, clear[b])) is not None]
+        if pairs:
+            written += _write(paired_table("Paired differences between methods (Table 2, clear wording)", pairs),
+                              out, "table2_paired", formats)
     for root in suites:
         suite, _ = suite_rows(root)
         for folder in sorted({p.parent for p in root.glob("*/episodes.jsonl")}):
             read_run(folder, notes)
         written += _write(suite_table(root), out, suite.name, formats)
+        _, rows_by = suite_rows(root)
+        names = [n for n in rows_by if rows_by[n]]
+        pairs = [p for n in names[1:] if (p := paired(names[0], rows_by[names[0]], n, rows_by[n])) is not None]
+        if pairs:
+            written += _write(paired_table(f"{suite.title or suite.name}: each variant against {names[0]}", pairs),
+                              out, f"{suite.name}_paired", formats)
         written.append(plot_suite(root, out / f"{suite.name}.png"))
     return written
 

@@ -5,13 +5,14 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from hitmem_cli.agent import ExplorationCache, noise_config
+from hitmem_cli.bench.methods import method_episode
 from hitmem_cli.bench.runner import load_tasks, parse_sets, read_rows
 from hitmem_cli.bench.runner import run as run_all
 from hitmem_cli.errors import HitmemError
-from hitmem_cli.registry import method_episode
 from hitmem_cli.sim.env import DynaEnv
 
 PHASES = ("exploration", "navigation", "search", "manipulation")
@@ -201,3 +202,86 @@ def test_a_killed_run_resumes_without_losing_or_repeating_episodes(tmp_path):
     resumed = [_comparable(r) for r in read_rows(path)]
     assert resumed == [_comparable(r) for r in read_rows(clean / "episodes.jsonl")]
     assert len({(r["task"], r["seed"]) for r in resumed}) == 12
+
+
+class _Tracer:
+    """Records the ego's actions (name, success) during execution."""
+
+    def __init__(self):
+        self.actions = []
+
+    def __getattr__(self, name):  # every other hook: nothing to record
+        return lambda *a, **k: None
+
+    def on_step(self, action, info, phase):
+        self.actions.append((action.name, bool(info["success"])))
+
+
+def test_the_body_opens_what_opens_at_any_kind_of_place(tiny_scene, tmp_path):
+    """One body for every method: the same place (the closed cabinet holding the cup) named as a carrier (as
+    HitMem names furniture), as a remembered object or as a place to look from (as DynaMem names places) gets the
+    same manipulation: the cabinet is opened and the cup is picked. Before, only carrier candidates were opened."""
+    from hitmem_cli.agent import Controller
+    from hitmem_cli.bench.spec import parse_task
+    from hitmem_cli.methods.base import MemoryMethod, Search
+    from hitmem_cli.methods.retrieval import Candidate
+    from hitmem_cli.perception import NoiseConfig
+    from hitmem_cli.planning import make_planner
+    from hitmem_cli.sim.env import DynaEnv
+
+    task = parse_task({"benchmark_version": 1, "id": "tiny_pick_cup", "scene": "tiny_room", "category": "kitchen",
+                       "instructions": {"clear": "Pick up the cup.", "medium": "The cup, please.",
+                                        "vague": "I need something to drink from."},
+                       "subgoals": [["Pick", "Cup"]], "targets": {"Cup": "cup_1"},
+                       "external_agent": [{"trigger": {"at_step": 450}, "kind": "near_original", "object": "bowl_1",
+                                           "actions": [["GoToObject", "tv_1"]]}],  # after the task: never fires
+                       "goal": [{"object": "cup_1", "held": True}],
+                       "expert": [[["GoToObject", "cup_1"], ["PickupObject", "cup_1"]]], "expert_steps": 10},
+                      "tiny_pick_cup")
+    with DynaEnv(tiny_scene, render_rgb=False) as env:
+        env.reset()
+        # the test double reads ground truth to name the place (the controller under test does not)
+        x, y, z = env.world.position("cabinet_1")
+        lo, hi = np.array([x - 0.3, y - 0.25, 0.0]), np.array([x + 0.3, y + 0.25, max(0.4, 2 * z)])
+
+        class OnePlace(MemoryMethod):
+            name = "one_place"
+
+            def __init__(self, kind, label):
+                self.kind, self.label = kind, label
+
+            def observe(self, percept, phase):
+                pass
+
+            def search(self, category, *, kind="object", source=None, near=None):
+                cand = Candidate(kind=self.kind, node_id=1, label=self.label, position=(lo + hi) / 2,
+                                 bbox_min=lo, bbox_max=hi, score=1.0, stage="semantic")
+
+                class Once(Search):
+                    left, attempts = [cand], []
+
+                    def next(self):
+                        return self.left.pop() if self.left else None
+
+                    def report(self, c, found):
+                        self.attempts.append(c.attempt(found))
+
+                    def record(self):
+                        return {"attempts": self.attempts, "found": any(a["found"] for a in self.attempts),
+                                "relocation_started": False, "relocation_found": False}
+
+                return Once()
+
+            def stats(self):
+                return {}
+
+        manipulations = {}
+        for kind, label in (("carrier", "Cabinet"), ("place", "Cup"), ("object", "Cup")):
+            tracer = _Tracer()
+            row = Controller(env, task, OnePlace(kind, label), make_planner("oracle"), cache=None, tracer=tracer,
+                             noise=NoiseConfig.none(), max_steps=200).run()
+            moves = {"MoveAhead", "RotateLeft", "RotateRight", "LookUp", "LookDown", "GoToPosition", "Done"}
+            manipulations[kind] = [a for a in tracer.actions if a[0] not in moves]
+            assert row.success, (kind, row.failure, tracer.actions)
+    assert manipulations["carrier"][0] == ("OpenObject", True)
+    assert manipulations["place"] == manipulations["object"] == manipulations["carrier"], manipulations

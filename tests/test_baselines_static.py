@@ -15,7 +15,7 @@ import pytest
 import synthetic
 
 from hitmem_cli.errors import HitmemError
-from hitmem_cli.methods.conceptgraphs import ConceptGraphs, ConceptGraphsConfig
+from hitmem_cli.methods.conceptgraphs import ConceptGraphs, ConceptGraphsConfig, ConceptGraphsLive
 from hitmem_cli.methods.delta import Delta
 from hitmem_cli.perception.embeddings import get_encoder, label_text
 from hitmem_cli.perception.types import Detection, Percept
@@ -106,7 +106,7 @@ def test_cg_two_views_of_one_object_associate(enc):
 
 
 def test_cg_different_label_beside_stays_separate(enc):
-    cg = ConceptGraphs(enc)
+    cg = ConceptGraphsLive(enc)
     see(cg, enc, 1, [("Cup", cup(0, 0))])
     apple = det(cup(0.1, 0, s=0.1), emb(enc, "Apple"), "Apple")  # touching the cup: the boxes meet
     spatial, visual = cg.similarities([cg.detection_object(apple, 2)])
@@ -145,7 +145,7 @@ def test_cg_objects_seen_under_three_times_are_not_returned(enc):
 
 
 def test_cg_keeps_a_ghost_after_a_move(enc):
-    cg = ConceptGraphs(enc)
+    cg = ConceptGraphsLive(enc)  # even mapping every execution frame: the moved object is a second one
     tick = 0
     for _ in range(3):  # the cup on the table at A, seen 3 times
         tick += 1
@@ -198,10 +198,25 @@ def test_cg_periodic_merge_joins_overlapping_same_label_objects(enc):
     assert cg.stats()["objects_merged"] == 1 and apple in cg.objects
 
 
-def test_cg_maps_every_phase_and_answers_carrier_and_lookalike_queries(enc):
+def test_cg_is_frozen_after_exploration_and_the_live_variant_maps_every_phase(enc):
+    """The paper's static ConceptGraphs maps the pre-exploration only; conceptgraphs-live maps every frame."""
+    static, live = ConceptGraphs(enc), ConceptGraphsLive(enc)
+    assert (static.name, live.name) == ("conceptgraphs", "conceptgraphs-live")
+    assert not static.config.map_during_execution and live.config.map_during_execution
+    for cg in (static, live):
+        see(cg, enc, 1, [("DiningTable", table())])
+        for t, phase in ((2, "execute"), (3, "manipulate"), (4, "execute")):
+            see(cg, enc, t, [("DiningTable", table()), ("Cup", cup(0, 0))], phase=phase)
+    assert [o.label for o in static.objects] == ["DiningTable"] and static.frames == 1
+    assert static.counts["frames_not_mapped"] == 3 and static.search("Cup").next() is None
+    assert sorted(o.label for o in live.objects) == ["Cup", "DiningTable"] and live.frames == 4
+    assert ConceptGraphsLive(enc, {"map_during_execution": False}).config.map_during_execution is False
+
+
+def test_cg_answers_carrier_and_lookalike_queries(enc):
     cg = ConceptGraphs(enc)
-    for t, phase in enumerate(("explore", "execute", "manipulate"), 1):
-        see(cg, enc, t, [("DiningTable", table()), ("Cup", cup(0, 0))], phase=phase)
+    for t in (1, 2, 3):
+        see(cg, enc, t, [("DiningTable", table()), ("Cup", cup(0, 0))])
     c = cg.search("DiningTable", kind="carrier").next()
     assert c.kind == "carrier" and c.label == "DiningTable"
     # feature-based: a Mug query finds the cup (cos 0.81 >= min_sim), unlike DELTA's exact labels

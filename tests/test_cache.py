@@ -14,12 +14,12 @@ import pytest
 import hitmem_cli.agent.controller as controller_mod
 from hitmem_cli.agent import ExplorationCache
 from hitmem_cli.agent.cache import cache_dir, code_version, entries, source_hash
+from hitmem_cli.bench.methods import method_episode
 from hitmem_cli.bench.spec import Pose, check_against_scene, parse_task
 from hitmem_cli.cli import main
 from hitmem_cli.errors import HitmemError
 from hitmem_cli.perception import NoiseConfig
 from hitmem_cli.perception.types import Detection, Percept
-from hitmem_cli.registry import method_episode
 from hitmem_cli.sim.env import DynaEnv
 
 TASK = {

@@ -542,7 +542,7 @@ def test_run_arguments_fail_cleanly_or_reach_the_runner_as_spelled(recorder, tmp
         assert not recorder.calls
         return
     method = spelled.get("--method", "expert")
-    from hitmem_cli.registry import MEMORY_METHODS
+    from hitmem_cli.bench.methods import MEMORY_METHODS
 
     methods = sorted(MEMORY_METHODS) if method == "all" else [method]
     assert sorted(c["method"] for c in recorder.calls) == methods

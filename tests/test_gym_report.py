@@ -98,3 +98,36 @@ def test_ablate_runs_variants_and_report_builds_the_suite_table(tmp_path):
     files = report([tmp_path / "abl"], tmp_path / "rep")
     assert (tmp_path / "rep" / "mini.md").read_text().splitlines()[4].startswith("| full |")
     assert any(p.name == "mini.png" for p in files) and not any(p.name == "table2.md" for p in files)
+
+
+def test_paired_statistics_separate_a_clear_difference_and_not_noise():
+    from hitmem_cli.bench.paired import mcnemar_exact, paired, verdict
+
+    assert mcnemar_exact(0, 0) == 1.0
+    assert abs(mcnemar_exact(10, 0) - 2 * 0.5 ** 10) < 1e-12  # all ten discordant episodes one way
+    assert abs(mcnemar_exact(3, 2) - 1.0) < 1e-12
+
+    def rows(successes, seeds=3):
+        return [{"task": f"t{i}", "seed": s, "instruction_level": "clear", "success": bool(ok), "spl": 0.5 * ok,
+                 "goal_met": int(ok), "goal_total": 1} for i, ok in enumerate(successes) for s in range(seeds)]
+
+    strong, weak = rows([1] * 30 + [0] * 10), rows([1] * 10 + [0] * 30)
+    p = paired("A", strong, "B", weak)
+    assert p.keys == 120 and p.tasks == 40 and (p.a_only, p.b_only) == (60, 0)
+    assert p.diffs["SR"].value == 50.0 and p.diffs["SR"].low > 0 and p.sr_separable and verdict(p) == "A > B"
+    assert paired("B", weak, "A", strong).diffs["SR"].high < 0
+    # one task of forty flipped: within noise
+    near = rows([1] * 29 + [0] * 11)
+    q = paired("A", strong, "C", near)
+    assert q.diffs["SR"].value == 2.5 and not q.sr_separable and verdict(q) == "not separable at this n"
+    # only the shared keys count
+    assert paired("A", strong, "D", strong[:3]).keys == 3 and paired("A", strong, "E", []) is None
+
+
+def test_report_writes_paired_tables_for_methods_and_suites(tmp_path):
+    from hitmem_cli.report import report
+
+    files = report([DATA / "report_runs"], tmp_path)
+    text = (tmp_path / "table2_paired.md").read_text()
+    assert "| hitmem vs dynamem | 16 |" in text and "McNemar" in text
+    assert any(p.name == "table2_paired.tex" for p in files)

@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from hitmem_cli.agent import ExplorationCache
+from hitmem_cli.bench.methods import MEMORY_METHODS, method_episode
 from hitmem_cli.bench.runner import load_tasks
-from hitmem_cli.registry import MEMORY_METHODS, method_episode
 from hitmem_cli.sim.env import DynaEnv
 
 

@@ -1,6 +1,6 @@
 """The ego's body for memory methods: pre-exploration, perception, planning, finding, verifying, manipulating.
 
-``run_episode`` is what ``hitmem run`` calls for every memory method (``hitmem_cli.registry.MemoryMethodEpisode``):
+``run_episode`` is what ``hitmem run`` calls for every memory method (``hitmem_cli.bench.methods.MemoryMethodEpisode``):
 it builds the method from its class and options, and drives one episode with :class:`Controller`; with
 ``record`` (a folder) it also writes the episode's video and trace there (``hitmem_cli.inspect``).
 """

@@ -14,9 +14,12 @@ For one task it runs, in order:
 4. Each sub-goal: ask the method where the target is (``MemoryMethod.search``), walk to a pose that views each
    candidate (``GoToPosition`` on the ego's own map from pre-exploration), look, verify by perception (a detection
    with the target's label near the candidate), report to the method, and act on the target by a pixel of its
-   mask. At a carrier candidate the ego scans it (a second camera tilt for tall ones) and opens it when it opens
-   (closing it again when the target is not inside). A Pick that fails skips the Put of the same object; the rest
-   of the plan goes on.
+   mask. Whatever kind of place the method names (a carrier, a remembered object, a place to look from), the body
+   does the same there: a second camera tilt when the place is tall, and a look inside the containers that open
+   and are perceived at the place within reach (the carrier itself first when it opens), closing each again
+   when the target is not inside. Before, only carrier candidates were opened, so a method that names places
+   (DynaMem) never looked into a drawer; the body is now the same for every method. A Pick that fails skips
+   the Put of the same object; the rest of the plan goes on.
 5. ``Done`` and the verdict (ground truth, in ``bench.episode``), with the per-episode records: steps by phase
    (exploration, navigation, search, manipulation), relocation attempts and whether they found the target,
    visits to ghost entries (memory said the target was there and it was not), the planner's accuracy against the
@@ -69,7 +72,9 @@ class ControllerConfig:
     view_near_m. verify_radius_m: a detection of the target counts as "there" when its
     centroid is this close to the candidate's box. max_view_tries: standing cells tried per candidate when a
     GoToPosition fails. explore_max_steps: the pre-exploration budget. tall_m: carriers taller than this get a
-    second look at another camera tilt. open_to_search: open closed carriers that open when searching them.
+    second look at another camera tilt. open_to_search: open the containers that open at a visited place (any
+    candidate kind). max_open: at most this many containers opened per visit (nearest first, the candidate itself
+    first).
     """
 
     view_min_m: float = 0.25
@@ -81,6 +86,7 @@ class ControllerConfig:
     explore_max_steps: int = 200
     tall_m: float = 0.9
     open_to_search: bool = True
+    max_open: int = 2
     max_candidates: int = 40
 
 
@@ -306,50 +312,83 @@ class Controller:
 
     def _visit(self, cand: Candidate, category: str) -> Detection | None:
         """Go where ``cand`` can be seen and look; the target's detection in the current frame, or None. Kinds:
-        "object" (the target should be in the candidate's box), "carrier" (scanned, opened if it opens),
-        "place" (a location to look at: the target anywhere in view counts). When the candidate's place is not
-        in view from a pose (something in the way), the next pose is tried."""
+        "object" (the target should be in the candidate's box), "carrier" (the target in or on it), "place" (a
+        location to look at: the target anywhere in view counts). When the candidate's place is not in view from
+        a pose (something in the way), the next pose is tried. Then, for every kind alike, from the pose that saw
+        the place or the last one reached: a second tilt at a tall place and a look inside what opens there
+        (:meth:`_containers_at`)."""
         phase = "search" if cand.stage in ("trajectory", "affinity", "explore") else "navigation"
         lo, hi = np.asarray(cand.bbox_min, float), np.asarray(cand.bbox_max, float)
         r = self.cfg.verify_radius_m
+        arrived = False
         for pose in self._view_poses(lo, hi)[: self.cfg.max_view_tries]:
             if not self._go(pose, phase):
                 continue
-            det = self._visible(category) if cand.kind == "place" else self._visible(category, lo - r, hi + r)
-            if det is not None or cand.kind == "place":  # a place to look from: the target anywhere in view
+            arrived = True
+            anywhere = cand.kind == "place"  # a place to look from: the target anywhere in view
+            det = self._visible(category) if anywhere else self._visible(category, lo - r, hi + r)
+            if det is not None:
                 return det
-            if self._in_view(lo, hi, cand.label) if cand.kind == "carrier" else self._sees_point(cand.position):
+            if anywhere or (self._in_view(lo, hi, cand.label) if cand.kind == "carrier"
+                            else self._sees_point(cand.position)):
                 break
-        else:
+        if not arrived:
             return None
-        if cand.kind != "carrier":
-            return None
-        # a carrier: a second tilt for tall ones, and a look inside the ones that open
-        if hi[2] - lo[2] > self.cfg.tall_m:
+        # from the pose that saw the place (or the last one tried: a closed door may be what hides it)
+        if hi[2] - lo[2] > self.cfg.tall_m:  # a second tilt at a tall place
             h = self.obs.ego_pose[3]
             self._tilt(h + LOOK_STEP_DEG if h < 30 else h - LOOK_STEP_DEG, phase)
             det = self._visible(category, lo - r, hi + r)
             if det is not None:
                 return det
-        info = CATEGORIES.get(cand.label)
-        if self.cfg.open_to_search and info is not None and info.openable:
-            carrier = self._visible(cand.label, lo - r, hi + r)
-            if carrier is not None and self._act(self._pixel_action("OpenObject", carrier), "search")["success"]:
-                det = self._visible(category, lo - r, hi + r)
-                if det is None and self.obs.ego_pose[3] < 60:  # look down into it
-                    self._tilt(self.obs.ego_pose[3] + LOOK_STEP_DEG, "search")
-                    det = self._visible(category, lo - r, hi + r)
-                if det is None:  # and from close by, over its walls
-                    for pose in self._view_poses(lo, hi, close=True)[:1]:
-                        if self._go(pose, "search"):
-                            self._tilt(min(60.0, pose[3] + LOOK_STEP_DEG), "search")
-                            det = self._visible(category, lo - r, hi + r)
-                if det is None:
-                    carrier = self._visible(cand.label, lo - r, hi + r)
-                    if carrier is not None:
-                        self._act(self._pixel_action("CloseObject", carrier), "search")
+        if not self.cfg.open_to_search:
+            return None
+        for label, c_lo, c_hi in self._containers_at(cand, lo, hi)[: self.cfg.max_open]:
+            det = self._look_inside(label, c_lo, c_hi, category)
+            if det is not None:
                 return det
         return None
+
+    def _containers_at(self, cand: Candidate, lo: np.ndarray,
+                       hi: np.ndarray) -> list[tuple[str, np.ndarray, np.ndarray]]:
+        """The things that open perceived at the visited place, as (label, box lo, box hi): detections of an
+        openable category whose centroid lies in the candidate's box widened by ``verify_radius_m`` and that are
+        within reach, the candidate itself first when it is an openable carrier (its remembered box: the one it
+        was found by), the others nearest first (their perceived boxes). The same rule for every candidate kind."""
+        r = self.cfg.verify_radius_m
+        own = CATEGORIES.get(cand.label)
+        out = []
+        if cand.kind == "carrier" and own is not None and own.openable:
+            out.append((cand.label, lo, hi))
+        others = [d for d in (self.percept.detections if self.percept is not None else ())
+                  if (info := CATEGORIES.get(d.label)) is not None and info.openable
+                  and not (out and d.label == cand.label)
+                  and np.all(d.centroid >= lo - r) and np.all(d.centroid <= hi + r) and self._within_reach(d)]
+        for d in sorted(others, key=lambda d: (d.distance_m, -d.pixels)):
+            out.append((d.label, d.points.min(axis=0), d.points.max(axis=0)))
+        return out
+
+    def _look_inside(self, label: str, lo: np.ndarray, hi: np.ndarray, category: str) -> Detection | None:
+        """Open the ``label`` container in the box lo..hi, look in (from here, tilted down, then from close by
+        over its walls) and close it again when the target is not inside; the target's detection or None."""
+        r = self.cfg.verify_radius_m
+        container = self._visible(label, lo - r, hi + r)
+        if container is None or not self._act(self._pixel_action("OpenObject", container), "search")["success"]:
+            return None
+        det = self._visible(category, lo - r, hi + r)
+        if det is None and self.obs.ego_pose[3] < 60:  # look down into it
+            self._tilt(self.obs.ego_pose[3] + LOOK_STEP_DEG, "search")
+            det = self._visible(category, lo - r, hi + r)
+        if det is None:  # and from close by, over its walls
+            for pose in self._view_poses(lo, hi, close=True)[:1]:
+                if self._go(pose, "search"):
+                    self._tilt(min(60.0, pose[3] + LOOK_STEP_DEG), "search")
+                    det = self._visible(category, lo - r, hi + r)
+        if det is None:
+            container = self._visible(label, lo - r, hi + r)
+            if container is not None:
+                self._act(self._pixel_action("CloseObject", container), "search")
+        return det
 
     def _in_view(self, lo: np.ndarray, hi: np.ndarray, label: str) -> bool:
         """Whether this frame shows a detection of ``label`` (a carrier) in the place lo..hi."""

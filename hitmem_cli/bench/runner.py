@@ -23,9 +23,9 @@ from pathlib import Path
 
 from ..errors import HitmemError
 from ..outputs import disk_error, is_disk_error, write_atomic
-from ..registry import method_episode
 from .episode import EpisodeResult
 from .executors import Executor, SerialExecutor, make_executor
+from .methods import method_episode
 from .metrics import write_summary
 from .progress import Ticker, episode_label, phase, set_episode
 from .spec import LEVELS, TaskSpec, check_against_scene, load_task_file, resolve_tasks
@@ -85,7 +85,7 @@ def check_planner(name: str) -> None:
 
 def check_method_options(method: str, options: dict) -> None:
     """Fail early (one line) on an unknown method or a ``--set`` parameter the method does not have."""
-    from ..registry import MemoryMethodEpisode
+    from .methods import MemoryMethodEpisode
 
     fn = method_episode(method)
     if isinstance(fn, MemoryMethodEpisode):

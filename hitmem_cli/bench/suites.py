@@ -95,7 +95,7 @@ def load_suite(name_or_path: str) -> Suite:
 
 def _check_methods(suite: Suite, path: Path) -> None:
     """Every method the suite names is registered (or a "module:Class" path), checked before anything runs."""
-    from ..registry import method_episode
+    from .methods import method_episode
 
     fields = [("method", suite.method)] + [(f"variants[{i}].method", v.method) for i, v in enumerate(suite.variants)
                                            if v.method is not None]

@@ -28,8 +28,8 @@ def record_paths(out: Path, task: str, seed: int, level: str) -> tuple[Path, Pat
 
 def check_recordable(method: str, where: str) -> None:
     """Only memory methods run the controller that records; the expert (or an unknown name) is an error."""
+    from ..bench.methods import MemoryMethodEpisode, method_episode
     from ..errors import HitmemError
-    from ..registry import MemoryMethodEpisode, method_episode
 
     if not isinstance(method_episode(method), MemoryMethodEpisode):
         raise HitmemError(f"{where}: the {method} method is not recorded (only memory methods run the controller "

@@ -94,8 +94,8 @@ def _check_episode(cfg: dict, path: Path, task: str, seed: int, level: str) -> N
 
 def replay(run_dir: Path, task: str, *, seed: int = 0, level: str = "clear", out: Path | None = None) -> ReplayReport:
     """Re-run (task, seed, level) of the run in ``run_dir`` with recording into ``out`` (default ``run_dir``)."""
+    from ..bench.methods import method_episode
     from ..bench.runner import episode_key, load_tasks, read_rows
-    from ..registry import method_episode
     from ..sim.env import DynaEnv
     from . import check_recordable, record_paths
 

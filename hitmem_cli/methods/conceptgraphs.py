@@ -65,8 +65,17 @@ What is adapted, and why
    ordered by xy distance to the nearest queryable object whose cosine to the landmark's label is >=
    ``near_min_sim`` = 0.9 (``use_near=false`` switches this off). Object searches ignore ``near``, as HitMem's do.
    The search record keeps both.
-8. The map is updated on every frame of every phase ("explore", "execute", "manipulate"): ConceptGraphs is a
-   mapping system; the paper calls it static because it never removes anything.
+8. The map is built from the pre-exploration's frames and then frozen, as the paper runs it: "Static memory
+   approaches (DELTA and ConceptGraphs) lack effective memory update mechanisms and rely primarily on outdated
+   scene information despite environmental changes. [...] Their few successful cases occur only when object
+   displacement is minor and the moved object remains visible from its original memorized position" (Results,
+   Table 2), and "It constructs a static open-vocabulary 3D scene graph" (Baselines). The public pipeline maps a
+   recorded sequence offline (``conceptgraph/slam/cfslam_pipeline_batch.py``) and the query runs on the finished
+   map. So execution frames ("execute", "manipulate") are not mapped (``map_during_execution=false``); the shared
+   body still verifies at the remembered place by perception, which is how a target moved nearby is still found.
+   ``conceptgraphs-live`` (:class:`ConceptGraphsLive`) keeps mapping every frame of every phase, the behaviour of
+   this file before the protocols issue (a moved object is added where it is seen anew, only the ghost stays); it
+   is a registered method of its own, not part of ``--method all``, and its rows are an extra row of the report.
 9. A candidate's position is the mean of the object's points and its box the axis-aligned box of the points.
    Raw detections are not capped at ``obj_pcd_max_points`` (5000): perception's clouds are voxelised already.
 
@@ -125,6 +134,7 @@ class ConceptGraphsConfig:
     use_near: bool = True  # the landmark tie-break of carrier searches (docstring, 7)
     near_tie: float = 0.05  # carriers within this cosine of the best are ordered by distance to the landmark
     near_min_sim: float = 0.9  # an object is the landmark when its cosine to the landmark's label is this high
+    map_during_execution: bool = False  # the paper's static map (docstring, 8); true: conceptgraphs-live
 
     def __post_init__(self) -> None:
         if not self.downsample_voxel_size > 0 or not self.dbscan_eps > 0:
@@ -293,6 +303,9 @@ class ConceptGraphs(MemoryMethod):
         into.last_tick = max(into.last_tick, other.last_tick)
 
     def observe(self, percept: Percept, phase: str) -> None:
+        if phase != "explore" and not self.config.map_during_execution:
+            self.counts["frames_not_mapped"] += 1  # the map is frozen after pre-exploration (docstring, 8)
+            return
         t0 = time.perf_counter()
         self.frames += 1
         dets = [o for d in percept.detections if (o := self.detection_object(d, percept.tick)) is not None]
@@ -467,3 +480,13 @@ class ConceptGraphsSearch(Search):
         return {"target": self.category, "source": self.source, "near": self.near,
                 "attempts": [dict(a) for a in self.attempts], "found": self.done,
                 "relocation_started": False, "relocation_found": False}
+
+
+class ConceptGraphsLive(ConceptGraphs):
+    """ConceptGraphs mapping every frame of every phase (docstring, 8): ``map_during_execution`` defaults to true."""
+
+    name = "conceptgraphs-live"
+
+    def __init__(self, encoder, params: dict[str, Any] | None = None):
+        super().__init__(encoder, {"map_during_execution": True, **(params or {})})
+

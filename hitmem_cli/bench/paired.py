@@ -1,0 +1,127 @@
+"""Paired comparisons of two runs over the same episodes: is a difference in SR, SPL or GCR separable at this n?
+
+Two runs (two methods, or two variants of a suite) are compared only on the (task, seed, instruction level) keys
+both have, so every difference is within an episode, never between different tasks. For each metric:
+
+- the paired difference A - B, in percentage points, of the same figures the tables print (SR and SPL as means over
+  episodes, GCR summed over episodes before dividing);
+- a 95% paired bootstrap interval: tasks are resampled with replacement, each drawn task bringing all its keys
+  (its seeds and levels) from both runs together, so the correlation between a task's seeds counts against the
+  interval instead of narrowing it (``n_boot`` = 2000 draws, fixed seed: the same rows give the same interval);
+- for SR, the exact McNemar test on the discordant episodes (A succeeded and B failed: ``a_only``; the reverse:
+  ``b_only``): the two-sided binomial p-value of ``min(a_only, b_only)`` under Binomial(a_only + b_only, 1/2).
+
+A difference is called separable when its interval excludes 0 (and, for SR, McNemar's p < 0.05 as well); else it
+is "not separable at this n", which is a result, not a failure. Imports numpy and scipy only.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .metrics import METRICS, Table
+
+
+@dataclass(frozen=True)
+class Diff:
+    """A - B for one metric, in percentage points, with its 95% paired bootstrap interval."""
+
+    value: float
+    low: float
+    high: float
+
+    @property
+    def separable(self) -> bool:
+        return self.low > 0 or self.high < 0
+
+    def text(self) -> str:
+        return f"{self.value:+.2f} [{self.low:+.1f}, {self.high:+.1f}]"
+
+
+@dataclass(frozen=True)
+class Paired:
+    """The paired comparison of runs A and B (names) over ``keys`` shared episodes of ``tasks`` tasks."""
+
+    a: str
+    b: str
+    keys: int
+    tasks: int
+    diffs: dict[str, Diff]
+    a_only: int
+    b_only: int
+    p_mcnemar: float
+
+    @property
+    def sr_separable(self) -> bool:
+        return self.diffs["SR"].separable and self.p_mcnemar < 0.05
+
+
+def mcnemar_exact(a_only: int, b_only: int) -> float:
+    """Two-sided exact McNemar p-value from the discordant counts."""
+    from scipy.stats import binomtest
+
+    n = a_only + b_only
+    return 1.0 if n == 0 else float(binomtest(min(a_only, b_only), n, 0.5).pvalue)
+
+
+def _key(r: dict) -> tuple:
+    return r["task"], int(r["seed"]), r["instruction_level"]
+
+
+def _figures(ok: np.ndarray, spl: np.ndarray, met: np.ndarray, total: np.ndarray) -> np.ndarray:
+    """(..., 3): SR, SPL, GCR in percent along the last axis of episode arrays (..., n)."""
+    gcr = np.divide(met.sum(-1), total.sum(-1), out=np.zeros(met.shape[:-1]), where=total.sum(-1) > 0)
+    return 100.0 * np.stack([ok.mean(-1), spl.mean(-1), gcr], axis=-1)
+
+
+def paired(a_name: str, a_rows: list[dict], b_name: str, b_rows: list[dict], n_boot: int = 2000) -> Paired | None:
+    """A vs B over their shared keys; None when they share none."""
+    a = {_key(r): r for r in a_rows}
+    b = {_key(r): r for r in b_rows}
+    keys = sorted(a.keys() & b.keys())
+    if not keys:
+        return None
+
+    def arrays(rows: dict) -> tuple[np.ndarray, ...]:
+        return (np.array([float(rows[k]["success"]) for k in keys]), np.array([float(rows[k]["spl"]) for k in keys]),
+                np.array([float(rows[k]["goal_met"]) for k in keys]),
+                np.array([float(rows[k]["goal_total"]) for k in keys]))
+
+    xa, xb = arrays(a), arrays(b)
+    point = _figures(*xa) - _figures(*xb)
+    tasks = sorted({k[0] for k in keys})
+    members = [np.array([i for i, k in enumerate(keys) if k[0] == t]) for t in tasks]
+    rng = np.random.default_rng(0)
+    boot = np.empty((n_boot, 3))
+    for j in range(n_boot):
+        idx = np.concatenate([members[i] for i in rng.integers(0, len(tasks), len(tasks))])
+        boot[j] = _figures(*(x[idx] for x in xa)) - _figures(*(x[idx] for x in xb))
+    lo, hi = np.percentile(boot, 2.5, axis=0), np.percentile(boot, 97.5, axis=0)
+    diffs = {m: Diff(float(point[i]), float(lo[i]), float(hi[i])) for i, m in enumerate(METRICS)}
+    a_only = int(((xa[0] == 1) & (xb[0] == 0)).sum())
+    b_only = int(((xa[0] == 0) & (xb[0] == 1)).sum())
+    return Paired(a_name, b_name, len(keys), len(tasks), diffs, a_only, b_only, mcnemar_exact(a_only, b_only))
+
+
+def verdict(p: Paired) -> str:
+    """SR's reading: "A > B", "A < B" (separable), or "not separable at this n"."""
+    if not p.sr_separable:
+        return "not separable at this n"
+    return f"{p.a} {'>' if p.diffs['SR'].value > 0 else '<'} {p.b}"
+
+
+def paired_table(title: str, pairs: list[Paired]) -> Table:
+    """One row per comparison: the differences with their intervals, McNemar's counts and p, the verdict."""
+    header = ["A vs B", "episodes", *(f"Δ{m}" for m in METRICS), "A only / B only", "McNemar p", "SR verdict"]
+    rows = [[f"{p.a} vs {p.b}", str(p.keys), *(p.diffs[m].text() for m in METRICS), f"{p.a_only} / {p.b_only}",
+             f"{p.p_mcnemar:.3g}", verdict(p)] for p in pairs]
+    notes = ("Δ: A - B in percentage points over the episodes (task, seed, level) both runs have; [low, high]: 95% "
+             "paired bootstrap over tasks (a task's seeds and levels drawn together), 2000 draws.",
+             "McNemar: exact two-sided test on the episodes only A (or only B) solved. SR verdict: separable when "
+             "the interval excludes 0 and p < 0.05; otherwise not separable at this n.")
+    return Table(title, header, rows, notes)
+
+
+__all__ = ["Diff", "Paired", "mcnemar_exact", "paired", "paired_table", "verdict"]

@@ -247,8 +247,8 @@ def test_the_body_opens_what_opens_at_any_kind_of_place(tiny_scene, tmp_path):
         class OnePlace(MemoryMethod):
             name = "one_place"
 
-            def __init__(self, kind, label):
-                self.kind, self.label = kind, label
+            def __init__(self, kind, label, look_around=False):
+                self.kind, self.label, self.look = kind, label, look_around
 
             def observe(self, percept, phase):
                 pass
@@ -258,7 +258,7 @@ def test_the_body_opens_what_opens_at_any_kind_of_place(tiny_scene, tmp_path):
                                  bbox_min=lo, bbox_max=hi, score=1.0, stage="semantic")
 
                 class Once(Search):
-                    left, attempts = [cand], []
+                    left, attempts, look_around = [cand], [], self.look
 
                     def next(self):
                         return self.left.pop() if self.left else None
@@ -283,5 +283,10 @@ def test_the_body_opens_what_opens_at_any_kind_of_place(tiny_scene, tmp_path):
             moves = {"MoveAhead", "RotateLeft", "RotateRight", "LookUp", "LookDown", "GoToPosition", "Done"}
             manipulations[kind] = [a for a in tracer.actions if a[0] not in moves]
             assert row.success, (kind, row.failure, tracer.actions)
+        # a search that asks for a look-around (DynaMem's protocol) gets a turn in place before each query
+        tracer = _Tracer()
+        Controller(env, task, OnePlace("place", "Cup", look_around=True), make_planner("oracle"), cache=None,
+                   tracer=tracer, noise=NoiseConfig.none(), max_steps=200).run()
+        assert [a for a, _ in tracer.actions[:5]] == ["RotateLeft"] * 4 + ["GoToPosition"]
     assert manipulations["carrier"][0] == ("OpenObject", True)
     assert manipulations["place"] == manipulations["object"] == manipulations["carrier"], manipulations

@@ -203,6 +203,12 @@ def test_dynamem_lost_object_search_scores_edge_cells_by_recency(enc):
     s.report(c2, True)
     rec = s.record()
     assert rec["relocation_started"] and rec["relocation_found"] and rec["relocation_trigger"] == "no_candidate"
+    # stretch_ai robot_agent_dynamem.py: a look-around before each query, at most navigate(max_step=10) queries
+    assert s.look_around and not _floor_scene(enc, {"look_around": False}).search("Apple").look_around
+    s = _floor_scene(enc, {"max_queries": 3}).search("Apple")
+    for _ in range(3):
+        s.report(s.next(), False)
+    assert s.next() is None and len(s.record()["attempts"]) == 3
     # bounded: at most max_explore places per search
     s = _floor_scene(enc, {"max_explore": 2}).search("Apple")
     for _ in range(2):
@@ -213,8 +219,8 @@ def test_dynamem_lost_object_search_scores_edge_cells_by_recency(enc):
 # ------------------------------------------------------------------------------------------------ DovSG
 
 
-def _dovsg_with_apple(enc, views: int = 3) -> DovSG:
-    m = DovSG(enc)
+def _dovsg_with_apple(enc, views: int = 3, params: dict | None = None) -> DovSG:
+    m = DovSG(enc, params)
     for t in range(1, views + 1):
         m.observe(percept(t, [apple_face(enc, t)], forward_depth(box=APPLE_BOX)), "explore")
     return m
@@ -254,6 +260,28 @@ def test_dovsg_updates_only_after_manipulation(enc):
     assert m.search("Mug").next() is None
     m.observe(percept(4, [mug], mug_depth), "execute")
     assert m.search("Mug").next() is not None
+
+
+def test_dovsg_refreshes_its_map_with_the_views_where_it_arrives_to_act(enc):
+    """BJHYZJ/DovSG controller.py run_tasks: the views after "Go to" ground the next action. The frames before a
+    visit is reported update the map: the ghost there is deleted, a moved object seen there enters it."""
+    m = _dovsg_with_apple(enc)
+    s = m.search("Apple")
+    ghost = s.next()
+    mug = det(enc, "Mug", box_points([1.0, 0.4, 1.0], [1.1, 0.5, 1.1]))
+    for t in range(4, 12):  # the walk, then the place seen empty with a mug beside it: not used while walking
+        m.observe(percept(t, [mug], forward_depth(box=(1.0, 0.4, 0.5, 1.0, 1.1))), "execute")
+    assert m.stats()["objects_deleted"] == 0 and m.search("Mug").next() is None
+    s.report(ghost, False)  # the visit ends: the last arrival_frames frames update the map
+    st = m.stats()
+    assert st["frames_arrival"] == 5 and st["frames_ignored"] == 3 and st["updates"] == 1
+    assert st["objects_deleted"] == 1 and s.next() is None  # the ghost is gone, nothing else is an apple
+    assert m.search("Mug").next() is not None  # the mug seen there counts (2+ detections in an update)
+    off = _dovsg_with_apple(enc, params={"arrival_frames": 0})
+    off_search = off.search("Apple")
+    off.observe(percept(4, [], forward_depth()), "execute")
+    off_search.report(off_search.next(), False)
+    assert off.stats()["objects_deleted"] == 0  # arrival_frames=0: only manipulation updates, as before
 
 
 def test_dovsg_association_merges_views_and_separates_others(enc):

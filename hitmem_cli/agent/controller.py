@@ -282,6 +282,8 @@ class Controller:
                     in_view = True
                     return ""
             for _ in range(self.cfg.max_candidates):
+                if getattr(search, "look_around", False):  # asked for by its protocol (methods.base.Search)
+                    self._look_around()
                 cand = search.next()
                 if cand is None:
                     break
@@ -300,6 +302,11 @@ class Controller:
             entry = {"category": category, "kind": kind, "in_view": in_view, **search.record()}
             self.rec.searches.append(entry)
             self._trace("on_search", category, kind, entry, tried)
+
+    def _look_around(self) -> None:
+        """Turn in place through the four headings, back to the first; every view is perceived as always."""
+        for _ in range(4):
+            self._act(Action("RotateLeft"), "search")
 
     def _count_visit(self, cand: Candidate, found: bool) -> None:
         if cand.kind == "object" and not found:

@@ -37,7 +37,11 @@ PHASES = ("explore", "execute", "manipulate")
 
 
 class Search(abc.ABC):
-    """The search for one target, driven by the controller."""
+    """The search for one target, driven by the controller. ``look_around``: a method whose public code looks
+    around before each query (DynaMem) sets it; the body then turns in place through its four headings, each view
+    perceived, before every ``next()``."""
+
+    look_around: bool = False
 
     @abc.abstractmethod
     def next(self) -> Candidate | None:

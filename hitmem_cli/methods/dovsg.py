@@ -20,7 +20,16 @@ Kept from the public code
 * Query (``InstanceLocalizer.localize_AonB``): "A on B" takes the top-3 objects for A and the top-5 for B by
   cosine to the query features and returns the A whose centre is nearest any B's centre; plain "A" returns the best
   A.
-* Local update only after manipulation (``Controller.update_scene``): the new views' depth is compared with every
+* Local refresh where it goes to act, and after manipulation. The public loop (``dovsg/controller.py``,
+  ``Controller.run_tasks``) takes fresh views with ``get_align_observations`` after every step: the views taken on
+  arrival after "Go to" are what ``pick_up`` / ``place`` ground the manipulation on, and ``update_scene`` runs on
+  the views after "Pick up" / "Place" (the paper: memory "is refreshed only before manipulation actions, without
+  continuous updating during navigation"). Here the arrival views are the last ``arrival_frames`` = 5 execution
+  frames before the controller reports a visited candidate (the approach's end and the looks at the place: the
+  search's ``report`` is where "Go to" ends), applied as an update window when the visit is reported, so a ghost
+  there is deleted and an object moved nearby enters the map before the next candidate is chosen; the
+  manipulation frames update it too (below). Frames of the walk before that are not used.
+* The update (``Controller.update_scene``): the new views' depth is compared with every
   stored voxel projected into them; a voxel whose depth is smaller than the image's by more than the tolerance
   (the camera sees through where it was) is deleted, an object that lost more than 50% of its voxels is deleted,
   the new views' detections are associated, merged and filtered like the exploration's. Frames outside these
@@ -73,7 +82,7 @@ from __future__ import annotations
 
 import statistics
 import time
-from collections import Counter
+from collections import Counter, deque
 from dataclasses import dataclass
 from typing import Any
 
@@ -90,8 +99,8 @@ from hitmem_cli.perception.types import Detection, Percept
 
 _OFF = 1 << 20  # voxel index offset: 21 bits per axis
 _MASK = (1 << 21) - 1
-_COUNTS = ("frames_explore", "frames_update", "frames_ignored", "updates", "objects_merged", "objects_filtered",
-           "objects_deleted", "voxels_deleted")
+_COUNTS = ("frames_explore", "frames_update", "frames_arrival", "frames_ignored", "updates", "objects_merged",
+           "objects_filtered", "objects_deleted", "voxels_deleted")
 _WINDOWS = np.array([0, 1, 2, 4, 8, 16])  # half-sizes (pixels) of the min-filtered depth copies
 
 
@@ -193,6 +202,7 @@ class DovSGConfig:
     lateral_tol_m: float = 0.05  # update: ... over the whole window of this half-size around its pixel
     delete_rate: float = 0.5  # update: delete an object that lost more than this share of its voxels
     update_frames: int = 5  # "execute" frames after a manipulation that still update the map
+    arrival_frames: int = 5  # the frames before a visit is reported that refresh the map there (0: off)
     top_k_a: int = 3  # "A on B": top-k for A and for B
     top_k_b: int = 5
     min_sim: float = 0.7  # similarity floor for A and B (adaptation 3)
@@ -206,12 +216,12 @@ class DovSGConfig:
             raise ValueError("voxel_m and depth_tol_m must be > 0")
         if min(self.min_detections, self.min_detections_update, self.top_k_a, self.top_k_b) < 1:
             raise ValueError("min_detections, min_detections_update, top_k_a and top_k_b must be >= 1")
-        if self.update_frames < 0:
-            raise ValueError("update_frames must be >= 0")
+        if self.update_frames < 0 or self.arrival_frames < 0:
+            raise ValueError("update_frames and arrival_frames must be >= 0")
 
 
 class DovSG(MemoryMethod):
-    """DovSG: an object map from the pre-exploration, updated locally only around manipulations."""
+    """DovSG: an object map from the pre-exploration, updated locally where it arrives to act and after acting."""
 
     name = "dovsg"
 
@@ -229,6 +239,7 @@ class DovSG(MemoryMethod):
         self._text_cache: dict[str, np.ndarray] = {}
         self._ms: list[float] = []
         self._graph: dict[int, tuple[str, int | None]] | None = None
+        self._arrival: deque[Percept] = deque(maxlen=self.config.arrival_frames)  # the latest unused frames
 
     # ---- per frame -------------------------------------------------------------------------------------------
 
@@ -240,6 +251,7 @@ class DovSG(MemoryMethod):
         else:
             self.finish_exploration()
             if phase == "manipulate":
+                self._arrival.clear()
                 self._in_window, self._window = True, self.config.update_frames
                 self._update(percept)
             elif self._in_window and self._window > 0:
@@ -248,8 +260,24 @@ class DovSG(MemoryMethod):
                 if self._window == 0:
                     self._close_window()
             else:
+                if self._arrival.maxlen:
+                    self._arrival.append(percept)  # used if a visit is reported before it drops out
                 self.counts["frames_ignored"] += 1
                 return
+        self._ms.append((time.perf_counter() - t0) * 1000.0)
+
+    def refresh_at_arrival(self) -> None:
+        """The arrival views (docstring): the latest frames not used yet update the map as one window."""
+        if self._in_window or not self._arrival:
+            return
+        t0 = time.perf_counter()
+        self.finish_exploration()
+        for percept in self._arrival:
+            self.counts["frames_ignored"] -= 1
+            self.counts["frames_arrival"] += 1
+            self._update(percept)
+        self._arrival.clear()
+        self._close_window()
         self._ms.append((time.perf_counter() - t0) * 1000.0)
 
     def finish_exploration(self) -> None:
@@ -540,6 +568,7 @@ class DovSGSearch(Search):
     def report(self, candidate: Candidate, found: bool) -> None:
         if self.done:
             raise RuntimeError("the search is over (the target was found)")
+        self.method.refresh_at_arrival()  # where "Go to" ends: the views there update the local map
         self.attempts.append(candidate.attempt(found))
         self.tried.add(int(candidate.node_id))
         self.done = bool(found)

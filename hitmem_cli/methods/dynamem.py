@@ -57,10 +57,17 @@ Adapted, and why
    the rounded score are broken by the distance to the ego's current position (their code measures to the map
    origin, which looks accidental; REFERENCE.md says "the best, nearest"), then by cell coordinates; t_now is the
    current tick (their code takes the newest history among the candidates).
-7. Termination. Their loop repeats until the object is found; ours stops after ``max_explore`` = 20 places per
-   search, and a place already tried excludes the candidate cells within ``explore_exclude_m`` = 0.5 m (cells that
-   can never be seen, e.g. under furniture, would otherwise be chosen forever). The controller's 500-step limit
-   applies as to every method.
+7. The query loop, as stretch_ai's ``RobotAgent`` (``src/stretch/agent/robot_agent_dynamem.py``, read at commit
+   8d52166b) runs it: ``navigate(text, max_step=10)`` calls ``execute_action`` at most 10 times, and each
+   ``execute_action`` first does a ``look_around`` (four head pans at tilt -0.6, the map updated after each), then
+   the query (``process_text``: the memory, else an exploration point), then moves. Here every ``next()`` is one
+   such query: the search asks the shared body for a look-around first (``Search.look_around``: the ego turns in
+   place through its four headings, every view perceived and handed to every method's memory as usual; 4 steps),
+   and answers at most ``max_queries`` = 10 times per target (``look_around=false`` and a larger ``max_queries``
+   give the loop of this file before the protocols issue). Besides, ours stops after ``max_explore`` = 20 places
+   per search (kept, now looser than the 10 queries), and a place already tried excludes the candidate cells
+   within ``explore_exclude_m`` = 0.5 m (cells that can never be seen, e.g. under furniture, would otherwise be
+   chosen forever). The controller's 500-step limit applies as to every method.
 8. Every query runs the same pipeline: the memory first (re-read on every ``next()``, so an object seen while
    exploring is taken at once), then exploration places (kind "place", stage "explore"; a box of +-0.25 m around
    (x, y, 0.5)). ``source`` and ``near`` are not used: DynaMem has no object relations.
@@ -426,6 +433,8 @@ class DynaMemConfig:
     place_half_m: float = 0.25
     explore_exclude_m: float = 0.5  # candidate cells this close to a place already tried are skipped
     max_explore: int = 20  # exploration places per search
+    max_queries: int = 10  # answers per search: navigate(max_step=10) (docstring, 7)
+    look_around: bool = True  # a turn in place before each query: execute_action's look_around (docstring, 7)
 
     def __post_init__(self):
         for name in ("voxel_m", "cell_m", "max_depth_m", "remove_max_depth_m", "remove_radius_m", "place_half_m"):
@@ -435,8 +444,8 @@ class DynaMemConfig:
             raise ValueError("min_depth_m must be in [0, max_depth_m)")
         if min(self.depth_stride, self.history_filter, self.cluster_max_voxels, self.feature_slots) < 1:
             raise ValueError("depth_stride, history_filter, cluster_max_voxels and feature_slots must be >= 1")
-        if self.max_explore < 0:
-            raise ValueError("max_explore must be >= 0")
+        if self.max_explore < 0 or self.max_queries < 0:
+            raise ValueError("max_explore and max_queries must be >= 0")
 
 
 class DynaMem(MemoryMethod):
@@ -723,9 +732,10 @@ class DynaMemSearch(Search):
         self.relocation_trigger: str | None = None
         self.relocation_found = False
         self.done = False
+        self.look_around = cfg.look_around  # the body turns in place before each next() (docstring, 7)
 
     def next(self) -> Candidate | None:
-        if self.done:
+        if self.done or len(self.attempts) >= self.method.config.max_queries:
             return None
         m = self.method
         c = m.object_candidate(self.query, self.category, self.kind, self.min_sim, self.tried_boxes)

@@ -262,10 +262,20 @@ def test_displacement_vector_none_cases(enc):
     mem = trajectory_memory(enc, [(0.0, 0.0), (2.0, 0.0)])
     assert displacement_vector(mem, np.array([2.0, 0.0])) is None  # nothing after the closest point
     assert displacement_vector(mem, None) is None
-    # no decay (lambda = 0): every weight A(c+m) - A(c) is 0
+
+
+
+def test_without_decay_the_trajectory_is_ordered_by_time(enc):
+    """lambda = 0 (the "w/o decay" ablation) keeps the trajectory stage: the weights are the time differences,
+    Eq. 1's lambda -> 0 limit, so D points the way the agent went (before: every weight 0, D None)."""
     mem = new_memory(enc, lambda_base=0.0)
     mem.update(percept(10, agents=walk([(0.0, 0.0), (2.0, 0.0)], 1)))
-    assert displacement_vector(mem, np.zeros(3)) is None
+    assert angle_deg(displacement_vector(mem, np.zeros(3)), np.array([1.0, 0.0])) < 1e-6
+    turn = new_memory(enc, lambda_base=0.0)
+    turn.update(percept(20, agents=walk([(0.0, 0.0), (0.0, 1.0), (3.0, 1.0)], 1)))
+    decayed = trajectory_memory(enc, [(0.0, 0.0), (0.0, 1.0), (3.0, 1.0)])
+    d0, d1 = displacement_vector(turn, np.zeros(2), k=8), displacement_vector(decayed, np.zeros(2), k=8)
+    assert d0[0] > d0[1] > 0 and angle_deg(d0, d1) < 10  # later steps weigh more, as with decay
 
 
 # ---------------------------------------------------------------- sector (Eq. 2) and class affinity (Eq. 3)

@@ -63,8 +63,12 @@ Adaptations (each a deliberate choice; defaults in ``RetrievalConfig``)
    Sign: A grows with recency, so A(c+m) - A(c) > 0 and D points the way the agent walked *after* passing the
    object's last position (later segments weigh more: the stable trend, not the first step). Points are compared
    in xy (the agent moves on the floor). Exact ties of the closest point: the latest sighting (the last visit).
-   Consequence to know: with lambda = 0 (the "w/o decay" ablation) every weight is 0, D is None and relocation
-   degrades to affinity order over all carriers, which is what Eq. 1 implies.
+   With lambda = 0 (the "w/o decay" ablation) every A is 1 and every weight A(c+m) - A(c) is 0. The trajectory is
+   then ordered by its time stamps instead: w_m = t(c+m) - t(c), the lambda -> 0 limit of Eq. 1's weights up to a
+   positive factor (A(c+m) - A(c) ~ lambda A (t(c+m) - t(c))), so D keeps its direction and the trajectory stage
+   stays on. The paper's "w/o decay" loses the decay ("stale and fresh observations weigh the same": the
+   activeness term of S and the ghost down-weighting), not the trajectory. Before the protocols issue D was None
+   there and relocation degraded to affinity order over all carriers.
 7. ``k_next`` = 8: the agent moves MOVE_STEP_M = 0.25 m per tick, so 8 consecutive sightings are ~2 m of walk
    after the interaction point: long enough to average out the turn away from the carrier, short enough that a
    later bend of the path towards another room does not dominate (the paper gives no value).
@@ -292,8 +296,9 @@ def displacement_vector(memory: HierarchicalMemory, pos_last: np.ndarray | None,
 
     c = argmin_i ||T[i] - pos_last|| (xy; exact ties: the latest); D = sum_{m=1..k} [A(c+m) - A(c)]
     [pos(c+m) - pos(c+m-1)] over the points that exist after c, with A evaluated at the tick of the last point
-    used (same direction as at ``now``, no underflow; docstring, 6). None when pos_last is None, the trajectory has
-    fewer than 2 points, nothing follows c, or |D| ~ 0 (e.g. lambda = 0).
+    used (same direction as at ``now``, no underflow; docstring, 6); with lambda = 0 the weights are the time
+    differences t(c+m) - t(c) (docstring, 6). None when pos_last is None, the trajectory has fewer than 2 points,
+    nothing follows c, or |D| ~ 0.
     """
     if pos_last is None:
         return None
@@ -306,8 +311,11 @@ def displacement_vector(memory: HierarchicalMemory, pos_last: np.ndarray | None,
     end = min(len(ticks) - 1, c + int(k))
     if end <= c:
         return None
-    act = memory.trajectory_activeness(t=float(ticks[end]))
-    w = act[c + 1: end + 1] - act[c]
+    if memory.config.lambda_base > 0:
+        act = memory.trajectory_activeness(t=float(ticks[end]))
+        w = act[c + 1: end + 1] - act[c]
+    else:  # no decay: ordered by time, Eq. 1's lambda -> 0 limit
+        w = np.asarray(ticks[c + 1: end + 1], dtype=np.float64) - float(ticks[c])
     seg = pos[c + 1: end + 1, :2] - pos[c:end, :2]
     D = (w[:, None] * seg).sum(axis=0)
     if not float(np.linalg.norm(D)) > _EPS_D:

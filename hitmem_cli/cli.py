@@ -247,7 +247,8 @@ def replay(run_dir: Annotated[Path, typer.Argument(help="a run folder (config.js
 @app.command("ablate")
 def ablate(suite: Annotated[str, typer.Argument(help="components, tracking, decay-scale, descriptions, or a YAML")],
            tasks: Annotated[str | None, typer.Option(help="replace the suite's task selector")] = None,
-           seeds: Annotated[int, typer.Option(min=1, help="seeds per task")] = 1,
+           seeds: Annotated[int, typer.Option(min=1, help="seeds per task (3: the paired intervals need them)")]
+           = 3,
            out: Annotated[Path, typer.Option(help="OUT/<suite>/<variant>/ run folders")] = Path("runs/ablate"),
            workers: Workers = 0, executor: ExecutorName = "auto", address: RayAddress = None,
            resume: Annotated[bool, typer.Option(help="keep finished episodes, run the rest")] = False,

@@ -1,15 +1,14 @@
-# Paper Table 3: the contribution of HitMem's components. Each variant is a set of hitmem parameter overrides; what
-# each turns off, and what stays on:
-# - w/o hierarchical structure (hierarchy: false): the named-carrier filter of the semantic query is off (the query
-#   no longer restricts to the carrier the instruction names). Still on: the carrier-first traversal, the
-#   carrier-based relocation list. (The paper's form, a flat query over all nodes with no carrier-based relocation,
-#   is not built yet: issue 18, item 5.)
+# Paper Table 3: the contribution of HitMem's components. Each variant is a set of hitmem parameter overrides that
+# turns off one mechanism (methods/retrieval.py, adaptation 12; tests/test_retrieval.py checks each):
+# - w/o hierarchical structure (hierarchy: false): a flat memory. One semantic pass over every node (no
+#   named-carrier filter, no carriers-then-children traversal); relocation ranks every node as a place to look
+#   from, not just carriers. Still on: decay, the trajectory sector, class affinity.
 # - w/o decay (lambda_base: 0): activeness is constant (the recency term of S and the ghost down-weighting are
-#   gone); the trajectory stage stays on, ordered by the sightings' time stamps (methods/retrieval.py, adaptation
-#   6). Still on: trajectory, sector, class affinity.
-# - w/o retrieval strategy and decay (lambda_base: 0, affinity: false, trajectory: false): no decay, no trajectory
-#   sector, no affinity order: after a conflict the remaining carriers nearest first. (The paper's form, blind
-#   global exploration until found or out of steps, is not built yet: issue 18, item 5.)
+#   gone). Still on: the hierarchy, the trajectory sector (ordered by the sightings' time stamps, Eq. 1's
+#   lambda -> 0 limit), class affinity.
+# - w/o retrieval strategy and decay (lambda_base: 0, blind_search: true): after a conflict, blind search: the
+#   memory's places in a fixed pseudo-random order, each once, until found or out of steps (the paper's "blind
+#   global search"). Still on: the hierarchy and the first semantic lookup.
 name: components
 title: "Component ablation (paper Table 3)"
 method: hitmem
@@ -18,4 +17,4 @@ variants:
   - {name: full}
   - {name: w/o hierarchical structure, set: {hierarchy: false}}
   - {name: w/o decay, set: {lambda_base: 0.0}}
-  - {name: w/o retrieval strategy and decay, set: {lambda_base: 0.0, affinity: false, trajectory: false}}
+  - {name: w/o retrieval strategy and decay, set: {lambda_base: 0.0, blind_search: true}}

@@ -73,8 +73,9 @@ def test_set_params_route_and_reject(smoke, kitchen_env):
     from hitmem_cli.methods.hitmem import HitMem, split_params
     from hitmem_cli.perception import get_encoder
 
-    mem, ret, other = split_params({"lambda_base": 0.05, "alpha1": 2.0, "hierarchy": False}, extra=("hierarchy",))
-    assert mem == {"lambda_base": 0.05} and ret == {"alpha1": 2.0} and other == {"hierarchy": False}
+    mem, ret, other = split_params({"lambda_base": 0.05, "alpha1": 2.0, "hierarchy": False, "flag": True},
+                                   extra=("flag",))
+    assert mem == {"lambda_base": 0.05} and ret == {"alpha1": 2.0, "hierarchy": False} and other == {"flag": True}
     with pytest.raises(HitmemError, match="unknown parameter 'lamda_base'"):
         HitMem(get_encoder(), {"lamda_base": 0.05})
     for bad, needle in (({"lambda_base": "abc"}, "'lambda_base' for hitmem must be a number, got 'abc'"),

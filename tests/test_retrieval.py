@@ -530,3 +530,42 @@ def test_importing_retrieval_loads_no_sim():
             "print(','.join(m for m in sys.modules if m.startswith('hitmem_cli.sim')))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=True)
     assert out.stdout.strip() == ""
+
+
+# ---------------------------------------------------------------- the components ablation: one mechanism off each
+
+
+def test_components_ablation_variants_turn_off_one_mechanism_each(enc):
+    """w/o hierarchy: a flat memory (every node a place, no named-carrier filter), trajectory and affinity still
+    on; w/o decay: constant activeness, the trajectory sector still on; blind search: no sector, no affinity."""
+    mem = living_room(enc)
+    book = by_label(mem, "Book")[0]
+    full = relocation_candidates(mem, "Book", pos_last=book.position, encoder=enc)
+    assert {c.kind for c in full} == {"carrier"} and full[0].stage == "trajectory"
+    flat_cfg = RetrievalConfig(hierarchy=False)
+    flat = relocation_candidates(mem, "Book", pos_last=book.position, encoder=enc, config=flat_cfg)
+    assert {c.kind for c in flat} == {"place"} and len(flat) == len(mem)  # every node, not just the 4 carriers
+    assert {"trajectory", "explore"} == {c.stage for c in flat}  # the sector and the affinity order still apply
+    assert {c.label for c in flat} >= {"Apple", "Cup", "DiningTable", "Shelf"}
+    # the flat query ignores the named carrier: a cup named "on the sofa" is still the cup on the table
+    sofa_emb = emb(enc, "Sofa")
+    assert semantic_query(mem, emb(enc, "Cup"), carrier_emb=sofa_emb, config=flat_cfg)[0].label == "Cup"
+    # blind search: the memory's places in a fixed order that ignores the trajectory and the affinity
+    blind_cfg = RetrievalConfig(blind_search=True)
+    blind = relocation_candidates(mem, "Book", pos_last=book.position, encoder=enc, config=blind_cfg)
+    again = relocation_candidates(mem, "Book", pos_last=None, encoder=enc, config=blind_cfg)
+    assert [c.node_id for c in blind] == [c.node_id for c in again]  # no use of where the target was
+    assert {c.kind for c in blind} == {"place"} and {c.stage for c in blind} == {"explore"}
+    assert [c.node_id for c in blind] != sorted(c.node_id for c in blind)  # not simply by id
+    one_less = relocation_candidates(mem, "Book", pos_last=None, encoder=enc, config=blind_cfg,
+                                     exclude=[blind[0].node_id])
+    assert [c.node_id for c in one_less] == [c.node_id for c in blind[1:]]  # each place once
+    # w/o decay: every node equally active, and the trajectory still gives the sector
+    nodecay = new_memory(enc, lambda_base=0.0)
+    see(nodecay, enc, 1, [("DiningTable", furniture(0, 0, 1.2, 0.8, 0.75)), ("Book", item(0.2, 0.0, 0.75)),
+                          ("Shelf", furniture(3.0, 0.0, 0.9, 0.35, 1.2))])
+    see(nodecay, enc, 30, agents=walk([(-2.0, -1.0), (0.2, -0.6), (2.0, -0.6)], 10))
+    assert set(np.round(nodecay.activeness_many([n.id for n in nodecay]), 9)) == {1.0}
+    b = by_label(nodecay, "Book")[0]
+    cands = relocation_candidates(nodecay, "Book", pos_last=b.position, encoder=enc)
+    assert cands[0].stage == "trajectory" and cands[0].label == "Shelf"  # east, the way the human went

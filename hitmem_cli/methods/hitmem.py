@@ -9,8 +9,8 @@ the equally similar ones.
 
 Parameters (``--set key=value``) go to the memory (:class:`~hitmem_cli.memory.MemoryConfig`: theta_sem,
 lambda_base, theta_sup, sigma_fwd, ...), to retrieval (:class:`~hitmem_cli.methods.retrieval.RetrievalConfig`:
-alpha1, alpha2, theta_target, k_next, theta_R, ...) or to this class (``hierarchy``: the hierarchical filter on
-or off, for the components ablation). ``split_params`` routes them and rejects unknown keys.
+alpha1, alpha2, theta_target, k_next, theta_R, ..., and the components ablation's ``hierarchy`` and
+``blind_search``: retrieval adaptation 12). ``split_params`` routes them and rejects unknown keys.
 """
 
 from __future__ import annotations
@@ -126,7 +126,7 @@ class HitMem(MemoryMethod):
     name = "hitmem"
 
     def __init__(self, encoder, params: dict[str, Any] | None = None):
-        mem, ret, other = split_params(dict(params or {}), extra=("hierarchy",))
+        mem, ret, _ = split_params(dict(params or {}))
         self.encoder = encoder
         mem.setdefault("theta_sem", THETA_SEM)
         try:
@@ -135,7 +135,7 @@ class HitMem(MemoryMethod):
             self.retrieval = RetrievalConfig(**ret)
         except ValueError as e:
             raise HitmemError(f"--set: hitmem: {e}") from None
-        self.hierarchy = bool(other.get("hierarchy", True))
+        self.hierarchy = self.retrieval.hierarchy
         self._update_ms: list[float] = []
 
     def observe(self, percept: Percept, phase: str) -> None:

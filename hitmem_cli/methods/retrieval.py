@@ -91,6 +91,17 @@ Adaptations (each a deliberate choice; defaults in ``RetrievalConfig``)
     which relocation began) wins over the rest of the relocation list; stale semantic candidates that were not
     tried (verify_all_top=False) are not revisited.
 
+12. The components ablation (paper Table 3), one mechanism off per variant. ``hierarchy=False`` ("w/o
+    hierarchical structure"): the memory is read as a flat set of nodes: one semantic pass over every node (no
+    named-carrier filter, no carriers-then-children traversal, carriers scored beside objects with ``min_sim``),
+    and relocation ranks every node, not just carriers, by the same trajectory sector and affinity, each visited
+    as a "place" (the target anywhere in view; the body still opens what opens there). ``blind_search=True`` (with
+    ``lambda_base=0``: "w/o retrieval strategy and decay", the paper's "blind global search" whose "ineffective
+    wandering exhausts the step limit"): after a conflict, no trajectory, sector or affinity: the places of the
+    memory's nodes in a fixed pseudo-random order (a multiplicative hash of the node id), each once, until found or
+    out of steps. Not the frontier explorer: after the standard pre-exploration it has little left to explore and
+    returns at once, which would make the blind search shorter than the strategy it stands in for.
+
 Imports: ``hitmem_cli.memory``, ``hitmem_cli.perception.embeddings`` (phrasing, affinity template, encoder type),
 ``hitmem_cli.vocabulary``, numpy. Never ``hitmem_cli.sim`` (the honesty rule; a test enforces it).
 """
@@ -113,6 +124,7 @@ from hitmem_cli.vocabulary import CARRIED_CATEGORIES
 
 KIND_OBJECT = "object"
 KIND_CARRIER = "carrier"
+KIND_PLACE = "place"
 STAGE_SEMANTIC = "semantic"
 STAGE_TRAJECTORY = "trajectory"
 STAGE_AFFINITY = "affinity"
@@ -142,6 +154,11 @@ class RetrievalConfig:
     # both False is "w/o retrieval strategy": after a conflict, the carriers nearest the last known position first
     affinity: bool = True
     trajectory: bool = True
+    # the components ablation (paper Table 3; adaptation 12): hierarchy=False is a flat memory (one query over all
+    # nodes, no named-carrier filter, every node a place to relocate to); blind_search=True replaces relocation by
+    # blind wandering over the memory's places
+    hierarchy: bool = True
+    blind_search: bool = False
 
     def __post_init__(self) -> None:
         if self.top_k < 1:
@@ -274,6 +291,9 @@ def semantic_query(memory: HierarchicalMemory, query_emb: np.ndarray, *, config:
     rate = memory.carried_rate()
     rows = memory.feature_rows()
     sim = rows.dots(q)
+    if not config.hierarchy:  # a flat memory: every node in one pass (docstring, 12)
+        sel = rows.select()
+        return _score(memory, rows.ids[sel], sim[sel], rows.last[sel], config, excl, config.min_sim, rate)
     if carrier_emb is not None:
         kids = [k.id for c, _ in named_carriers(memory, carrier_emb, config=config) for k in memory.children(c.id)]
         sel = rows.rows_of(kids)
@@ -384,14 +404,15 @@ def softmax(a: Sequence[float] | np.ndarray, temperature: float = 1.0) -> np.nda
     return z / z.sum()
 
 
-def _ranked(nodes: list[Node], aff: np.ndarray, stage: str, temperature: float, exclude: set[int]) -> list[Candidate]:
+def _ranked(nodes: list[Node], aff: np.ndarray, stage: str, temperature: float, exclude: set[int],
+            kind: str = "carrier") -> list[Candidate]:
     """Softmax over the whole group (Eq. 3 normalises over C_cand), then drop the excluded (already searched)
     carriers: probabilities keep their meaning while the search walks down the list."""
     if not nodes:
         return []
     prob = softmax(aff, temperature)
     order = sorted(range(len(nodes)), key=lambda i: (-prob[i], -aff[i], nodes[i].id))
-    return [_candidate(nodes[i], KIND_CARRIER, stage, prob[i], sim=float(aff[i]), prob=float(prob[i]))
+    return [_candidate(nodes[i], kind, stage, prob[i], sim=float(aff[i]), prob=float(prob[i]))
             for i in order if nodes[i].id not in exclude]
 
 
@@ -406,7 +427,9 @@ def relocation_candidates(memory: HierarchicalMemory, target_category: str, *, p
     not of the softmax (each group's P sums to 1 over all of its carriers, searched or not).
     """
     excl = {int(i) for i in exclude}
-    carriers = memory.carriers()
+    if config.blind_search:
+        return blind_places(memory, excl)
+    carriers = memory.carriers() if config.hierarchy else list(memory)  # flat: every node is a place (12)
     if not [c for c in carriers if c.id not in excl]:
         return []
     if config.affinity:
@@ -418,13 +441,20 @@ def relocation_candidates(memory: HierarchicalMemory, target_category: str, *, p
         aff = np.zeros(len(carriers))
     T = config.affinity_temperature
     D = displacement_vector(memory, pos_last, k=config.k_next) if config.trajectory else None
+    kind = KIND_CARRIER if config.hierarchy else KIND_PLACE
     if D is None:
-        return _ranked(carriers, aff, STAGE_AFFINITY, T, excl)
+        return _ranked(carriers, aff, STAGE_AFFINITY, T, excl, kind)
     inside = sector_mask(D, np.asarray(pos_last), np.stack([c.position for c in carriers]), config.theta_R)
     idx_in = np.flatnonzero(inside)
     idx_out = np.flatnonzero(~inside)
-    return (_ranked([carriers[i] for i in idx_in], aff[idx_in], STAGE_TRAJECTORY, T, excl)
-            + _ranked([carriers[i] for i in idx_out], aff[idx_out], STAGE_EXPLORE, T, excl))
+    return (_ranked([carriers[i] for i in idx_in], aff[idx_in], STAGE_TRAJECTORY, T, excl, kind)
+            + _ranked([carriers[i] for i in idx_out], aff[idx_out], STAGE_EXPLORE, T, excl, kind))
+
+
+def blind_places(memory: HierarchicalMemory, exclude: set[int]) -> list[Candidate]:
+    """The blind search (docstring, 12): every node's place, in a fixed pseudo-random order, stage "explore"."""
+    nodes = sorted((n for n in memory if n.id not in exclude), key=lambda n: ((n.id * 2654435761) % 2**32, n.id))
+    return [_candidate(n, KIND_PLACE, STAGE_EXPLORE, 0.0) for n in nodes]
 
 
 # ---------------------------------------------------------------------------------------- the search

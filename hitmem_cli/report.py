@@ -262,6 +262,8 @@ def report(dirs: list[Path], out: Path, formats=FORMATS, notes: list[str] | None
             read_run(folder, notes)
         written += _write(suite_table(root), out, suite.name, formats)
         _, rows_by = suite_rows(root)
+        notes += [f"warning: {root}: variant '{n}' has no episodes (hitmem ablate {suite.name} --resume runs it)"
+                  for n, rows in rows_by.items() if not rows]
         names = [n for n in rows_by if rows_by[n]]
         pairs = [p for n in names[1:] if (p := paired(names[0], rows_by[names[0]], n, rows_by[n])) is not None]
         if pairs:

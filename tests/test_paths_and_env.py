@@ -369,10 +369,19 @@ def test_a_grouped_suite_figure_names_the_tasks_behind_each_point(tmp_path, monk
                                                  "variants": variants}))
     captions = {}
     monkeypatch.setattr(rep, "_save", lambda fig, path, caption="": captions.setdefault(Path(path).name, caption))
-    rep.report([tmp_path / "abl"], tmp_path / "rep")
+    notes = []
+    rep.report([tmp_path / "abl"], tmp_path / "rep", notes=notes)
     assert "Tasks per point under each rooms" in captions["scale.png"]
+    assert not [n for n in notes if n.startswith("warning")]
     table = (tmp_path / "rep" / "scale.md").read_text()
     assert "n (episodes per cell, every row): rooms 1 12, rooms 2 4" in table
+    record = json.loads((root / "suite.json").read_text())
+    record["variants"].append({"name": "lambda 0.3", "folder": "lambda_0_3"})  # listed, never run
+    record["suite"]["variants"].append({"name": "lambda 0.3"})
+    (root / "suite.json").write_text(json.dumps(record))
+    notes = []
+    rep.report([tmp_path / "abl"], tmp_path / "rep", notes=notes)
+    assert f"warning: {root}: variant 'lambda 0.3' has no episodes" in "\n".join(notes)
 
 
 # ---- the run's display -----------------------------------------------------------------------------------------

@@ -257,11 +257,10 @@ def report(dirs: list[Path], out: Path, formats=FORMATS, notes: list[str] | None
             written += _write(paired_table("Paired differences between methods (Table 2, clear wording)", pairs),
                               out, "table2_paired", formats)
     for root in suites:
-        suite, _ = suite_rows(root)
+        suite, rows_by = suite_rows(root)
         for folder in sorted({p.parent for p in root.glob("*/episodes.jsonl")}):
             read_run(folder, notes)
         written += _write(suite_table(root), out, suite.name, formats)
-        _, rows_by = suite_rows(root)
         notes += [f"warning: {root}: variant '{n}' has no episodes (hitmem ablate {suite.name} --resume runs it)"
                   for n, rows in rows_by.items() if not rows]
         names = [n for n in rows_by if rows_by[n]]

@@ -83,6 +83,7 @@ class RunDisplay:
     def _on_phase(self, pid: int, text: str) -> None:
         self._phases[pid] = text  # shown on the bar only: a log gets the episode lines, not every phase
         if self.live:
+            self._start()
             self._refresh()
 
     def finished(self, label: str) -> None:

@@ -155,6 +155,34 @@ def tasks_compose(paths: Annotated[list[Path], typer.Argument(help="task files t
         typer.echo(line)
 
 
+@tasks_app.command("probe")
+def tasks_probe(selector: Annotated[str, typer.Argument(help="dyna, smoke, houses, a glob, a file, or ids a,b")]
+                = "dyna",
+                out: Annotated[Path, typer.Option(help="folder: one run folder per probe")] = Path("runs/probe"),
+                seeds: Annotated[int, typer.Option(min=1, help="seeds per task")] = 1,
+                resume: Annotated[bool, typer.Option(help="keep the probes' episodes already in OUT")] = False,
+                overwrite: Annotated[bool, typer.Option(help="replace the probes' episodes in OUT")] = False,
+                noise: Annotated[str, typer.Option(help="perception noise: default or none")] = "default",
+                workers: Workers = 0, executor: ExecutorName = "auto",
+                as_json: Annotated[bool, typer.Option("--json", help="print the summary as JSON")] = False):
+    """What the tasks demand, measured by probes that read ground truth (nothing, stale-oracle, fresh-oracle):
+    their SR per task, each displacement's properties, and the task set's targets, met or not."""
+    import json
+
+    from .bench.probes import format_summary
+    from .outputs import check_out_dir
+    from .tasks_cmd import probe
+
+    check_out_dir(out)
+    summary = probe(selector, out, seeds=seeds, workers=workers, executor=executor, resume=resume,
+                    overwrite=overwrite, noise=noise, progress=lambda m: typer.echo(m, err=True))
+    if as_json:
+        typer.echo(json.dumps(summary, indent=1))
+        return
+    for line in format_summary(summary):
+        typer.echo(line)
+
+
 @app.command("run")
 def run(method: Annotated[str, typer.Option(help="expert, hitmem, delta, conceptgraphs, dovsg, dynamem, all (the "
                                                  "five memory methods, each in OUT/<method>), or package.module:Class")]

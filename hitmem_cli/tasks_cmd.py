@@ -112,3 +112,25 @@ def compose(paths: list[Path]) -> list[str]:
         write_atomic(p, yaml.safe_dump(raw, sort_keys=False, width=110, default_flow_style=None))
         lines.append(f"{p}: {steps} expert steps")
     return lines
+
+
+def probe(selector: str, out: Path, *, seeds: int = 1, workers: int = 0, executor: str = "auto",
+          resume: bool = False, overwrite: bool = False, noise: str = "default", progress=print) -> dict:
+    """``hitmem tasks probe``: run the three probes (``bench.probes``) on the tasks, each in OUT/<probe>, and
+    summarize what the task set demands; returns the summary (``bench.probes.summarize``)."""
+    from .agent import noise_config
+    from .bench.probes import PROBES, summarize
+    from .bench.runner import load_tasks
+    from .bench.runner import run as run_method
+    from .sim.scene import load_scene
+
+    noise_config(noise, {})
+    tasks = load_tasks(selector)
+    rows = {}
+    for name in PROBES:
+        progress(f"--- {name} -> {out / name}")
+        rows[name] = run_method(name, tasks, out / name, seeds=seeds, overwrite=overwrite, resume=resume,
+                                workers=workers, executor=executor, progress=progress,
+                                options={"noise": noise})[0]
+    scenes = {s: load_scene(s) for s in sorted({t.scene for t in tasks})}
+    return summarize(tasks, rows, scenes)

@@ -40,6 +40,13 @@ class BurstRecord:
     seen_ticks: int = 0  # ticks during which the ego saw the human (>= SEEN_PX pixels)
     ok: bool = True
     reason: str = ""
+    # where the object went (ground truth, for slicing results by the kind of change; no method reads it):
+    source: str = ""  # what it was on or in before ("" when nothing)
+    dest: str = ""  # and after
+    moved_m: float = 0.0  # how far its origin moved
+    other_room: bool = False  # its room changed
+    put_seen: bool = False  # the ego's frame showed the object (>= SEEN_PX pixels) as the human put it down
+    seen_from_source: bool = False  # a look at the old place (from GoToObject's standing cells) sees it now
 
 
 @dataclass
@@ -171,16 +178,25 @@ class Episode:
                 continue
             self._pending.remove(i)
             rec = BurstRecord(d.kind, d.object, d.trigger.describe())
+            w = self.env.world
+            source, start, room = w.parent.get(d.object, ""), w.position(d.object), w.room_of(d.object)
+            index = self.env.scene.catalog.index[d.object]
             for name, oid in d.actions:
                 obs, _, _, _, info = self.env.step(Action(name, agent="human", object_id=oid))
                 frames: list[Observation] = info["frames"]
                 rec.ticks += len(frames)
                 rec.seen_ticks += sum(int(np.count_nonzero(f.seg == self._human_index) >= SEEN_PX) for f in frames)
+                if name == "PutObject" and info["success"] and frames:
+                    rec.put_seen = rec.put_seen or int(np.count_nonzero(frames[-1].seg == index)) >= SEEN_PX
                 self.obs = obs
                 self._feed(frames)
                 if not info["success"]:
                     rec.ok, rec.reason = False, f"{name} {oid}: {info['reason']}"
                     break
+            rec.source, rec.dest = source, w.parent.get(d.object, "")
+            rec.moved_m = round(float(np.linalg.norm(w.position(d.object) - start)), 3)
+            rec.other_room = w.room_of(d.object) != room
+            rec.seen_from_source = bool(source) and self.env.rules.seen_from_place(d.object, source)
             self.bursts.append(rec)
 
     def finish(self, method: str, seed: int, level: str, *, exploration_steps: int = 0, wall_s: float = 0.0,

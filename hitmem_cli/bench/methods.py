@@ -39,6 +39,12 @@ class MemoryMethodEpisode:
 
 METHODS = Registry("method")
 METHODS.register("expert", "hitmem_cli.bench.expert:run_episode")
+# the probes read ground truth too (bench.probes); like the expert, never part of ``--method all``
+PROBE_METHODS = {"nothing": "hitmem_cli.bench.probes:run_nothing",
+                 "stale-oracle": "hitmem_cli.bench.probes:run_stale",
+                 "fresh-oracle": "hitmem_cli.bench.probes:run_fresh"}
+for _name, _path in PROBE_METHODS.items():
+    METHODS.register(_name, _path)
 MEMORY_METHODS = {
     "hitmem": "hitmem_cli.methods.hitmem:HitMem",
     "delta": "hitmem_cli.methods.delta:Delta",

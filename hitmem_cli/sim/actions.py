@@ -210,10 +210,11 @@ class Rules:
         horizon = float(np.clip(round(pitch / LOOK_STEP_DEG) * LOOK_STEP_DEG, -30, 60))
         return heading, horizon
 
-    def sees(self, cell, obj_id: str) -> bool:
-        """Ray test from the ego camera at ``cell`` (facing the object) to points of the object."""
+    def sees(self, cell, obj_id: str, *, facing: str | None = None) -> bool:
+        """Ray test from the ego camera at ``cell`` to points of the object; the camera faces the object, or the
+        object ``facing`` when given (what the ego sees of ``obj_id`` while it looks at something else)."""
         w = self.world
-        heading, horizon = self.facing(cell, obj_id)
+        heading, horizon = self.facing(cell, facing or obj_id)
         x, y = w.scene.grid.center(*cell)
         cam = np.array([x + 0.02 * np.cos(np.radians(heading)), y + 0.02 * np.sin(np.radians(heading)), 1.5])
         lo, hi = self.object_aabb(obj_id)
@@ -235,3 +236,20 @@ class Rules:
             if int(gid[0]) in mine:
                 return True
         return False
+
+    def view_cells(self, obj_id: str) -> list:
+        """The standing cells of GoToObject's rule for the ego: free cells within GOTO_OBJECT_M of the object from
+        which its camera, facing it, sees it."""
+        grid = self.world.scene.grid
+        lo, hi = self.object_aabb(obj_id)
+        out = []
+        for c in grid.free_cells():
+            p = np.array(grid.center(*c))
+            if float(np.hypot(*(p - np.clip(p, lo[:2], hi[:2])))) <= GOTO_OBJECT_M and self.sees(c, obj_id):
+                out.append(c)
+        return out
+
+    def seen_from_place(self, obj_id: str, place_id: str) -> bool:
+        """Whether ``obj_id`` is in view (ray test) from any of the ego's standing cells at ``place_id`` while the
+        camera faces the place: can a look at the old place see where the object is now."""
+        return any(self.sees(c, obj_id, facing=place_id) for c in self.view_cells(place_id))

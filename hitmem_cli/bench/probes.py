@@ -1,0 +1,295 @@
+"""Probe agents: what a task set demands, measured without any memory method.
+
+A benchmark's properties are proved by agents that may read ground truth and say so, as the expert does; never by
+how a method scores. Three probes, registered as methods of ``hitmem run`` (beside ``expert``; not in ``--method
+all``) and run together by ``hitmem tasks probe``:
+
+- ``nothing``: says Done at once. A success means the task is solved without the ego (the human's own placement
+  met the goal).
+- ``stale-oracle``: perfect knowledge of the world as it was when pre-exploration ended, never updated. For each
+  sub-goal it names the target's remembered place, then the remembered places of the other instances of its
+  category (nearest to the remembered target first); the shared body goes there, looks, verifies by perception
+  and acts. It succeeds only where the displacement does not matter (or the body happens to see the target on the
+  way), so its SR is what a memory that never updates gets for free.
+- ``fresh-oracle``: knows where every object is now, at every step, and names that place. It measures whether
+  the body (its view poses, its perception with the given noise, its opening of containers) can see and reach
+  what the task asks for: its failures are the body's, not memory's.
+
+The oracles are memory methods in every other respect: the same controller (``agent.Controller``) drives them
+through the same pre-exploration, perception, verification and manipulation, with the oracle planner (the task's
+gold sub-goals). They read the simulator's world (``env.world``, ``env.rules``): that is the point of a probe,
+and why this module is in the benchmark package and not in ``hitmem_cli.methods``.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from typing import Any
+
+import numpy as np
+
+from ..methods.base import MemoryMethod, Search
+from ..methods.retrieval import Candidate
+from ..sim.actions import Action
+from ..sim.env import DynaEnv
+from .episode import Episode, EpisodeResult, Stopwatch
+from .spec import TaskSpec
+
+PROBES = ("nothing", "stale-oracle", "fresh-oracle")
+
+Box = tuple[str, np.ndarray, np.ndarray, str]  # category, box lo, box hi, parent id ("" when none)
+
+
+def world_boxes(env: DynaEnv) -> dict[str, Box]:
+    """Every carrier and carried object of the world now: category, world AABB and what it is on or in."""
+    w = env.world
+    return {e.id: (e.category, *env.rules.object_aabb(e.id), w.parent.get(e.id, ""))
+            for e in w.catalog.entries.values() if e.role in ("carrier", "carried")}
+
+
+class _Places(Search):
+    """A fixed list of places, visited in order until the target is found there."""
+
+    def __init__(self, candidates: list[Candidate]):
+        self._todo = deque(candidates)
+        self._attempts: list[dict] = []
+        self._found = False
+
+    def next(self) -> Candidate | None:
+        return self._todo.popleft() if self._todo else None
+
+    def report(self, candidate: Candidate, found: bool) -> None:
+        self._attempts.append(candidate.attempt(found))
+        if found:
+            self._found = True
+            self._todo.clear()
+
+    def record(self) -> dict[str, Any]:
+        return {"attempts": self._attempts, "found": self._found, "relocation_started": False,
+                "relocation_found": False}
+
+
+class OracleMemory(MemoryMethod):
+    """A memory of ground truth: the world now (``stale=False``) or as it was when pre-exploration ended
+    (``stale=True``: the first frame of any later phase takes the snapshot, before execution starts)."""
+
+    def __init__(self, env: DynaEnv, task: TaskSpec, *, stale: bool):
+        self.env, self.task, self.stale = env, task, stale
+        self.name = "stale-oracle" if stale else "fresh-oracle"
+        self._snapshot: dict[str, Box] | None = None
+        self._index = env.scene.catalog.index
+
+    def observe(self, percept, phase: str) -> None:
+        if self.stale and self._snapshot is None and phase != "explore":
+            self._snapshot = world_boxes(self.env)
+
+    def _boxes(self) -> dict[str, Box]:
+        if self.stale:
+            if self._snapshot is None:
+                self._snapshot = world_boxes(self.env)
+            return self._snapshot
+        return world_boxes(self.env)
+
+    def search(self, category: str, *, kind: str = "object", source: str | None = None,
+               near: str | None = None) -> Search:
+        boxes = self._boxes()
+        target = self.task.targets.get(category)
+        same = [oid for oid, b in boxes.items() if b[0] == category and oid != target]
+        if target in boxes:
+            c = (boxes[target][1] + boxes[target][2]) / 2
+            same.sort(key=lambda oid: (float(np.linalg.norm((boxes[oid][1] + boxes[oid][2]) / 2 - c)), oid))
+            same.insert(0, target)
+        out: list[Candidate] = []
+        for oid in same:
+            cat, lo, hi, parent = boxes[oid]
+            role = "carrier" if kind == "carrier" else "object"
+            out.append(self._candidate(oid, cat, lo, hi, role))
+            while role == "object" and parent in boxes:  # then what it is on or in, innermost first: the body
+                pc, plo, phi, up = boxes[parent]  # scans each and opens the one that opens
+                out.append(self._candidate(parent, pc, plo, phi, "carrier"))
+                parent = up
+        return _Places(out)
+
+    def _candidate(self, oid: str, category: str, lo, hi, kind: str) -> Candidate:
+        lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+        return Candidate(kind, int(self._index[oid]), category, (lo + hi) / 2, lo, hi, 1.0, "semantic")
+
+    def stats(self) -> dict[str, Any]:
+        return {"probe": self.name}
+
+
+def _oracle_episode(env: DynaEnv, task: TaskSpec, *, stale: bool, seed: int, level: str, noise: str = "default",
+                    **options) -> EpisodeResult:
+    from ..agent import run_episode
+    from ..planning.oracle import OraclePlanner
+
+    del options  # the probe's protocol is fixed: gold sub-goals, the body's defaults
+    return run_episode(lambda encoder, params: OracleMemory(env, task, stale=stale), env, task, seed=seed,
+                       level=level, planner=OraclePlanner(), noise=noise)
+
+
+def run_stale(env: DynaEnv, task: TaskSpec, *, seed: int = 0, level: str = "clear", **options) -> EpisodeResult:
+    """The ``stale-oracle`` probe (module docstring)."""
+    return _oracle_episode(env, task, stale=True, seed=seed, level=level, **options)
+
+
+def run_fresh(env: DynaEnv, task: TaskSpec, *, seed: int = 0, level: str = "clear", **options) -> EpisodeResult:
+    """The ``fresh-oracle`` probe (module docstring)."""
+    return _oracle_episode(env, task, stale=False, seed=seed, level=level, **options)
+
+
+def run_nothing(env: DynaEnv, task: TaskSpec, *, seed: int = 0, level: str = "clear", **options) -> EpisodeResult:
+    """The ``nothing`` probe: execution starts (``before_start`` bursts fire) and the ego says Done."""
+    del options
+    clock = Stopwatch()
+    ep = Episode(env, task)
+    ep.step(Action("Done"))
+    return ep.finish("nothing", seed, level, wall_s=clock.seconds, failure="did nothing")
+
+
+# ---- hitmem tasks probe: the task set's properties, from the probes' rows ------------------------------------
+
+# what a task set that measures memory under displacement should show (the Dyna v2 targets; DESIGN.md)
+TARGETS = {
+    "nothing_sr": ("nothing SR", "==", 0.0),
+    "stale_sr": ("stale-oracle SR", "<=", 15.0),
+    "fresh_sr": ("fresh-oracle SR", ">=", 95.0),
+    "unseen_from_source": ("moves the old place's view cannot see, % of moves", ">=", 50.0),
+    "put_unseen": ("of those, puts the ego did not see, %", ">=", 50.0),
+    "distractor_tasks": ("tasks with a same-category or look-alike distractor, %", ">=", 25.0),
+    "near_original_ok": ("near_original moves to other furniture within 1.5 m, %", "==", 100.0),
+    "subgoals_ok": ("tasks with 3-5 sub-goals, %", "==", 100.0),
+    "expert_median": ("expert steps, median", ">=", 40.0),
+    "explore_median": ("pre-exploration steps, median (rooms)", "<=", 45.0),
+}
+NEAR_M = 1.5
+
+
+def _met(op: str, value: float | None, bound: float) -> bool | None:
+    if value is None:
+        return None
+    return {"==": abs(value - bound) < 1e-9, "<=": value <= bound + 1e-9, ">=": value >= bound - 1e-9}[op]
+
+
+def _top(scene, oid: str) -> str:
+    """The furniture an object is on or in at the scene's start (itself for furniture)."""
+    while oid in scene.parents:
+        oid = scene.parents[oid]
+    return oid
+
+
+def _pct(xs) -> float | None:
+    xs = list(xs)
+    return round(100.0 * sum(bool(x) for x in xs) / len(xs), 2) if xs else None
+
+
+def summarize(tasks: list[TaskSpec], rows: dict[str, list[dict]], scenes: dict) -> dict:
+    """Per task and overall: each probe's SR / GCR over its seeds, each burst's properties (from the stale
+    oracle's seed-0 row: where the ego stands when a burst fires is the body's, as for every method that walks to
+    remembered places), and the targets of :data:`TARGETS` with the measured value and whether each is met.
+    ``rows``: probe name -> rows; ``scenes``: scene name -> compiled Scene (for distractors and floor areas)."""
+    from ..vocabulary import LOOKALIKES
+
+    by = {p: {} for p in rows}
+    for p, rs in rows.items():
+        for r in rs:
+            by[p].setdefault(r["task"], []).append(r)
+    per_task, bursts_all = [], []
+    for t in tasks:
+        scene = scenes[t.scene]
+        cats = [e.category for e in scene.catalog.entries.values()]
+        entry: dict[str, Any] = {"task": t.id, "scene": t.scene, "rooms": len(scene.spec.rooms),
+                                 "subgoals": len(t.subgoals), "expert_steps": t.expert_steps}
+        for p, rs in by.items():
+            mine = rs.get(t.id, [])
+            entry[p] = {"sr": _pct(r["success"] for r in mine),
+                        "gcr": round(100.0 * sum(r["goal_met"] for r in mine) /
+                                     max(1, sum(r["goal_total"] for r in mine)), 2) if mine else None,
+                        "episodes": len(mine),
+                        "failures": sorted({r["failure"] for r in mine if not r["success"]})}
+        ref = sorted(by.get("stale-oracle", {}).get(t.id, []), key=lambda r: r["seed"])
+        explore = [r["exploration_steps"] for r in ref]
+        entry["exploration_steps"] = explore[0] if explore else None
+        entry["floor_m2"] = round(len(scene.grid.free_cells()) * scene.grid.step_m ** 2, 2)
+        entry["distractor"] = any(cats.count(sg[1]) > 1 or any(a in cats for a in LOOKALIKES.get(sg[1], ()))
+                                  for sg in t.subgoals if sg[0] == "Pick")
+        entry["bursts"] = []
+        for b in (ref[0]["bursts"] if ref else []):
+            cat = scene.catalog[b["object"]].category
+            rec = {k: b.get(k) for k in ("kind", "object", "trigger", "ok", "source", "dest", "moved_m",
+                                         "other_room", "seen_from_source", "put_seen")}
+            rec["distractor"] = cats.count(cat) > 1 or any(a in cats for a in LOOKALIKES.get(cat, ()))
+            rec["same_furniture"] = bool(b.get("dest")) and _top(scene, b["dest"]) == _top(scene, b.get("source") or "")
+            entry["bursts"].append(rec)
+            bursts_all.append(rec)
+        per_task.append(entry)
+    return {"tasks": per_task, "overall": _overall(per_task, bursts_all, rows)}
+
+
+def _overall(per_task: list[dict], bursts: list[dict], rows: dict[str, list[dict]]) -> dict:
+    out: dict[str, Any] = {}
+    for p, rs in rows.items():
+        out[p] = {"sr": _pct(r["success"] for r in rs), "episodes": len(rs),
+                  "gcr": round(100.0 * sum(r["goal_met"] for r in rs) / max(1, sum(r["goal_total"] for r in rs)), 2)}
+    moves = [b for b in bursts if b["ok"]]
+    unseen = [b for b in moves if not b["seen_from_source"]]
+    near = [b for b in moves if b["kind"] == "near_original"]
+    rooms1 = [t["exploration_steps"] for t in per_task if t["rooms"] == 1 and t["exploration_steps"] is not None]
+    per_m2 = [t["exploration_steps"] / t["floor_m2"] for t in per_task
+              if t["exploration_steps"] is not None and t["floor_m2"]]
+    experts = [t["expert_steps"] for t in per_task if t["expert_steps"]]
+    measured = {
+        "nothing_sr": out.get("nothing", {}).get("sr"),
+        "stale_sr": out.get("stale-oracle", {}).get("sr"),
+        "fresh_sr": out.get("fresh-oracle", {}).get("sr"),
+        "unseen_from_source": _pct(not b["seen_from_source"] for b in moves),
+        "put_unseen": _pct(not b["put_seen"] for b in unseen),
+        "distractor_tasks": _pct(t["distractor"] for t in per_task),
+        "near_original_ok": _pct((b["moved_m"] or 0) <= NEAR_M and not b["same_furniture"] for b in near),
+        "subgoals_ok": _pct(3 <= t["subgoals"] <= 5 for t in per_task),
+        "expert_median": float(np.median(experts)) if experts else None,
+        "explore_median": float(np.median(rooms1)) if rooms1 else None,
+    }
+    out["targets"] = {k: {"what": what, "op": op, "bound": bound, "value": measured[k],
+                          "met": _met(op, measured[k], bound)} for k, (what, op, bound) in TARGETS.items()}
+    out["moves"] = len(moves)
+    out["failed_bursts"] = len(bursts) - len(moves)
+    out["other_room_moves"] = sum(bool(b["other_room"]) for b in moves)
+    out["explore_steps_per_m2_median"] = round(float(np.median(per_m2)), 3) if per_m2 else None
+    return out
+
+
+def format_summary(summary: dict) -> list[str]:
+    """The summary as text: a line per task, a line per burst, then the targets."""
+    probes = [p for p in PROBES if p in summary["overall"]]
+    head = f"{'task':<24}{'sub':>4}{'expert':>7}{'explore':>8}" + "".join(f"{p:>14}" for p in probes) + "  distractor"
+    lines = [head]
+    for t in summary["tasks"]:
+        cells = "".join(f"{_fmt(t[p]['sr']):>14}" for p in probes)
+        lines.append(f"{t['task']:<24}{t['subgoals']:>4}{t['expert_steps'] or '-':>7}"
+                     f"{t['exploration_steps'] if t['exploration_steps'] is not None else '-':>8}{cells}"
+                     f"  {'yes' if t['distractor'] else 'no'}")
+        for b in t["bursts"]:
+            flags = [f"{b['moved_m']:.2f} m" if b["moved_m"] is not None else "? m",
+                     "other room" if b["other_room"] else "",
+                     "visible from the old place" if b["seen_from_source"] else "out of sight of the old place",
+                     "put seen" if b["put_seen"] else "put unseen",
+                     "same furniture" if b["same_furniture"] else "",
+                     "distractor" if b["distractor"] else "", "" if b["ok"] else "FAILED"]
+            lines.append(f"    {b['kind']} {b['object']} {b['source'] or '-'} -> {b['dest'] or '-'} "
+                         f"@{b['trigger']}: " + ", ".join(f for f in flags if f))
+    o = summary["overall"]
+    lines.append("")
+    lines.append("overall: " + ", ".join(f"{p} SR {_fmt(o[p]['sr'])} GCR {_fmt(o[p]['gcr'])} "
+                                         f"({o[p]['episodes']} episodes)" for p in probes))
+    lines.append(f"moves: {o['moves']} ({o['other_room_moves']} to another room), bursts that failed: "
+                 f"{o['failed_bursts']}; pre-exploration steps per m2 of free floor, median: "
+                 f"{_fmt(o['explore_steps_per_m2_median'])}")
+    for tg in o["targets"].values():
+        verdict = {True: "met", False: "NOT MET", None: "n/a"}[tg["met"]]
+        lines.append(f"  {verdict:<8}{tg['what']}: {_fmt(tg['value'])} (target {tg['op']} {tg['bound']:g})")
+    return lines
+
+
+def _fmt(v) -> str:
+    return "-" if v is None else f"{v:.1f}" if isinstance(v, float) else str(v)

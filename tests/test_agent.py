@@ -157,6 +157,22 @@ def test_a_plan_the_checker_rejects_ends_the_episode_as_a_plan_error(smoke, kitc
     assert row["steps"] == row["exploration_steps"] + 1
 
 
+def test_an_empty_plan_is_a_plan_error_not_a_goal_not_reached(smoke, kitchen_env):
+    from hitmem_cli.agent import Controller
+    from hitmem_cli.methods.hitmem import HitMem
+    from hitmem_cli.perception import get_encoder
+    from hitmem_cli.planning.types import Plan
+
+    class Blank:
+        name = "blank"
+
+        def plan(self, instruction, *, task=None):
+            return Plan([], planner=self.name)
+
+    row = Controller(kitchen_env, smoke["smoke_kitchen"], HitMem(get_encoder()), Blank()).run().to_json()
+    assert (row["failure"], row["method_info"]["planner_error"]) == ("plan error", "empty plan")
+
+
 def _stat(pid) -> list[str]:
     """Fields of /proc/PID/stat after the command name ([0] state, [1] parent pid); [] when it is gone."""
     try:

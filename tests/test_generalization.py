@@ -171,7 +171,7 @@ def test_a_variant_runs_its_own_method(tmp_path):
     table = run_suite(load_suite(str(suite_file)), tmp_path / "abl", progress=lambda s: None)
     rows = [json.loads(x) for x in (tmp_path / "abl" / "mini" / "expert" / "episodes.jsonl").read_text().splitlines()]
     assert [(r["method"], r["success"]) for r in rows] == [("expert", True)]
-    assert "| Expert | 100.00 | 100.00 | 100.00 | 1 |" in table
+    assert "| Expert | 100.00 | 100.00 | 100.00 | 100.00 | 1 |" in table
 
 
 def test_report_renders_the_generalization_table_from_its_rows(tmp_path):
@@ -194,9 +194,9 @@ def test_report_renders_the_generalization_table_from_its_rows(tmp_path):
         (root / v.slug / "episodes.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
     files = report([tmp_path / "abl"], tmp_path / "rep")
     text = (tmp_path / "rep" / "generalization.md").read_text()
-    assert "| Variant | SR | SPL | GCR | episodes |" in text
-    assert "| DovSG | 50.00 | 25.00 | 75.00 | 2 |" in text
-    assert "| DynaMem | 0.00 | 0.00 | 25.00 | 2 |" in text
-    assert "| HitMem | 100.00 | 80.00 | 100.00 | 2 |" in text
+    assert "| Variant | SR | SPL | GCR | SPL_exec | episodes |" in text
+    assert "| DovSG | 50.00 | 25.00 | 75.00 | 25.00 | 2 |"  # no step counts: SPL_exec is SPL in text
+    assert "| DynaMem | 0.00 | 0.00 | 25.00 | 0.00 | 2 |" in text
+    assert "| HitMem | 100.00 | 80.00 | 100.00 | 80.00 | 2 |" in text
     assert {"generalization.md", "generalization.csv", "generalization.tex", "generalization.png"} <= {
         p.name for p in files}

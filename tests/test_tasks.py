@@ -126,7 +126,7 @@ def test_unknown_method_and_tasks(capsys, tmp_path):
 
 def _row(cat, seed, success, met, total, spl):
     return dict(method="m", instruction_level="clear", category=cat, seed=seed, success=success, goal_met=met,
-                goal_total=total, spl=spl)
+                goal_total=total, spl=spl, spl_exec=spl)
 
 
 def test_metrics_by_category_and_overall():
@@ -143,3 +143,31 @@ def test_metrics_interval_over_seeds():
     rows = [_row("kitchen", s, s % 2 == 0, 1, 1, 1.0) for s in range(4)]
     c = aggregate(rows)[("m", "clear", "overall")]["SR"]
     assert c.value == 50 and c.low < 50 < c.high and c.episodes == 4
+
+
+def test_spl_exec_leaves_the_pre_exploration_out_and_overall_counts_houses():
+    from hitmem_cli.bench.metrics import spl_exec
+
+    row = {**_row("kitchen", 0, True, 1, 1, 0.2), "steps": 100, "exploration_steps": 60, "expert_steps": 20}
+    old = {k: v for k, v in row.items() if k != "spl_exec"}  # a row made before the field: computed
+    assert spl_exec(old) == pytest.approx(0.5)
+    house = {**_row("house", 0, False, 0, 1, 0.0), "spl_exec": 0.0}
+    o = aggregate([{**row, "spl_exec": 0.5}, house])[("m", "clear", "overall")]
+    assert o["SR"].value == 50 and o["SR"].episodes == 2  # the house episode is in Overall
+    assert o["SPL"].value == pytest.approx(10) and o["SPL_exec"].value == pytest.approx(25)
+
+
+def test_the_expert_walks_again_when_the_human_moves_its_target_on_the_way():
+    from hitmem_cli.bench.expert import compose_expert
+    from hitmem_cli.bench.runner import load_tasks
+    from hitmem_cli.sim.env import DynaEnv
+
+    task = load_tasks("smoke_living_room")[0]
+    d = task.external_agent[0]
+    moved = d.model_copy(update={"trigger": d.trigger.model_copy(update={"before_start": False, "at_step": 1}),
+                                 "actions": [("GoToObject", "candle_1"), ("PickupObject", "candle_1"),
+                                             ("GoToObject", "dresser_1"), ("PutObject", "dresser_1")]})
+    task = task.model_copy(update={"external_agent": [moved]})
+    with DynaEnv(task.scene, render_rgb=False) as env:
+        blocks, _ = compose_expert(env, task)  # before: ExpertError "PickupObject candle_1: too far"
+    assert [a for a, _ in blocks[0]].count("GoToObject") == 2

@@ -148,6 +148,8 @@ class Controller:
             plan_info = {"planner": plan.planner, "plan": [s.describe() for s in subgoals], "repairs": repairs,
                          "plan_exact": acc["exact"], "plan_subgoal_acc": round(acc["subgoal_acc"], 4),
                          "planner_error": plan.error}
+            if not subgoals:  # nothing to do is the planner's failure, not the body's ("goal not reached" before)
+                failure, plan_info["planner_error"] = "plan error", plan.error or "empty plan"
         except PlannerError as e:
             subgoals = []
             plan_info = {"planner": getattr(self.planner, "name", ""), "planner_error": str(e), "plan_exact": False,

@@ -67,6 +67,7 @@ class EpisodeResult:
     exploration_steps: int = 0
     expert_steps: int = 0
     spl: float = 0.0
+    spl_exec: float = 0.0  # SPL over the execution steps only (pre-exploration left out)
     wall_s: float = 0.0
     error: str = ""
     failure: str = ""
@@ -216,6 +217,7 @@ class Episode:
             goal_met=int(sum(status)), goal_total=len(status),
             steps=steps, exploration_steps=exploration_steps, expert_steps=expert,
             spl=round(spl(success, expert, steps), 6),
+            spl_exec=round(spl(success, expert, steps - exploration_steps), 6),
             wall_s=round(wall_s, 3), error=error, failure="" if success else (failure or "goal not reached"),
             displacement_seen=any(b.seen_ticks > 0 for b in self.bursts),
             bursts=[asdict(b) for b in self.bursts], wrong_picks=self.wrong_picks, method_info=method_info or {},

@@ -9,6 +9,8 @@ ground truth by design; methods never import it.
 
 from __future__ import annotations
 
+import numpy as np
+
 from ..sim.actions import Action
 from ..sim.env import DynaEnv
 from .episode import Episode, EpisodeResult, Stopwatch
@@ -40,10 +42,16 @@ def _reach_into(ep: Episode, oid: str, block: list) -> None:
 
 
 def _do(ep: Episode, name: str, oid: str, block: list, *, go: bool = True) -> None:
-    """GoToObject (unless already there) then act; when the target is not in view, tilt the camera and retry."""
+    """GoToObject (unless already there) then act; when the target is not in view, tilt the camera and retry.
+    When the human moved the target on the way (an ``at_step`` burst between the walk and the action), the
+    expert walks again, as an agent with ground truth would."""
     if go:
         _act(ep, "GoToObject", oid, block)
+    where = ep.env.world.position(oid)
     info = _act(ep, name, oid, block)
+    if not info["success"] and float(np.linalg.norm(ep.env.world.position(oid) - where)) > 0.05:
+        _act(ep, "GoToObject", oid, block)
+        info = _act(ep, name, oid, block)
     if not info["success"] and info["reason"] == "not visible":
         for look in ("LookDown", "LookUp", "LookUp"):  # horizon +30, then -30 from the start
             _act(ep, look, oid, block)

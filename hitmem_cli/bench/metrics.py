@@ -3,6 +3,9 @@
 - SR: percentage of episodes in which every goal condition holds at the end.
 - SPL: mean over episodes of S * L* / max(T, L*), in low-level steps, where L* is the expert's step count and T
   the ego's, pre-exploration steps included (as the paper counts them).
+- SPL_exec: the same with T the execution steps only (pre-exploration left out), so the exploration's share of
+  SPL is visible: SPL_exec - SPL is what the pre-exploration costs. Computed from any row (steps and
+  exploration_steps), so runs made before the field existed have it too.
 - GCR: goal conditions met / goal conditions in total, summed over all episodes before dividing (ALFRED's form),
   as a percentage. This choice is fixed: summing weights a 4-condition task 4x a 1-condition one.
 Error rows (an episode that crashed) count as failures here and are also counted on their own.
@@ -20,7 +23,9 @@ import numpy as np
 CATEGORIES = ("kitchen", "living_room", "bedroom", "bathroom")
 CATEGORY_TITLES = {"kitchen": "Kitchen", "living_room": "Living room", "bedroom": "Bedroom", "bathroom": "Bathroom",
                    "house": "House", "overall": "Overall"}
-METRICS = ("SR", "SPL", "GCR")
+METRICS = ("SR", "SPL", "GCR")  # the paper's, per room category
+SPL_EXEC = "SPL_exec"
+ALL_METRICS = (*METRICS, SPL_EXEC)  # every cell's figures; tables show SPL_exec once, overall
 
 
 @dataclass(frozen=True)
@@ -38,12 +43,25 @@ class Cell:
         return f"{self.value:.2f}" if self.low == self.high else f"{self.value:.2f} [{self.low:.1f}, {self.high:.1f}]"
 
 
+def spl_exec(row: dict) -> float:
+    """SPL over the execution steps only: the row's, or computed from its steps for rows made before the field
+    (a row without step counts, as hand-made ones, has no exploration to leave out: its SPL)."""
+    if "spl_exec" in row:
+        return float(row["spl_exec"])
+    if "steps" not in row or "expert_steps" not in row:
+        return float(row["spl"])
+    from .episode import spl
+
+    return spl(bool(row["success"]), int(row["expert_steps"]), int(row["steps"]) - int(row.get("exploration_steps", 0)))
+
+
 def _figures(rows: list[dict]) -> dict[str, float]:
     total = sum(r["goal_total"] for r in rows)
     return {
         "SR": 100.0 * float(np.mean([r["success"] for r in rows])),
         "SPL": 100.0 * float(np.mean([r["spl"] for r in rows])),
         "GCR": 100.0 * sum(r["goal_met"] for r in rows) / total if total else 0.0,
+        SPL_EXEC: 100.0 * float(np.mean([spl_exec(r) for r in rows])),
     }
 
 
@@ -87,9 +105,9 @@ def aggregate(rows: list[dict]) -> dict[tuple[str, str, str], dict[str, Cell]]:
         mine = [r for r in rows if r["method"] == method and r["instruction_level"] == level]
         groups = {c: [r for r in mine if r["category"] == c] for c in (*CATEGORIES, "house")}
         groups = {c: g for c, g in groups.items() if g}
-        groups["overall"] = [r for r in mine if r["category"] in CATEGORIES] or mine
+        groups["overall"] = mine  # rooms and houses alike (before, houses were silently left out of it)
         for cat, g in groups.items():
-            out[(method, level, cat)] = {m: cell(g, m) for m in METRICS}
+            out[(method, level, cat)] = {m: cell(g, m) for m in ALL_METRICS}
     return out
 
 
@@ -133,13 +151,14 @@ class Table:
 
 
 def main_table(agg, title: str = "") -> Table:
-    """Rows: method (and instruction level); columns: SR / SPL / GCR per room category, then overall (Table 2)."""
+    """Rows: method (and instruction level); columns: SR / SPL / GCR per room category, then overall (Table 2),
+    then the overall SPL_exec."""
     cats = [c for c in (*CATEGORIES, "house", "overall") if any(k[2] == c for k in agg)]
-    header = ["Method"] + [f"{CATEGORY_TITLES[c]} {m}" for c in cats for m in METRICS]
+    header = ["Method"] + [f"{CATEGORY_TITLES[c]} {m}" for c in cats for m in METRICS] + [f"Overall {SPL_EXEC}"]
     rows, counts = [], {}
     for method, level in sorted({(k[0], k[1]) for k in agg}):
         cells = [agg[(method, level, c)][m].text() if (method, level, c) in agg else "-" for c in cats
-                 for m in METRICS]
+                 for m in METRICS] + [agg[(method, level, "overall")][SPL_EXEC].text()]
         name = method if level == "clear" else f"{method} ({level})"
         rows.append([name, *cells])
         counts[name] = [(CATEGORY_TITLES[c], agg[(method, level, c)]["SR"]) for c in cats if (method, level, c) in agg]
@@ -149,6 +168,7 @@ def main_table(agg, title: str = "") -> Table:
 METRIC_NOTES = (
     "SR: % of episodes with every goal condition met. GCR: % of all goal conditions met (summed).",
     "SPL: success x expert steps / ego steps; the ego's pre-exploration counts, so SPL stays low.",
+    "SPL_exec: the same over execution steps only (pre-exploration left out).",
 )
 
 
@@ -157,11 +177,11 @@ def summary_lines(rows: list[dict]) -> list[str]:
     with the episode count, then what the metrics mean. The wide per-category table is table.md's."""
     agg = aggregate(rows)
     keys = sorted({(k[0], k[1]) for k in agg})
-    table = [["method", "episodes", *METRICS]]
+    table = [["method", "episodes", *ALL_METRICS]]
     for k in keys:
         cells = agg[(*k, "overall")]
         table.append([k[0] if k[1] == "clear" else f"{k[0]} ({k[1]})", str(cells["SR"].episodes),
-                      *(cells[m].text() for m in METRICS)])
+                      *(cells[m].text() for m in ALL_METRICS)])
     widths = [max(len(r[i]) for r in table) for i in range(len(table[0]))]
     lines = ["  ".join(c.ljust(w) if i == 0 else c.rjust(w) for i, (c, w) in enumerate(zip(r, widths, strict=True)))
              for r in table]
@@ -190,5 +210,6 @@ def write_summary(rows: list[dict], out: Path) -> tuple[Path, Path, str]:
     table = table_markdown(agg)
     errors = sum(bool(r.get("error")) for r in rows)
     write_atomic(md_path, table + f"\n{len(rows)} episodes, {errors} errors. SR, SPL, GCR in percent; GCR summed "
-                                  "over episodes; SPL counts exploration steps.\n")
+                                  "over episodes; SPL counts exploration steps, SPL_exec does not; Overall is "
+                                  "every episode, rooms and houses.\n")
     return csv_path, md_path, table

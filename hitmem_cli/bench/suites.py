@@ -32,7 +32,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from ..errors import HitmemError
 from ..outputs import write_atomic
 from ..yamlio import read_yaml, validate_model
-from .metrics import METRICS, Table, cell, n_notes
+from .metrics import ALL_METRICS, Table, cell, n_notes
 
 SUITE_ROOT = Path(__file__).resolve().parents[2] / "suites"
 
@@ -160,7 +160,7 @@ def suite_table(root: Path) -> Table:
     suite, rows_by = suite_rows(root)
     g = suite.group_by
     groups = sorted({r[g] for rows in rows_by.values() for r in rows if g in r}) if g else []
-    header = ["Variant"] + ([f"{g} {x} SR" for x in groups] if g else [*METRICS, "episodes"])
+    header = ["Variant"] + ([f"{g} {x} SR" for x in groups] if g else [*ALL_METRICS, "episodes"])
     body, counts = [], {}
     for name, rows in rows_by.items():
         if g:
@@ -168,6 +168,6 @@ def suite_table(root: Path) -> Table:
             body.append([name, *(c.text() if c.episodes else "-" for c in cells)])
             counts[name] = [(f"{g} {x}", c) for x, c in zip(groups, cells, strict=True)]
         else:
-            body.append([name, *(cell(rows, m).text() if rows else "-" for m in METRICS), str(len(rows))])
+            body.append([name, *(cell(rows, m).text() if rows else "-" for m in ALL_METRICS), str(len(rows))])
             counts[name] = [("all", cell(rows, "SR"))]
     return Table(suite.title or suite.name, header, body, n_notes(counts))

@@ -4,6 +4,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 OUT ?= demo
 BENCH ?= runs/bench
+TEST_WORKERS ?= 2
 
 .PHONY: setup test demo bench lint clean
 
@@ -13,8 +14,8 @@ $(STAMP): pyproject.toml scripts/setup.sh
 	bash scripts/setup.sh $(VENV)
 	touch $(STAMP)
 
-test: setup
-	$(PY) -m pytest
+test: setup  # TEST_WORKERS test processes (pytest-xdist); 0 runs them in this process
+	$(PY) -m pytest $(if $(filter 0,$(TEST_WORKERS)),,-n $(TEST_WORKERS) --dist worksteal)
 
 demo: setup
 	$(VENV)/bin/hitmem scenes render kitchen_1 --out $(OUT)/kitchen_1

@@ -14,9 +14,15 @@ DATA = Path(__file__).parent / "data"
 
 @pytest.fixture(scope="session", autouse=True)
 def _session_cache_dir(tmp_path_factory):
-    """Every test's on-disk exploration cache is one temp folder per session: never ~/.cache, never stale."""
+    """Every test's on-disk exploration cache is one temp folder per session: never ~/.cache, never stale. Under
+    pytest-xdist the workers share it (its writes are atomic), so a scene's exploration is made once per run."""
     old = os.environ.get("HITMEM_CACHE_DIR")
-    os.environ["HITMEM_CACHE_DIR"] = str(tmp_path_factory.mktemp("hitmem-cache"))
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        shared = tmp_path_factory.getbasetemp().parent / "hitmem-cache"
+        shared.mkdir(exist_ok=True)
+        os.environ["HITMEM_CACHE_DIR"] = str(shared)
+    else:
+        os.environ["HITMEM_CACHE_DIR"] = str(tmp_path_factory.mktemp("hitmem-cache"))
     yield
     if old is None:
         os.environ.pop("HITMEM_CACHE_DIR", None)

@@ -211,11 +211,12 @@ def test_a_killed_run_resumes_without_losing_or_repeating_episodes(tmp_path):
     assert children and not [c for c in children if _running(c)]
     kept = path.read_text().count("\n")
     assert 2 <= kept < 12
-    done = subprocess.run([*exe, "--out", str(out), "--resume"], capture_output=True, text=True)
+    # the rest and a clean run in one process each (the rows do not depend on the executor: test_executors)
+    done = subprocess.run([*exe, "--out", str(out), "--resume", "--workers", "1"], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert f"resuming: {kept} of 12" in done.stdout
     clean = tmp_path / "clean"
-    subprocess.run([*exe, "--out", str(clean)], check=True, capture_output=True)
+    subprocess.run([*exe, "--out", str(clean), "--workers", "1"], check=True, capture_output=True)
     resumed = [_comparable(r) for r in read_rows(path)]
     assert resumed == [_comparable(r) for r in read_rows(clean / "episodes.jsonl")]
     assert len({(r["task"], r["seed"]) for r in resumed}) == 12

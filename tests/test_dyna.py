@@ -84,7 +84,7 @@ def test_smoke_run_reports_full_marks(tmp_path, capsys):
     rows = [json.loads(x) for x in (tmp_path / "episodes.jsonl").read_text().splitlines()]
     assert len(rows) == 4 and all(r["success"] and r["spl"] == 1.0 for r in rows)
     out = capsys.readouterr().out
-    assert re.search(r"^expert +4 +100\.00 +100\.00 +100\.00$", out, re.M), out  # the narrow summary
+    assert re.search(r"^expert +4 +100\.00 +100\.00 +100\.00 +100\.00$", out, re.M), out  # the narrow summary
     assert all(len(line) <= 100 for line in out.split("\n\n")[-1].splitlines()[:-1]), out  # 100 columns, the
     # last line (where the files are) aside
     assert "| expert | 100.00 | 100.00 | 100.00 |" in (tmp_path / "table.md").read_text()

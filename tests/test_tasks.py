@@ -107,10 +107,10 @@ def test_run_expert_writes_rows_summary_and_table(tmp_path, capsys):
     for r in rows:
         assert r["success"] and r["steps"] == r["expert_steps"] == 16 and r["spl"] == 1.0
         assert r["goal_met"] == r["goal_total"] == 1 and r["bursts"][0]["ok"] and r["displacement_seen"]
-    assert (tmp_path / "summary.csv").read_text().count("\n") == 1 + 2 * 2 * 3  # 2 levels x 2 groups x 3 metrics
+    assert (tmp_path / "summary.csv").read_text().count("\n") == 1 + 2 * 2 * 4  # 2 levels x 2 groups x 4 metrics
     assert "| expert | 100.00 |" in (tmp_path / "table.md").read_text()
     # the narrow summary: episodes and overall SR / SPL / GCR per method and level, then what they mean
-    assert re.search(r"^expert +1 +100\.00 +100\.00 +100\.00$", out, re.M), out
+    assert re.search(r"^expert +1 +100\.00 +100\.00 +100\.00 +100\.00$", out, re.M), out
     assert re.search(r"^expert \(vague\) +1 +100\.00", out, re.M) and "SPL: success x expert steps" in out
     code, _, err = _cli(capsys, "run", "--tasks", str(BREAD), "--out", str(tmp_path))
     assert code == 2 and "exists" in err  # no silent overwrite of results

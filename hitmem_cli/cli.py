@@ -23,6 +23,21 @@ app.add_typer(tasks_app, name="tasks")
 cache_app = typer.Typer(help="The on-disk cache of pre-explorations (HITMEM_CACHE_DIR).", no_args_is_help=True)
 app.add_typer(cache_app, name="cache")
 
+@app.callback()
+def _root(scenes: Annotated[list[Path] | None, typer.Option(
+        "--scenes", help="a folder of your own scene YAML files, searched after the shipped ones (repeatable; "
+                         "adds to HITMEM_SCENE_PATH)")] = None):
+    """HitMem: memory in changing homes, on MuJoCo (Dyna-THOR re-created)."""
+    if scenes:
+        import os
+
+        from .environment import check_scene_path
+
+        old = [p for p in os.environ.get("HITMEM_SCENE_PATH", "").split(os.pathsep) if p.strip()]
+        os.environ["HITMEM_SCENE_PATH"] = os.pathsep.join([*old, *(str(p.absolute()) for p in scenes)])
+        check_scene_path("--scenes")  # pool workers inherit the variable
+
+
 SceneArg = Annotated[str, typer.Argument(help="scene name (e.g. kitchen_1) or path to a scene YAML")]
 OutDir = Annotated[Path, typer.Option("--out", help="output folder")]
 RUN_DIR = Path("runs/latest")

@@ -5,6 +5,8 @@
   system. MuJoCo itself raises at import on other values, from whichever module imports it first.
 - ``HITMEM_CACHE_DIR``: ``off`` / ``none``, or a folder (made if missing) that takes writes.
 - ``HITMEM_CACHE_MAX_GB``: a number of gigabytes, at least 0.
+- ``HITMEM_SCENE_PATH``: folders of users' own scenes (``os.pathsep``-separated; ``hitmem --scenes DIR`` sets
+  it), each an existing folder.
 - ``HITMEM_LLM_BASE_URL`` (else ``OPENAI_BASE_URL``): an http(s) URL when set. ``HITMEM_LLM_MODEL`` is checked
   where the LLM planner is asked for (``--planner llm``), as the planner needs both.
 
@@ -60,6 +62,16 @@ def check_llm_url() -> None:
             return  # the first one set is the one used
 
 
+def check_scene_path(what: str = "HITMEM_SCENE_PATH") -> None:
+    """Every folder of ``HITMEM_SCENE_PATH`` exists and is a folder; ``what`` names it in the error."""
+    from pathlib import Path
+
+    for part in os.environ.get("HITMEM_SCENE_PATH", "").split(os.pathsep):
+        if part.strip() and not Path(part).expanduser().is_dir():
+            why = "is a file" if Path(part).expanduser().exists() else "does not exist"
+            raise HitmemError(f"{what}: '{part}' {why}; it names folders of scene YAML files")
+
+
 def check_cache_dir(what: str = CACHE_ENV) -> None:
     """``HITMEM_CACHE_DIR`` (when set and not off) is a folder that takes writes, or can be made one; ``what``
     names it in the error (``--cache-dir`` when the flag set it)."""
@@ -74,7 +86,9 @@ def check_environment() -> None:
     """Every variable above but the cache folder (checked by the commands that use it)."""
     check_mujoco_gl()
     check_cache_max_gb()
+    check_scene_path()
     check_llm_url()
 
 
-__all__ = ["check_environment", "check_cache_dir", "check_mujoco_gl", "check_cache_max_gb", "gl_backends"]
+__all__ = ["check_environment", "check_cache_dir", "check_scene_path", "check_mujoco_gl", "check_cache_max_gb",
+           "gl_backends"]

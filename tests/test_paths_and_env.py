@@ -437,3 +437,41 @@ def test_an_unwritable_run_folder_error_names_no_traceback_even_for_errors_we_di
     """The CLI's net: an OSError of the disk kind from anywhere is one line (here from a checked helper)."""
     with pytest.raises(HitmemError, match="is a file, not a folder"):
         check_out_dir(Path(__file__) / "x")
+
+
+def _my_scene(folder: Path, name: str) -> Path:
+    """A user's scene: a shipped one under another name, in a folder outside the package."""
+    from hitmem_cli.sim.spec import SCENE_ROOT
+
+    folder.mkdir(parents=True, exist_ok=True)
+    text = (SCENE_ROOT / "kitchen" / "kitchen_1.yaml").read_text().replace("name: kitchen_1", f"name: {name}", 1)
+    (folder / f"{name}.yaml").write_text(text)
+    return folder / f"{name}.yaml"
+
+
+def test_users_scenes_are_found_on_the_scene_path(capsys, tmp_path, monkeypatch):
+    monkeypatch.setenv("HITMEM_SCENE_PATH", "")  # recorded, so what --scenes adds is undone after the test
+    _my_scene(tmp_path / "mine", "my_kitchen")
+    code, out, _ = _run(capsys, "--scenes", str(tmp_path / "mine"), "scenes", "list")
+    assert code == 0 and any(line.split()[:2] == ["my_kitchen", "kitchen"] for line in out.splitlines())
+    monkeypatch.setenv("HITMEM_SCENE_PATH", str(tmp_path / "mine"))
+    from hitmem_cli.sim.spec import resolve_scene
+
+    assert resolve_scene("my_kitchen") == tmp_path / "mine" / "my_kitchen.yaml"
+    _my_scene(tmp_path / "mine", "kitchen_1")  # a shipped scene's name: which one is meant?
+    code, _, err = _run(capsys, "scenes", "list")
+    assert code == 2 and len(err.strip().splitlines()) == 1 and "also" in err and "kitchen_1" in err
+
+
+@pytest.mark.parametrize("how", ["flag", "env"])
+def test_a_scene_path_that_is_not_a_folder_is_one_line(capsys, tmp_path, monkeypatch, how):
+    monkeypatch.setenv("HITMEM_SCENE_PATH", "")  # recorded, so what --scenes adds is undone after the test
+    (tmp_path / "file").write_text("x")
+    if how == "flag":
+        code, _, err = _run(capsys, "--scenes", str(tmp_path / "nope"), "scenes", "list")
+        name = "--scenes"
+    else:
+        monkeypatch.setenv("HITMEM_SCENE_PATH", str(tmp_path / "file"))
+        code, _, err = _run(capsys, "scenes", "list")
+        name = "HITMEM_SCENE_PATH"
+    assert code == 2 and len(err.strip().splitlines()) == 1 and err.startswith(f"error: {name}:")

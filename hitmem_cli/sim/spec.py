@@ -11,6 +11,7 @@ This module checks the file on its own (schema, names, categories); ``scene.py``
 
 from __future__ import annotations
 
+import os
 import re
 from pathlib import Path
 from typing import Annotated, Literal
@@ -179,12 +180,32 @@ def load_scene_file(path: str | Path) -> SceneSpec:
     return spec
 
 
-def scene_files(root: Path = SCENE_ROOT) -> dict[str, Path]:
-    """All scene files under ``root`` by scene name."""
-    return {p.stem: p for p in sorted(root.glob("*/*.yaml"))}
+SCENE_PATH_ENV = "HITMEM_SCENE_PATH"
 
 
-def resolve_scene(name_or_path: str, root: Path = SCENE_ROOT) -> Path:
+def scene_path() -> list[Path]:
+    """The folders ``HITMEM_SCENE_PATH`` names (``os.pathsep``-separated; ``hitmem --scenes DIR`` sets it): where
+    users keep their own scenes, searched after the shipped ``scenes/``."""
+    value = os.environ.get(SCENE_PATH_ENV, "")
+    return [Path(v).expanduser() for v in value.split(os.pathsep) if v.strip()]
+
+
+def scene_files(root: Path | None = None) -> dict[str, Path]:
+    """All scene files by scene name: under ``root`` (its category folders), or, by default, the shipped
+    ``scenes/`` and then each folder of :func:`scene_path` (its YAML files and those of its subfolders). A user's
+    scene that has a shipped scene's name, or two users' scenes of one name, is an error naming both files."""
+    if root is not None:
+        return {p.stem: p for p in sorted(root.glob("*/*.yaml"))}
+    files = scene_files(SCENE_ROOT)
+    for folder in scene_path():
+        for p in sorted([*folder.glob("*.yaml"), *folder.glob("*/*.yaml")]):
+            if p.stem in files and files[p.stem] != p:
+                raise SceneError(f"{p}: scene '{p.stem}' is also {files[p.stem]}; rename one ({SCENE_PATH_ENV})")
+            files[p.stem] = p
+    return files
+
+
+def resolve_scene(name_or_path: str, root: Path | None = None) -> Path:
     """A scene name (``kitchen_1``) or a path to a YAML -> its path; unknown names raise SceneError."""
     p = Path(name_or_path)
     if p.suffix in (".yaml", ".yml"):

@@ -88,30 +88,55 @@ def is_task_file(path: Path) -> bool:
 
 
 def compose(paths: list[Path]) -> list[str]:
-    """Fill in ``expert`` and ``expert_steps`` of task files by acting them out with ground truth."""
+    """Fill in ``expert`` and ``expert_steps`` of task files by acting them out with ground truth. The rest of each
+    file is kept as written (comments, order, wrapping): only those two keys are replaced, or appended."""
     from .bench.expert import ExpertError, compose_expert
-    from .bench.spec import TaskError, parse_task, read_task_yaml
+    from .bench.spec import parse_task, read_task_yaml
     from .outputs import write_atomic
     from .sim.env import DynaEnv
-    from .yamlio import read_yaml
 
     lines = []
     envs: dict[str, DynaEnv] = {}
     for p in paths:
-        raw = read_yaml(Path(p), TaskError)  # the file's own keys, written back with the expert filled in
-        data = read_task_yaml(Path(p))
-        data["expert"] = [[] for _ in data.get("subgoals", [])]
+        p = Path(p)
+        data = read_task_yaml(p)
+        data["expert"] = [[] for _ in data.get("subgoals", [])]  # both recomputed: what the file has is not read
+        data.pop("expert_steps", None)
         task = parse_task(data, str(p))
         env = envs.get(task.scene) or envs.setdefault(task.scene, DynaEnv(task.scene, render_rgb=False))
         try:
             blocks, steps = compose_expert(env, task)
         except ExpertError as e:
-            raise HitmemError(f"{p}: expert: {e}") from None
-        raw["expert"] = [[list(a) for a in b] for b in blocks]
-        raw["expert_steps"] = steps
-        write_atomic(p, yaml.safe_dump(raw, sort_keys=False, width=110, default_flow_style=None))
+            raise HitmemError(f"{p}: {e}") from None
+        text = _set_top_level(p.read_text(), "expert", expert_yaml(task, blocks))
+        write_atomic(p, _set_top_level(text, "expert_steps", f"expert_steps: {steps}\n"))
         lines.append(f"{p}: {steps} expert steps")
     return lines
+
+
+def expert_yaml(task, blocks: list[list[tuple[str, str]]]) -> str:
+    """The ``expert`` key as the committed task files write it: a comment per sub-goal, a flow list per block."""
+    out = ["expert:  # one block per sub-goal\n"]
+    for sg, block in zip(task.subgoals, blocks, strict=True):
+        out.append(f"  # [{', '.join(sg)}]\n")
+        out.append("  - [" + ", ".join(f"[{a}, {o}]" for a, o in block) + "]\n")
+    return "".join(out)
+
+
+def _set_top_level(text: str, key: str, block: str) -> str:
+    """``text`` (YAML) with the top-level ``key`` (its line and the indented or blank lines under it) replaced by
+    ``block``, or ``block`` appended when the key is not there; every other line as it was."""
+    lines = text.splitlines(keepends=True)
+    at = next((i for i, ln in enumerate(lines) if ln.startswith(f"{key}:")), None)
+    if at is None:
+        body = text if not text or text.endswith("\n") else text + "\n"
+        return body + block
+    end = at + 1
+    while end < len(lines) and (not lines[end].strip() or lines[end][0] in " \t"):
+        end += 1
+    while end > at + 1 and not lines[end - 1].strip():  # blank lines before the next key stay
+        end -= 1
+    return "".join(lines[:at]) + block + "".join(lines[end:])
 
 
 def probe(selector: str, out: Path, *, seeds: int = 1, workers: int = 0, executor: str = "auto",

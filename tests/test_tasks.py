@@ -171,3 +171,42 @@ def test_the_expert_walks_again_when_the_human_moves_its_target_on_the_way():
     with DynaEnv(task.scene, render_rgb=False) as env:
         blocks, _ = compose_expert(env, task)  # before: ExpertError "PickupObject candle_1: too far"
     assert [a for a, _ in blocks[0]].count("GoToObject") == 2
+
+
+def _task_copy(tmp_path, task_id: str = "bathroom_1_t1") -> tuple[Path, str]:
+    """A committed task file and its include, copied; returns the copy and its original text."""
+    import shutil
+
+    from hitmem_cli.bench.spec import resolve_tasks
+
+    (src,) = resolve_tasks(task_id)
+    shutil.copy(src.parent / "_common.yaml", tmp_path / "_common.yaml")
+    return tmp_path / src.name, src.read_text()
+
+
+def test_compose_writes_only_the_expert_and_keeps_the_rest_of_the_file(tmp_path, capsys):
+    import re
+
+    path, original = _task_copy(tmp_path)
+    mine = "# my own notes, kept\n" + original.replace("goal:\n", "goal:  # what must hold\n")
+    blank = re.sub(r"expert:.*?\nexpert_steps: \d+\n", "expert: []  # to be composed\nexpert_steps: 0\n", mine,
+                   flags=re.S)
+    assert blank != mine
+    path.write_text(blank)
+    with pytest.raises(SystemExit) as e:
+        main(["tasks", "compose", str(path)])
+    assert e.value.code == 0, capsys.readouterr().err
+    # the user's comments and layout as written, the expert as the committed file has it, byte for byte
+    assert path.read_text() == mine
+
+
+def test_compose_names_a_broken_human_script_not_its_symptom(tmp_path, capsys):
+    path, original = _task_copy(tmp_path)
+    path.write_text(original.replace("[GoToObject, toilet_1], [PutObject, toilet_1]",
+                                     "[GoToObject, mirror_1], [PutObject, mirror_1]"))
+    with pytest.raises(SystemExit) as e:
+        main(["tasks", "compose", str(path)])
+    err = capsys.readouterr().err.strip()
+    assert e.value.code == 2 and len(err.splitlines()) == 1, err
+    assert "external_agent[0].actions: PutObject mirror_1: not a receptacle" in err and "held" not in err, err
+    assert path.read_text() == original.replace("toilet_1], [PutObject, toilet_1]", "mirror_1], [PutObject, mirror_1]")

@@ -38,7 +38,7 @@ def _reach_into(ep: Episode, oid: str, block: list) -> None:
         _act(ep, "GoToObject", closed, block)
         info = _act(ep, "OpenObject", closed, block)
         if not info["success"]:
-            raise ExpertError(f"OpenObject {closed}: {info['reason']}")
+            raise ExpertError(f"expert: OpenObject {closed}: {info['reason']}")
 
 
 def _do(ep: Episode, name: str, oid: str, block: list, *, go: bool = True) -> None:
@@ -59,12 +59,24 @@ def _do(ep: Episode, name: str, oid: str, block: list, *, go: bool = True) -> No
             if info["success"]:
                 break
     if not info["success"]:
-        raise ExpertError(f"{name} {oid}: {info['reason']}")
+        raise ExpertError(f"expert: {name} {oid}: {info['reason']}")
 
 
 def compose_expert(env: DynaEnv, task: TaskSpec) -> tuple[list[list[tuple[str, str]]], int]:
-    """Act the task out with ground truth; returns the expert blocks (one per sub-goal) and the steps they took."""
+    """Act the task out with ground truth; returns the expert blocks (one per sub-goal) and the steps they took.
+    A failure names its cause: a burst of the human's script that failed comes first (a put the placement rules
+    refuse leaves the object in the human's hand, and the expert then fails with "held by someone else")."""
     ep = Episode(env, task)
+    try:
+        return _compose(ep, env, task)
+    except ExpertError:
+        k = next((i for i, b in enumerate(ep.bursts) if not b.ok), None)
+        if k is None:
+            raise
+        raise ExpertError(f"external_agent[{k}].actions: {ep.bursts[k].reason}") from None
+
+
+def _compose(ep: Episode, env: DynaEnv, task: TaskSpec) -> tuple[list[list[tuple[str, str]]], int]:
     w = env.world
     blocks = []
     for sg in task.subgoals:
@@ -81,7 +93,7 @@ def compose_expert(env: DynaEnv, task: TaskSpec) -> tuple[list[list[tuple[str, s
                 _reach_into(ep, rec, block)
                 _act(ep, "GoToObject", rec, block)
                 if not _act(ep, "OpenObject", rec, block)["success"]:
-                    raise ExpertError(f"OpenObject {rec}: cannot open")
+                    raise ExpertError(f"expert: OpenObject {rec}: cannot open")
                 opened = True
             _do(ep, "PutObject", rec, block, go=not opened)
         elif verb in ("Open", "Close"):

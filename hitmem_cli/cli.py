@@ -112,11 +112,15 @@ def scenes_generate(category: Annotated[str, typer.Argument(help="kitchen, livin
 
 
 @app.command("validate")
-def validate(paths: Annotated[list[Path], typer.Argument(help="scene or task YAML files, or folders of them")]):
-    """Check scene files (schema, geometry, reachability) and task files (schema, ids, the expert reaches the goal)."""
+def validate(paths: Annotated[list[Path], typer.Argument(help="scene or task YAML files, or folders of them")],
+             strict: Annotated[bool, typer.Option(help="openables that hit something when open, or whose inside "
+                                                       "is out of reach, are errors (else warnings)")] = False):
+    """Check scene files (schema, geometry, reachability, openables) and task files (schema, ids, the expert
+    reaches the goal)."""
     from .scenes_cmd import validate as run
 
-    bad, n = run(paths, progress=lambda msg: typer.echo(msg, err=True))
+    bad, n = run(paths, progress=lambda msg: typer.echo(msg, err=True),
+                 warn=lambda msg: typer.echo(f"warning: {msg}", err=True), strict=strict)
     for _, msg in bad:
         typer.echo(f"error: {msg}", err=True)
     if bad:

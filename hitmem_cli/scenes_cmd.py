@@ -87,11 +87,13 @@ def export_scene(scene: str, out: Path) -> Path:
     return out
 
 
-def validate(paths: list[Path], progress=None) -> tuple[list[tuple[Path, str]], int]:
+def validate(paths: list[Path], progress=None, warn=None, strict: bool = False) -> tuple[list[tuple[Path, str]], int]:
     """Check scene and task files (and folders of them); returns (path, error) per bad file and the file count.
+    Openables that do not open free or whose inside is out of reach (``sim.scene.openable_problems``) go to
+    ``warn`` as "PATH: furniture ID: ..." lines, or are errors with ``strict`` (the first one per file).
 
     Files whose names start with '_' are include fragments, checked through the tasks that include them."""
-    from .sim.scene import build_scene
+    from .sim.scene import build_scene, openable_problems
     from .sim.spec import load_scene_file
     from .tasks_cmd import check_task_file, is_task_file
 
@@ -114,7 +116,11 @@ def validate(paths: list[Path], progress=None) -> tuple[list[tuple[Path, str]], 
             if f in tasks:
                 check_task_file(f, envs)
             else:
-                build_scene(load_scene_file(f))
+                problems = [f"{f}: furniture {p}" for p in openable_problems(build_scene(load_scene_file(f)))]
+                if problems and strict:
+                    raise UserError(problems[0])
+                for line in problems:
+                    (warn or print)(line)
         except HitmemError as e:
             bad.append((f, str(e)))
     for env in envs.values():

@@ -71,3 +71,17 @@ def test_demo_moves_an_object(capsys, tmp_path):
 
 def test_validate_all_shipped_scenes(capsys):
     assert "all 23 files valid" in _ok(capsys, "validate", "scenes")  # 12 rooms, 3 houses, 8 generated rooms
+
+
+def test_validate_opens_every_openable(capsys):
+    from hitmem_cli.sim.spec import SCENE_ROOT
+
+    kitchen = SCENE_ROOT / "kitchen" / "kitchen_1.yaml"
+    with pytest.raises(SystemExit) as e:
+        main(["validate", str(kitchen)])
+    err = capsys.readouterr().err
+    assert e.value.code == 0 and "warning: " in err and "fridge_1: open, it cuts 13 cm into wall_2" in err
+    with pytest.raises(SystemExit) as e:  # --strict: the first such problem is the file's error
+        main(["validate", "--strict", str(kitchen)])
+    err = capsys.readouterr().err.strip()
+    assert e.value.code == 2 and len(err.splitlines()) == 1 and "furniture fridge_1: open, it cuts" in err, err

@@ -517,4 +517,40 @@ def load_scene(name_or_path: str) -> Scene:
     return build_scene(load_scene_file(resolve_scene(name_or_path)))
 
 
-__all__ = ["Catalog", "CatalogEntry", "Scene", "SurfaceRef", "build_scene", "load_scene", "EGO_CAMERA"]
+
+
+def openable_problems(scene: Scene, min_depth_m: float = 0.01) -> list[str]:
+    """What keeps an openable carrier from working, found by opening each in turn (``hitmem validate`` prints these
+    as warnings, ``--strict`` makes them errors): a door, drawer or lid that, open, cuts more than ``min_depth_m``
+    into a wall or other furniture (MuJoCo's collision pass over the opened pose), and an inside surface with no
+    reachable grid point within the 1.5 m reach once open."""
+    from .world import World
+
+    w = World(scene)
+    cat, grid = scene.catalog, scene.grid
+    reach = grid.reachable(grid.cell_of(*scene.spec.ego_spawn[:2]))
+    pts = np.array([grid.center(i, j) for i, j in sorted(reach)])
+    out = []
+    for e in cat.entries.values():
+        if e.role != "carrier" or not w.is_openable(e.id):
+            continue
+        w.set_open(e.id, True)
+        mujoco.mj_collision(w.model, w.data)
+        hits: dict[str, float] = {}
+        for c in w.data.contact[:w.data.ncon]:
+            a, b = cat.object_of_geom(c.geom1), cat.object_of_geom(c.geom2)
+            other = b if a == e.id else a if b == e.id else None
+            if other is not None and other != e.id and -c.dist > min_depth_m:
+                hits[other] = max(hits.get(other, 0.0), -float(c.dist))
+        for other, depth in sorted(hits.items()):
+            out.append(f"{e.id}: open, it cuts {100 * depth:.0f} cm into {other}")
+        for ref in e.surfaces:
+            centre = w.surface_world(ref)[0]
+            if len(pts) and np.min(np.hypot(*(pts - centre[:2]).T)) > INTERACT_M:
+                out.append(f"{e.id}: its inside ({ref.name}) is out of reach of every reachable grid point")
+        w.set_open(e.id, False)
+    return out
+
+
+__all__ = ["Catalog", "CatalogEntry", "Scene", "SurfaceRef", "build_scene", "load_scene", "openable_problems",
+           "EGO_CAMERA"]

@@ -115,3 +115,14 @@ def test_probe_bad_input_is_one_line(capsys, tmp_path, argv, field):
         main([*argv, "--out", str(tmp_path / "p")])
     err = capsys.readouterr().err.strip()
     assert e.value.code == 2 and len(err.splitlines()) == 1 and field in err
+
+
+def test_the_body_finds_what_the_fresh_oracle_points_at_in_a_cabinet():
+    """v1's kitchen_1_t5, found by the fresh-oracle probe: the butter knife and the cup are on the lower shelf of a
+    base cabinet. From right in front the cabinet's own shelf hides them, and the cabinet the ego itself left open
+    was not looked into again ("already open" ended the look). Now: a look from a step back, and an open container
+    is looked into like one the body opens."""
+    task = load_tasks("kitchen_1_t5")[0]
+    with DynaEnv(task.scene, render_rgb=False) as env:
+        row = method_episode("fresh-oracle")(env, task, seed=0, cache=ExplorationCache()).to_json()
+    assert row["success"], row["failure"]

@@ -74,7 +74,9 @@ class ControllerConfig:
     GoToPosition fails. explore_max_steps: the pre-exploration budget. tall_m: carriers taller than this get a
     second look at another camera tilt. open_to_search: open the containers that open at a visited place (any
     candidate kind). max_open: at most this many containers opened per visit (nearest first, the candidate itself
-    first).
+    first). step_back: when an opened container shows nothing from here, from close by and tilted down, look once
+    more from a pose step_back_m (metres) away, at horizon 30 then 60 (from right in front, a cabinet's own shelf
+    or door edge hides its lower shelf; the fresh-oracle probe found it, kitchen_1_t5).
     """
 
     view_min_m: float = 0.25
@@ -87,6 +89,8 @@ class ControllerConfig:
     tall_m: float = 0.9
     open_to_search: bool = True
     max_open: int = 2
+    step_back: bool = True
+    step_back_m: tuple[float, float] = (0.45, 0.9)
     max_candidates: int = 40
 
 
@@ -382,7 +386,11 @@ class Controller:
         over its walls) and close it again when the target is not inside; the target's detection or None."""
         r = self.cfg.verify_radius_m
         container = self._visible(label, lo - r, hi + r)
-        if container is None or not self._act(self._pixel_action("OpenObject", container), "search")["success"]:
+        if container is None:
+            return None
+        info = self._act(self._pixel_action("OpenObject", container), "search")
+        opened = info["success"]  # an open one (left so by the ego or the human) is looked into all the same
+        if not opened and info["reason"] != "already open":
             return None
         det = self._visible(category, lo - r, hi + r)
         if det is None and self.obs.ego_pose[3] < 60:  # look down into it
@@ -393,7 +401,16 @@ class Controller:
                 if self._go(pose, "search"):
                     self._tilt(min(60.0, pose[3] + LOOK_STEP_DEG), "search")
                     det = self._visible(category, lo - r, hi + r)
-        if det is None:
+        if det is None and self.cfg.step_back:  # and from a step back: from right in front, a cabinet's own
+            here = self.obs.ego_pose[:2]  # shelf or door edge hides its lower shelf
+            for pose in [q for q in self._view_poses(lo, hi, band=self.cfg.step_back_m)
+                         if math.hypot(q[0] - here[0], q[1] - here[1]) > 0.2][:1]:
+                if self._go((*pose[:3], 30.0), "search"):
+                    det = self._visible(category, lo - r, hi + r)
+                    if det is None:
+                        self._tilt(60.0, "search")
+                        det = self._visible(category, lo - r, hi + r)
+        if det is None and opened:
             container = self._visible(label, lo - r, hi + r)
             if container is not None:
                 self._act(self._pixel_action("CloseObject", container), "search")
@@ -437,12 +454,13 @@ class Controller:
         p = np.array([x, y])
         return float(np.hypot(*(p - np.clip(p, lo[:2], hi[:2])))) <= INTERACT_M - 0.1
 
-    def _view_poses(self, lo: np.ndarray, hi: np.ndarray, *,
-                    close: bool = False) -> list[tuple[float, float, int, float]]:
+    def _view_poses(self, lo: np.ndarray, hi: np.ndarray, *, close: bool = False,
+                    band: tuple[float, float] | None = None) -> list[tuple[float, float, int, float]]:
         """Standing poses (x, y, heading, horizon) on the ego map from which the box lo..hi is in reach, best
         first: fewest steps from here plus ``far_penalty`` per metre beyond ``view_near_m``. Each faces the
         box's nearest point, the camera tilted at its top (where things rest) for low boxes, its middle else.
-        ``close``: only poses within view_near_m (to look into an open container)."""
+        ``close``: only poses within view_near_m (to look into an open container); ``band``: only poses whose
+        distance to the box is in [band[0], band[1]] metres."""
         grid = self.ego_map.nav_grid(unknown_is_free=True)  # the walk itself is planned by the navigation stack
         x, y, heading, _ = self.obs.ego_pose
         start = grid.cell_of(x, y)
@@ -459,7 +477,9 @@ class Controller:
         near = np.clip(pts, lo[:2], hi[:2])
         d = np.hypot(*(pts - near).T)
         ok = (d >= self.cfg.view_min_m) & (d <= (self.cfg.view_near_m if close else self.cfg.view_max_m))
-        if not ok.any() and not close:
+        if band is not None:
+            ok = (d >= band[0]) & (d <= band[1])
+        elif not ok.any() and not close:
             ok = d <= INTERACT_M - 0.1
         cost = best[tuple(cells[ok].T)] + self.cfg.far_penalty * np.maximum(0.0, d[ok] - self.cfg.view_near_m)
         pts, near = pts[ok], near[ok]

@@ -144,9 +144,10 @@ def probe(selector: str, out: Path, *, seeds: int = 1, workers: int = 0, executo
     """``hitmem tasks probe``: run the three probes (``bench.probes``) on the tasks, each in OUT/<probe>, and
     summarize what the task set demands; returns the summary (``bench.probes.summarize``)."""
     from .agent import noise_config
-    from .bench.probes import PROBES, summarize
+    from .bench.probes import PROBES, summarize, target_views
     from .bench.runner import load_tasks
     from .bench.runner import run as run_method
+    from .sim.env import DynaEnv
     from .sim.scene import load_scene
 
     noise_config(noise, {})
@@ -158,4 +159,9 @@ def probe(selector: str, out: Path, *, seeds: int = 1, workers: int = 0, executo
                                 workers=workers, executor=executor, progress=progress,
                                 options={"noise": noise})[0]
     scenes = {s: load_scene(s) for s in sorted({t.scene for t in tasks})}
-    return summarize(tasks, rows, scenes)
+    views = {}
+    progress("... measuring where each picked target can be seen from (ground truth renders)")
+    for scene in scenes:
+        with DynaEnv(scenes[scene], render_rgb=False) as env:
+            views.update({t.id: target_views(env, t) for t in tasks if t.scene == scene})
+    return summarize(tasks, rows, scenes, views)

@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 from hitmem_cli.agent import ExplorationCache
+from hitmem_cli.bench.episode import Episode
 from hitmem_cli.bench.methods import method_episode
-from hitmem_cli.bench.probes import OracleMemory, run_nothing, summarize
+from hitmem_cli.bench.probes import OracleMemory, best_view_px, run_nothing, summarize, target_views
 from hitmem_cli.bench.runner import load_tasks
 from hitmem_cli.cli import main
 from hitmem_cli.sim.actions import Action
@@ -95,11 +96,13 @@ def test_summary_checks_the_targets():
             "stale-oracle": [_row("smoke_living_room", "stale-oracle", True, [burst]),
                              _row("bedroom_1_t4", "stale-oracle", False, [boxed])],
             "fresh-oracle": [_row(t.id, "fresh-oracle", True) for t in tasks]}
+    rows["fresh-oracle"][1] = _row("bedroom_1_t4", "fresh-oracle", False)
     scenes = {t.scene: load_scene(t.scene) for t in tasks}
-    s = summarize(tasks, rows, scenes)
+    s = summarize(tasks, rows, scenes, {"smoke_living_room": {"candle_1": 300}, "bedroom_1_t4": {"keychain_1": 13}})
+    assert s["overall"]["fresh_failures"] == s["overall"]["fresh_failures_unperceivable"] == 1
     targets = {k: (v["value"], v["met"]) for k, v in s["overall"]["targets"].items()}
     assert targets["nothing_sr"] == (0.0, True)
-    assert targets["stale_sr"] == (50.0, False) and targets["fresh_sr"] == (100.0, True)
+    assert targets["stale_sr"] == (50.0, False) and targets["fresh_sr"] == (50.0, False)
     assert targets["unseen_from_source"] == (50.0, True) and targets["put_unseen"] == (100.0, True)
     assert targets["near_original_ok"] == (0.0, False)  # the same coffee table
     assert targets["subgoals_ok"] == (50.0, False)  # the smoke task has 2 sub-goals
@@ -126,3 +129,15 @@ def test_the_body_finds_what_the_fresh_oracle_points_at_in_a_cabinet():
     with DynaEnv(task.scene, render_rgb=False) as env:
         row = method_episode("fresh-oracle")(env, task, seed=0, cache=ExplorationCache()).to_json()
     assert row["success"], row["failure"]
+
+
+def test_target_views_tell_a_hidden_target_from_a_visible_one():
+    task = load_tasks("bedroom_1_t4")[0]  # the key chain goes into a box deep on the desk: no pose shows it
+    with DynaEnv(task.scene, render_rgb=False) as env:
+        views = target_views(env, task)
+        assert views["keychain_1"] < 25 <= views["cellphone_1"], views
+        Episode(env, task)  # the human has put it in the box and closed it
+        pose = env.world.agents["ego"].cell, env.world.agents["ego"].horizon
+        assert best_view_px(env, "keychain_1") == views["keychain_1"]
+        assert not env.world.is_open("box_1")  # opened to look, closed again; the ego back where it was
+        assert (env.world.agents["ego"].cell, env.world.agents["ego"].horizon) == pose

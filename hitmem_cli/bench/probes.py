@@ -147,6 +147,57 @@ def run_nothing(env: DynaEnv, task: TaskSpec, *, seed: int = 0, level: str = "cl
     return ep.finish("nothing", seed, level, wall_s=clock.seconds, failure="did nothing")
 
 
+# ---- can the body see it at all? --------------------------------------------------------------------------------
+
+
+def best_view_px(env: DynaEnv, obj_id: str, horizons=(0.0, 30.0, 60.0)) -> int:
+    """The most pixels ``obj_id`` shows in the ego camera from any standing cell the ego can reach within
+    GoToObject's distance of it, facing it, at each camera tilt, with the closed containers around it opened
+    (ground truth; the world is put back as it was). Below the perception's ``min_pixels`` (25), no body that
+    stands and looks can detect it there."""
+    from ..sim.actions import GOTO_OBJECT_M
+
+    w, rules, grid = env.world, env.rules, env.scene.grid
+    opened = []
+    while (c := w.enclosing_closed(obj_id)) is not None:
+        w.set_open(c, True)
+        opened.append(c)
+    ego = w.agents["ego"]
+    cell0, heading0, horizon0 = ego.cell, ego.heading, ego.horizon
+    human = w.agents["human"].cell
+    index, (lo, hi) = env.scene.catalog.index[obj_id], rules.object_aabb(obj_id)
+    best = 0
+    for c in sorted(grid.reachable(cell0, {human})):
+        p = np.array(grid.center(*c))
+        if float(np.hypot(*(p - np.clip(p, lo[:2], hi[:2])))) > GOTO_OBJECT_M:
+            continue
+        w.set_agent("ego", c, rules.facing(c, obj_id)[0])
+        for horizon in horizons:
+            w.set_horizon(horizon)
+            view = env._renderer.render(w.data, rgb=False, depth=False, seg_map=env.scene.catalog.geom_object)
+            best = max(best, int(np.count_nonzero(view.geom_ids == index)))
+    w.set_agent("ego", cell0, heading0)
+    w.set_horizon(horizon0)
+    for c in reversed(opened):
+        w.set_open(c, False)
+    return best
+
+
+def target_views(env: DynaEnv, task: TaskSpec) -> dict[str, int]:
+    """:func:`best_view_px` of every object the task picks up, measured where it is when the expert (replaying
+    its committed demonstration) is about to pick it up: after the human's moves that come before."""
+    ep = Episode(env, task)
+    views: dict[str, int] = {}
+    for block in task.expert:
+        for name, oid in block:
+            if name == "PickupObject" and oid not in views:
+                views[oid] = best_view_px(env, oid)
+            action = Action(name) if name in ("LookUp", "LookDown") else Action(name, object_id=oid)
+            ep.step(action, privileged=True)
+        ep.subgoal_done()
+    return views
+
+
 # ---- hitmem tasks probe: the task set's properties, from the probes' rows ------------------------------------
 
 # what a task set that measures memory under displacement should show (the Dyna v2 targets; DESIGN.md)
@@ -183,12 +234,18 @@ def _pct(xs) -> float | None:
     return round(100.0 * sum(bool(x) for x in xs) / len(xs), 2) if xs else None
 
 
-def summarize(tasks: list[TaskSpec], rows: dict[str, list[dict]], scenes: dict) -> dict:
+def summarize(tasks: list[TaskSpec], rows: dict[str, list[dict]], scenes: dict,
+              views: dict[str, dict[str, int]] | None = None) -> dict:
     """Per task and overall: each probe's SR / GCR over its seeds, each burst's properties (from the stale
     oracle's seed-0 row: where the ego stands when a burst fires is the body's, as for every method that walks to
     remembered places), and the targets of :data:`TARGETS` with the measured value and whether each is met.
-    ``rows``: probe name -> rows; ``scenes``: scene name -> compiled Scene (for distractors and floor areas)."""
+    ``rows``: probe name -> rows; ``scenes``: scene name -> compiled Scene (for distractors and floor areas);
+    ``views``: task id -> :func:`target_views`, which explains the fresh oracle's failures (a target that no pose
+    shows with ``min_pixels`` is not perceivable: the task's, not the body's)."""
+    from ..perception import NoiseConfig
     from ..vocabulary import LOOKALIKES
+
+    min_px = NoiseConfig.default().min_pixels
 
     by = {p: {} for p in rows}
     for p, rs in rows.items():
@@ -213,6 +270,8 @@ def summarize(tasks: list[TaskSpec], rows: dict[str, list[dict]], scenes: dict) 
         entry["floor_m2"] = round(len(scene.grid.free_cells()) * scene.grid.step_m ** 2, 2)
         entry["distractor"] = any(cats.count(sg[1]) > 1 or any(a in cats for a in LOOKALIKES.get(sg[1], ()))
                                   for sg in t.subgoals if sg[0] == "Pick")
+        entry["views"] = (views or {}).get(t.id)
+        entry["unperceivable"] = sorted(o for o, px in (entry["views"] or {}).items() if px < min_px)
         entry["bursts"] = []
         for b in (ref[0]["bursts"] if ref else []):
             cat = scene.catalog[b["object"]].category
@@ -252,6 +311,9 @@ def _overall(per_task: list[dict], bursts: list[dict], rows: dict[str, list[dict
     }
     out["targets"] = {k: {"what": what, "op": op, "bound": bound, "value": measured[k],
                           "met": _met(op, measured[k], bound)} for k, (what, op, bound) in TARGETS.items()}
+    fresh_failed = [t for t in per_task if (t.get("fresh-oracle") or {}).get("sr") not in (None, 100.0)]
+    out["fresh_failures"] = len(fresh_failed)
+    out["fresh_failures_unperceivable"] = sum(bool(t["unperceivable"]) for t in fresh_failed)
     out["moves"] = len(moves)
     out["failed_bursts"] = len(bursts) - len(moves)
     out["other_room_moves"] = sum(bool(b["other_room"]) for b in moves)
@@ -269,6 +331,17 @@ def format_summary(summary: dict) -> list[str]:
         lines.append(f"{t['task']:<24}{t['subgoals']:>4}{t['expert_steps'] or '-':>7}"
                      f"{t['exploration_steps'] if t['exploration_steps'] is not None else '-':>8}{cells}"
                      f"  {'yes' if t['distractor'] else 'no'}")
+        fresh = t.get("fresh-oracle") or {}
+        if fresh.get("sr") not in (None, 100.0):
+            why = ", ".join(fresh["failures"])
+            if t["views"] is None:
+                lines.append(f"    fresh-oracle failed ({why})")
+            elif t["unperceivable"]:
+                px = ", ".join(f"{o} {t['views'][o]} px" for o in t["unperceivable"])
+                lines.append(f"    fresh-oracle failed ({why}): not perceivable, at most {px} from any pose")
+            else:
+                lines.append(f"    fresh-oracle failed ({why}): every target perceivable "
+                             f"({', '.join(f'{o} {px} px' for o, px in t['views'].items())}): the body's failure")
         for b in t["bursts"]:
             flags = [f"{b['moved_m']:.2f} m" if b["moved_m"] is not None else "? m",
                      "other room" if b["other_room"] else "",
@@ -285,6 +358,8 @@ def format_summary(summary: dict) -> list[str]:
     lines.append(f"moves: {o['moves']} ({o['other_room_moves']} to another room), bursts that failed: "
                  f"{o['failed_bursts']}; pre-exploration steps per m2 of free floor, median: "
                  f"{_fmt(o['explore_steps_per_m2_median'])}")
+    lines.append(f"fresh-oracle failures: {o['fresh_failures']} tasks, {o['fresh_failures_unperceivable']} of them "
+                 "with a target no standing pose shows with enough pixels (the task's; the rest are the body's)")
     for tg in o["targets"].values():
         verdict = {True: "met", False: "NOT MET", None: "n/a"}[tg["met"]]
         lines.append(f"  {verdict:<8}{tg['what']}: {_fmt(tg['value'])} (target {tg['op']} {tg['bound']:g})")

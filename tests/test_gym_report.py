@@ -122,6 +122,11 @@ def test_paired_statistics_separate_a_clear_difference_and_not_noise():
     assert q.diffs["SR"].value == 2.5 and not q.sr_separable and verdict(q) == "not separable at this n"
     # only the shared keys count
     assert paired("A", strong, "D", strong[:3]).keys == 3 and paired("A", strong, "E", []) is None
+    # the seed-to-seed flip rate beside it: a task whose seeds disagree
+    noisy = [dict(r, success=r["success"] or (r["task"] == "t35" and r["seed"] == 1)) for r in weak]
+    f = paired("A", strong, "F", noisy)
+    assert f.a_flips == (0, 40) and f.b_flips == (1, 40)
+    assert paired("A", strong, "D", strong[:3]).a_flips == (0, 1)  # one task, its three seeds
 
 
 def test_report_writes_paired_tables_for_methods_and_suites(tmp_path):

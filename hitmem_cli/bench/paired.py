@@ -12,7 +12,9 @@ both have, so every difference is within an episode, never between different tas
   ``b_only``): the two-sided binomial p-value of ``min(a_only, b_only)`` under Binomial(a_only + b_only, 1/2).
 
 A difference is called separable when its interval excludes 0 (and, for SR, McNemar's p < 0.05 as well); else it
-is "not separable at this n", which is a result, not a failure. Imports numpy and scipy only.
+is "not separable at this n", which is a result, not a failure. Beside each comparison, the seed-to-seed flip
+rate of each run: of the (task, level) pairs with two or more shared seeds, those whose success differs between
+seeds, which is the noise floor a difference of a few episodes sits on. Imports numpy and scipy only.
 """
 
 from __future__ import annotations
@@ -52,6 +54,8 @@ class Paired:
     a_only: int
     b_only: int
     p_mcnemar: float
+    a_flips: tuple[int, int] = (0, 0)  # (task, level) pairs whose success differs between A's seeds, of those with 2+
+    b_flips: tuple[int, int] = (0, 0)
 
     @property
     def sr_separable(self) -> bool:
@@ -102,7 +106,20 @@ def paired(a_name: str, a_rows: list[dict], b_name: str, b_rows: list[dict], n_b
     diffs = {m: Diff(float(point[i]), float(lo[i]), float(hi[i])) for i, m in enumerate(METRICS)}
     a_only = int(((xa[0] == 1) & (xb[0] == 0)).sum())
     b_only = int(((xa[0] == 0) & (xb[0] == 1)).sum())
-    return Paired(a_name, b_name, len(keys), len(tasks), diffs, a_only, b_only, mcnemar_exact(a_only, b_only))
+    return Paired(a_name, b_name, len(keys), len(tasks), diffs, a_only, b_only, mcnemar_exact(a_only, b_only),
+                  flips(a, keys), flips(b, keys))
+
+
+def flips(rows: dict, keys: list[tuple]) -> tuple[int, int]:
+    """(task, level) pairs whose success differs between their seeds, and those with two or more seeds."""
+    outcomes: dict[tuple, set] = {}
+    seeds: dict[tuple, int] = {}
+    for k in keys:
+        tl = (k[0], k[2])
+        outcomes.setdefault(tl, set()).add(bool(rows[k]["success"]))
+        seeds[tl] = seeds.get(tl, 0) + 1
+    multi = [tl for tl, n in seeds.items() if n >= 2]
+    return sum(len(outcomes[tl]) > 1 for tl in multi), len(multi)
 
 
 def verdict(p: Paired) -> str:
@@ -114,14 +131,21 @@ def verdict(p: Paired) -> str:
 
 def paired_table(title: str, pairs: list[Paired]) -> Table:
     """One row per comparison: the differences with their intervals, McNemar's counts and p, the verdict."""
-    header = ["A vs B", "episodes", *(f"Δ{m}" for m in METRICS), "A only / B only", "McNemar p", "SR verdict"]
+    header = ["A vs B", "episodes", *(f"Δ{m}" for m in METRICS), "A only / B only", "McNemar p", "SR verdict",
+              "seed flips A / B"]
+
+    def flip_text(f: tuple[int, int]) -> str:
+        return f"{f[0]}/{f[1]}" if f[1] else "-"
+
     rows = [[f"{p.a} vs {p.b}", str(p.keys), *(p.diffs[m].text() for m in METRICS), f"{p.a_only} / {p.b_only}",
-             f"{p.p_mcnemar:.3g}", verdict(p)] for p in pairs]
+             f"{p.p_mcnemar:.3g}", verdict(p), f"{flip_text(p.a_flips)} / {flip_text(p.b_flips)}"] for p in pairs]
     notes = ("Δ: A - B in percentage points over the episodes (task, seed, level) both runs have; [low, high]: 95% "
              "paired bootstrap over tasks (a task's seeds and levels drawn together), 2000 draws.",
              "McNemar: exact two-sided test on the episodes only A (or only B) solved. SR verdict: separable when "
-             "the interval excludes 0 and p < 0.05; otherwise not separable at this n.")
+             "the interval excludes 0 and p < 0.05; otherwise not separable at this n.",
+             "Seed flips: tasks (per level) whose success differs between the run's own seeds, of those with 2+ "
+             "seeds: the noise a difference of a few episodes sits on.")
     return Table(title, header, rows, notes)
 
 
-__all__ = ["Diff", "Paired", "mcnemar_exact", "paired", "paired_table", "verdict"]
+__all__ = ["Diff", "Paired", "flips", "mcnemar_exact", "paired", "paired_table", "verdict"]

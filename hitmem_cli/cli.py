@@ -174,6 +174,23 @@ def tasks_compose(paths: Annotated[list[Path], typer.Argument(help="task files t
         typer.echo(line)
 
 
+@tasks_app.command("draft")
+def tasks_draft(scene: SceneArg,
+                out: Annotated[Path, typer.Option(help="folder: the tasks go to OUT/<scene>/")] = Path("tasks-draft"),
+                seed: Annotated[int, typer.Option(min=0, help="drafting seed (same seed, same files)")] = 0,
+                n: Annotated[int, typer.Option("--n", min=1, max=20, help="tasks to draft")] = 5,
+                version: Annotated[int, typer.Option(min=1, max=2, help="benchmark version whose properties "
+                                                                          "the tasks get")] = 2):
+    """Draft a Dyna task set for a scene (yours too: --scenes DIR): patterns of 3-5 sub-goals, the human's
+    displacements, the expert; each task composed, replayed and checked. Then run `hitmem tasks probe` on them."""
+    from .bench.draft import draft_scene
+    from .outputs import check_out_dir
+
+    check_out_dir(out)
+    paths = draft_scene(scene, out, seed=seed, n=n, version=version, progress=lambda m: typer.echo(m, err=True))
+    typer.echo(f"{len(paths)} tasks in {paths[0].parent}; next: hitmem tasks probe {paths[0].parent}")
+
+
 @tasks_app.command("probe")
 def tasks_probe(selector: Annotated[str, typer.Argument(help="dyna, smoke, houses, a glob, a file, or ids a,b")]
                 = "dyna",

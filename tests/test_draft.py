@@ -1,0 +1,37 @@
+"""hitmem tasks draft: a task set for a scene, with benchmark v2's properties, reproducible from its seed."""
+
+from __future__ import annotations
+
+import pytest
+
+from hitmem_cli.bench.spec import load_task_file
+from hitmem_cli.cli import main
+
+
+def _draft(capsys, out, *extra) -> int:
+    with pytest.raises(SystemExit) as e:
+        main(["tasks", "draft", "kitchen_1", "--n", "1", "--seed", "0", "--out", str(out), *extra])
+    capsys.readouterr()
+    return e.value.code
+
+
+def test_a_drafted_v2_task_has_the_v2_properties_and_its_seed_gives_the_same_file(capsys, tmp_path):
+    assert _draft(capsys, tmp_path / "a") == 0
+    (path,) = sorted((tmp_path / "a" / "kitchen_1").glob("kitchen_1_v2_t*.yaml"))
+    task = load_task_file(path)
+    assert task.benchmark_version == 2 and 3 <= len(task.subgoals) <= 5 and task.expert_steps >= 20
+    assert task.external_agent and task.external_agent[0].trigger.before_start
+    with pytest.raises(SystemExit) as e:  # what it wrote passes validate (the expert reaches the goal)
+        main(["validate", str(path)])
+    assert e.value.code == 0
+    assert _draft(capsys, tmp_path / "b") == 0
+    assert (tmp_path / "b" / "kitchen_1" / path.name).read_text() == path.read_text()
+
+
+@pytest.mark.parametrize("argv, field", [(["tasks", "draft", "no_such_scene"], "no_such_scene"),
+                                         (["tasks", "draft", "kitchen_1", "--n", "0"], "--n")])
+def test_draft_bad_input_is_one_line(capsys, tmp_path, argv, field):
+    with pytest.raises(SystemExit) as e:
+        main([*argv, "--out", str(tmp_path)])
+    err = capsys.readouterr().err.strip()
+    assert e.value.code == 2 and len(err.splitlines()) == 1 and field in err, err

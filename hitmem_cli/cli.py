@@ -179,8 +179,8 @@ def tasks_draft(scene: SceneArg,
                 out: Annotated[Path, typer.Option(help="folder: the tasks go to OUT/<scene>/")] = Path("tasks-draft"),
                 seed: Annotated[int, typer.Option(min=0, help="drafting seed (same seed, same files)")] = 0,
                 n: Annotated[int, typer.Option("--n", min=1, max=20, help="tasks to draft")] = 5,
-                version: Annotated[int, typer.Option(min=1, max=2, help="benchmark version whose properties "
-                                                                          "the tasks get")] = 2):
+                version: Annotated[int, typer.Option(help="benchmark_version: 3 (Dyna v2's properties) or 1 "
+                                                          "(drafted as v1 was)")] = 3):
     """Draft a Dyna task set for a scene (yours too: --scenes DIR): patterns of 3-5 sub-goals, the human's
     displacements, the expert; each task composed, replayed and checked. Then run `hitmem tasks probe` on them."""
     from .bench.draft import draft_scene

@@ -17,9 +17,9 @@ def _draft(capsys, out, *extra) -> int:
 
 def test_a_drafted_v2_task_has_the_v2_properties_and_its_seed_gives_the_same_file(capsys, tmp_path):
     assert _draft(capsys, tmp_path / "a") == 0
-    (path,) = sorted((tmp_path / "a" / "kitchen_1").glob("kitchen_1_v2_t*.yaml"))
+    (path,) = sorted((tmp_path / "a" / "kitchen_1").glob("kitchen_1_v3_t*.yaml"))
     task = load_task_file(path)
-    assert task.benchmark_version == 2 and 3 <= len(task.subgoals) <= 5 and task.expert_steps >= 20
+    assert task.benchmark_version == 3 and 3 <= len(task.subgoals) <= 5 and task.expert_steps >= 20
     assert task.external_agent and task.external_agent[0].trigger.before_start
     with pytest.raises(SystemExit) as e:  # what it wrote passes validate (the expert reaches the goal)
         main(["validate", str(path)])
@@ -29,7 +29,8 @@ def test_a_drafted_v2_task_has_the_v2_properties_and_its_seed_gives_the_same_fil
 
 
 @pytest.mark.parametrize("argv, field", [(["tasks", "draft", "no_such_scene"], "no_such_scene"),
-                                         (["tasks", "draft", "kitchen_1", "--n", "0"], "--n")])
+                                         (["tasks", "draft", "kitchen_1", "--n", "0"], "--n"),
+                                         (["tasks", "draft", "kitchen_1", "--version", "2"], "--version")])
 def test_draft_bad_input_is_one_line(capsys, tmp_path, argv, field):
     with pytest.raises(SystemExit) as e:
         main([*argv, "--out", str(tmp_path)])

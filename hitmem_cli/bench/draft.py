@@ -49,7 +49,7 @@ from ..sim.env import DynaEnv
 from ..vocabulary import CATEGORIES, can_place
 from .episode import Episode
 from .expert import LOOKS, ExpertError, compose_expert, replay_expert
-from .spec import TASK_ROOT, TaskError, check_against_scene, load_task_file, parse_task
+from .spec import DYNA_V2, TASK_ROOT, TaskError, check_against_scene, load_task_file, parse_task
 
 SEED = 20240917
 TASKS = TASK_ROOT
@@ -470,6 +470,7 @@ class Drafter:
     """Draws candidate tasks for one scene."""
 
     def __init__(self, info: SceneInfo, rng, *, dupes: bool = False, memory: dict | None = None, version: int = 1):
+        # version: the benchmark_version the tasks are written with: 1 (v1's properties) or DYNA_V2 (Dyna v2's)
         self.info, self.rng, self.version = info, rng, version
         # what earlier tasks of this scene used (shared between a scene's drafters): objects and task signatures
         self.memory = memory if memory is not None else {"objects": Counter(), "tasks": set()}
@@ -675,9 +676,9 @@ class Drafter:
             d = info.hdist(here, dest)
             if kind == OC and carrier and not info.openable(dest) and dest != src and same_room and d >= 1.2:
                 cands.append(dest)
-            elif kind == NO and carrier and same_room and (dest == src or d <= 0.8) and self.version == 1:
+            elif kind == NO and carrier and same_room and (dest == src or d <= 0.8) and self.version < DYNA_V2:
                 cands.append(dest)
-            elif (kind == NO and carrier and same_room and self.version >= 2 and d <= V2_NEAR_M and src
+            elif (kind == NO and carrier and same_room and self.version >= DYNA_V2 and d <= V2_NEAR_M and src
                   and info.top(parent, dest) != info.top(parent, src)):
                 cands.append(dest)  # v2: other furniture within 1.5 m, never the same piece
             elif kind == CR and info.openable(dest) and dest not in state["opened"] and dest != src and same_room:
@@ -877,7 +878,7 @@ def try_compose(env: DynaEnv, info: SceneInfo, data: dict, draft: Draft, steps_r
         k = d["kind"]
         if k == OC and dist2 < 1.0:
             return None, f"other_carrier moved only {dist2:.2f} m"
-        if k == NO and not 0.15 <= dist3 <= (1.1 if version == 1 else V2_NEAR_M + 0.5):
+        if k == NO and not 0.15 <= dist3 <= (1.1 if version < DYNA_V2 else V2_NEAR_M + 0.5):
             return None, f"near_original moved {dist3:.2f} m"
         if k == CR and m["closed"] != d["dest"]:
             return None, "closed_receptacle: not shut in"
@@ -994,7 +995,7 @@ def draw_task(env, info: SceneInfo, drafter: Drafter, tid: str, kind: str, trig:
               common: bool, patterns=None, near_ego=False, second=True, lead=None, accept=None):
     """Draw candidates for one (kind, trigger) slot until one composes and checks; None after MAX_TRIES."""
     rng = drafter.rng
-    pats = patterns or (V2_PATTERNS if drafter.version >= 2 else PATTERNS_FOR)[trig]
+    pats = patterns or (V2_PATTERNS if drafter.version >= DYNA_V2 else PATTERNS_FOR)[trig]
     why = Counter()
     for attempt in range(1, MAX_TRIES + 1):
         drafter.relax = attempt > MAX_TRIES // 2
@@ -1205,16 +1206,20 @@ def v2_accept(env: DynaEnv, task, res, *, out_of_sight: bool) -> str:
     return f"not perceivable: {low[0]} {views[low[0]]} px" if low else ""
 
 
-def draft_scene(scene: str, out: Path, *, seed: int = 0, n: int = 5, version: int = 2,
+def draft_scene(scene: str, out: Path, *, seed: int = 0, n: int = 5, version: int = DYNA_V2,
                 progress=print) -> list[Path]:
     """``hitmem tasks draft``: ``n`` tasks for ``scene`` (a name on the scene path, or a scene file) written to
-    OUT/<scene>/ (``_common.yaml`` and ``<scene>_v2_t1..tn.yaml``; version 1: ``<scene>_t1..``), drawn from
-    ``seed`` (same seed, same files).
-    Version 2 asks for 3-5 sub-goals, longer tasks, near_original to other furniture within 1.5 m, every picked
+    OUT/<scene>/ (``_common.yaml`` and ``<scene>_v3_t1..tn.yaml``; version 1: ``<scene>_t1..``), drawn from
+    ``seed`` (same seed, same files). ``version``: the benchmark_version written, DYNA_V2 (3: Dyna v2's
+    properties; 2 is the generalization set's) or 1 (drafted as v1 was).
+    Dyna v2 asks for 3-5 sub-goals, longer tasks, near_original to other furniture within 1.5 m, every picked
     target perceivable, and every other task's move out of sight of the old place; version 1 drafts as benchmark
     v1 did. Each task is composed, replayed and checked as ``hitmem validate`` checks it. Returns the files."""
     from ..errors import HitmemError
 
+    if version not in (1, DYNA_V2):
+        raise HitmemError(f"--version: {version} is not a Dyna version (1, or {DYNA_V2} for Dyna v2; 2 is the "
+                          "generalization set's)")
     env = DynaEnv(scene, render_rgb=False)
     info = SceneInfo(env)
     name = env.scene.name
@@ -1235,13 +1240,13 @@ def draft_scene(scene: str, out: Path, *, seed: int = 0, n: int = 5, version: in
             trig = V2_TRIGGERS[(k - 1) % len(V2_TRIGGERS)]
             tid = f"{name}_t{k}" if version == 1 else f"{name}_v{version}_t{k}"  # unique beside v1's ids
             accept = None
-            if version >= 2:
+            if version >= DYNA_V2:
                 def accept(env_, task, res, _unseen=k % 2 == 1):
                     return v2_accept(env_, task, res, out_of_sight=_unseen)
             progress(f"... drafting {tid} ({kind} @ {trig})")
             try:
                 data, draft, tries = draw_slot(env, info, drafters, tid, kind, trig, common=True, accept=accept,
-                                               steps_range=V2_STEPS if version >= 2 else ROOM_STEPS)
+                                               steps_range=V2_STEPS if version >= DYNA_V2 else ROOM_STEPS)
             except RuntimeError as e:
                 raise HitmemError(f"{scene}: {e} (tried every kind and trigger; a scene with more carriers and "
                                   "objects, or another --seed, may do)") from None

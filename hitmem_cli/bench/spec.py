@@ -24,7 +24,8 @@ from ..vocabulary import CATEGORIES, can_place, suggest
 from ..yamlio import OneLineError, read_yaml, validate_model
 
 TASK_ROOT = Path(__file__).resolve().parents[2] / "tasks"
-BENCHMARK_VERSION = 2  # the newest task set this toolkit reads: 1 the Dyna tasks, 2 the generalization tasks
+BENCHMARK_VERSION = 3  # the newest task set this toolkit reads: 1 the Dyna tasks, 2 the generalization tasks,
+DYNA_V2 = 3  # 3 the Dyna v2 properties (hitmem tasks draft writes them; the committed set: issue 19)
 LEVELS = ("clear", "medium", "vague")
 SUBGOAL_ARITY = {"Pick": 1, "Put": 2, "Open": 1, "Close": 1}
 AGENT_ACTIONS = ("GoToObject", "PickupObject", "PutObject", "OpenObject", "CloseObject")

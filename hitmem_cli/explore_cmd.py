@@ -48,9 +48,12 @@ def explore(scene: str, *, noise: str = "default", out: Path | None = None, seed
         grid = env.scene.grid
         reachable = [grid.center(*c) for c in grid.reachable(spawn)]
         quality = evaluate(memory, env, seen)
+        floor_m2 = len(reachable) * grid.step_m ** 2  # the floor the ego can stand on
         report = {
             "scene": env.scene.name, "noise": noise, "seed": seed,
-            "exploration_steps": result.steps, "returned": result.returned, "stop": result.stop_reason,
+            "exploration_steps": result.steps, "floor_m2": round(floor_m2, 2),
+            "steps_per_m2": round(result.steps / floor_m2, 3) if floor_m2 else None,
+            "returned": result.returned, "stop": result.stop_reason,
             "coverage": round(result.coverage(reachable), 4), **quality.to_json(),
             "carriers": len(memory.carriers()), "unassigned": len(memory.unassigned),
             "perception_ms_median": round(statistics.median(perceive_ms), 2) if perceive_ms else 0.0,

@@ -17,6 +17,8 @@ def test_explore_reports_memory_quality_and_writes_a_map(capsys, tmp_path):
     assert e.value.code == 0
     report = json.loads(capsys.readouterr().out)
     assert report["returned"] and report["coverage"] > 0.8 and report["exploration_steps"] > 4
+    assert report["floor_m2"] > 0
+    assert report["steps_per_m2"] == pytest.approx(report["exploration_steps"] / report["floor_m2"], abs=0.01)
     assert report["objects_seen"] >= 2 and report["recall"] >= 0.5 and report["precision"] >= 0.5
     assert report["position_error_m"] < 0.1 and report["carriers"] >= 2
     pic = np.asarray(Image.open(tmp_path / "map.png"))

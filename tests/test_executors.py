@@ -154,7 +154,7 @@ def test_a_dying_pool_worker_keeps_what_finished_and_names_the_executor():
     with pytest.raises(HitmemError, match="^--executor pool: a worker died .*--resume runs the rest$"):
         for result in PoolExecutor(1).map(eval, [("1 + 1",), ("2 * 3",), (DIE,), ("4",)]):
             got.append(result)
-    assert got == [2, 6]
+    assert sorted(got) == [2, 6]  # the executor yields in finishing order; two may finish in one wait
 
 
 @pytest.mark.skipif(NO_RAY, reason="Ray is not installed (pip install 'hitmem_cli[ray]')")
@@ -166,7 +166,7 @@ def test_a_dying_ray_worker_keeps_what_finished_and_names_the_executor():
     with pytest.raises(HitmemError, match="^--executor ray: a worker died \\(WorkerCrashedError"):
         for result in RayExecutor(1).map(evaluate, [("1 + 1",), ("2 * 3",), (DIE,)]):
             got.append(result)
-    assert got == [2, 6]
+    assert sorted(got) == [2, 6]  # the executor yields in finishing order; two may finish in one wait
 
 
 @pytest.mark.parametrize("argv, needle", [

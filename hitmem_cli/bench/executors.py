@@ -173,11 +173,13 @@ class PoolExecutor(Executor):
         pool = ProcessPoolExecutor(max_workers=max(1, min(self.workers, len(jobs))), mp_context=ctx,
                                    initializer=pool_worker_init, initargs=(encoder, phases))
         try:
-            pending = {pool.submit(fn, *args) for args in jobs}
+            order = {pool.submit(fn, *args): i for i, args in enumerate(jobs)}
+            pending = set(order)
             while pending:
                 finished, _ = wait(pending, timeout=0.25, return_when=FIRST_COMPLETED)
                 _drain(phases)
-                for fut in sorted(finished, key=lambda f: not f.exception()):  # a death first: it ends the run
+                # a death first (it ends the run), then those finished together in the order they were given
+                for fut in sorted(finished, key=lambda f: (not f.exception(), order[f])):
                     pending.discard(fut)
                     if fut.exception() is not None:  # the function catches its own errors: the process died
                         yield from (f.result() for f in pending if f.done() and not f.cancelled()

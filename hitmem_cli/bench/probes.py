@@ -174,8 +174,7 @@ def best_view_px(env: DynaEnv, obj_id: str, horizons=(0.0, 30.0, 60.0)) -> int:
         w.set_agent("ego", c, rules.facing(c, obj_id)[0])
         for horizon in horizons:
             w.set_horizon(horizon)
-            view = env._renderer.render(w.data, rgb=False, depth=False, seg_map=env.scene.catalog.geom_object)
-            best = max(best, int(np.count_nonzero(view.geom_ids == index)))
+            best = max(best, int(np.count_nonzero(env.peek_seg() == index)))
     w.set_agent("ego", cell0, heading0)
     w.set_horizon(horizon0)
     for c in reversed(opened):

@@ -125,6 +125,12 @@ class DynaEnv:
     def last_observation(self) -> Observation | None:
         return self._last
 
+    def peek_seg(self) -> np.ndarray:
+        """The ego camera's object segmentation of the world as it is now, without a tick or an observation (for
+        ground-truth tools that move the ego camera around and put it back, as the probes do)."""
+        return self._renderer.render(self.world.data, rgb=False, depth=False,
+                                     seg_map=self.scene.catalog.geom_object).geom_ids
+
     def advance_clock(self, ego_steps: int) -> Observation:
         """Replay a cached ego-only stretch (a pre-exploration that returned to its start pose): the world is as
         it was, so only the clock and the ego's step count move on. Returns the observation at the new tick."""

@@ -280,10 +280,15 @@ def resolve_tasks(selector: str, root: Path = TASK_ROOT) -> list[Path]:
     return list(out)
 
 
+# frozen task sets under a name that stays theirs when a newer set takes the short name (v1 is "dyna" until the
+# Dyna v2 set lands, issue 19; then "dyna" names v2 and old runs replay with "dyna-v1")
+TASK_SET_ALIASES = {"dyna-v1": "dyna"}
+
+
 def _resolve_one(part: str, root: Path) -> list[Path]:
     if part == "all":
         return list(task_files(root).values())
-    folder = root / part
+    folder = root / TASK_SET_ALIASES.get(part, part)
     if folder.is_dir():
         return list(task_files(folder).values())
     p = Path(part)

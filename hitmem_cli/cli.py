@@ -129,7 +129,8 @@ def validate(paths: Annotated[list[Path], typer.Argument(help="scene or task YAM
 
 
 @tasks_app.command("list")
-def tasks_list(selector: Annotated[str, typer.Argument(help="dyna (dyna-v1: the frozen v1 set), smoke, houses, all, a glob or ids")] = "dyna",
+def tasks_list(selector: Annotated[str, typer.Argument(help="dyna (dyna-v1: the frozen v1 set), smoke, houses, "
+                                                             "all, a glob or ids")] = "dyna",
                as_json: Annotated[bool, typer.Option("--json", help="print JSON lines")] = False):
     """Id, scene, category, sub-goals, displacements and expert steps of every task."""
     from .tasks_cmd import list_tasks
@@ -223,7 +224,8 @@ def tasks_probe(selector: Annotated[str, typer.Argument(help="dyna, smoke, house
 def run(method: Annotated[str, typer.Option(help="expert, hitmem, delta, conceptgraphs, dovsg, dynamem, all (the "
                                                  "five memory methods, each in OUT/<method>), or package.module:Class")]
         = "expert",
-        tasks: Annotated[str, typer.Option(help="dyna (dyna-v1: the frozen v1 set), smoke, houses, a glob, a file, or ids a,b")] = "smoke",
+        tasks: Annotated[str, typer.Option(help="dyna (dyna-v1: the frozen v1 set), smoke, houses, a glob, a "
+                                                "file, or ids a,b")] = "smoke",
         out: Annotated[Path, typer.Option(help="run folder: episodes.jsonl, summary.csv, table.md")] = RUN_DIR,
         seeds: Annotated[int, typer.Option(min=1, help="seeds per task")] = 1,
         instructions: Annotated[str, typer.Option(help="clear, medium, vague, a list, or all")] = "clear",

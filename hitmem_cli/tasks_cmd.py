@@ -115,12 +115,10 @@ def compose(paths: list[Path]) -> list[str]:
 
 
 def expert_yaml(task, blocks: list[list[tuple[str, str]]]) -> str:
-    """The ``expert`` key as the committed task files write it: a comment per sub-goal, a flow list per block."""
-    out = ["expert:  # one block per sub-goal\n"]
-    for sg, block in zip(task.subgoals, blocks, strict=True):
-        out.append(f"  # [{', '.join(sg)}]\n")
-        out.append("  - [" + ", ".join(f"[{a}, {o}]" for a, o in block) + "]\n")
-    return "".join(out)
+    """The ``expert`` key as the committed task files write it (``bench.draft.expert_lines``)."""
+    from .bench.draft import expert_lines
+
+    return "\n".join(expert_lines(task.subgoals, blocks)) + "\n"
 
 
 def _set_top_level(text: str, key: str, block: str) -> str:

@@ -902,6 +902,18 @@ def _num(v: float) -> str:
     return repr(round(float(v), 4))
 
 
+def expert_lines(subgoals, blocks) -> list[str]:
+    """The ``expert`` key as the task files write it: a comment per sub-goal, a wrapped flow list per block (what
+    ``hitmem tasks compose`` writes into a user's file too)."""
+    out = ["expert:  # one block per sub-goal"]
+    for sg, block in zip(subgoals, blocks, strict=True):
+        lines = _pairs(block, indent=len("  - "))
+        out.append(f"  # [{', '.join(sg)}]")
+        out.append("  - " + lines[0])
+        out += lines[1:]
+    return out
+
+
 def _pairs(acts, indent: int, width: int = 118) -> list[str]:
     """A flow list of [Verb, id] pairs, wrapped to ``width``; continuation lines are indented past the '['."""
     items = [f"[{a}, {b}]" for a, b in acts]
@@ -958,12 +970,7 @@ def dump_task(data: dict, include: list[str] | None) -> str:
     out.append("goal:")
     for g in data["goal"]:
         out.append(f"  - {_flow_map(g)}")
-    out.append("expert:  # one block per sub-goal")
-    for sg, block in zip(data["subgoals"], data["expert"], strict=True):
-        lines = _pairs(block, indent=len("  - "))
-        out.append(f"  # [{', '.join(sg)}]")
-        out.append("  - " + lines[0])
-        out += lines[1:]
+    out += expert_lines(data["subgoals"], data["expert"])
     out.append(f"expert_steps: {data['expert_steps']}")
     out.append(f"notes: {json.dumps(data['notes'])}")
     return "\n".join(out) + "\n"

@@ -155,8 +155,6 @@ def best_view_px(env: DynaEnv, obj_id: str, horizons=(0.0, 30.0, 60.0)) -> int:
     GoToObject's distance of it, facing it, at each camera tilt, with the closed containers around it opened
     (ground truth; the world is put back as it was). Below the perception's ``min_pixels`` (25), no body that
     stands and looks can detect it there."""
-    from ..sim.actions import GOTO_OBJECT_M
-
     w, rules, grid = env.world, env.rules, env.scene.grid
     opened = []
     while (c := w.enclosing_closed(obj_id)) is not None:
@@ -165,12 +163,9 @@ def best_view_px(env: DynaEnv, obj_id: str, horizons=(0.0, 30.0, 60.0)) -> int:
     ego = w.agents["ego"]
     cell0, heading0, horizon0 = ego.cell, ego.heading, ego.horizon
     human = w.agents["human"].cell
-    index, (lo, hi) = env.scene.catalog.index[obj_id], rules.object_aabb(obj_id)
+    index = env.scene.catalog.index[obj_id]
     best = 0
-    for c in sorted(grid.reachable(cell0, {human})):
-        p = np.array(grid.center(*c))
-        if float(np.hypot(*(p - np.clip(p, lo[:2], hi[:2])))) > GOTO_OBJECT_M:
-            continue
+    for c in rules.near_cells(obj_id, sorted(grid.reachable(cell0, {human}))):
         w.set_agent("ego", c, rules.facing(c, obj_id)[0])
         for horizon in horizons:
             w.set_horizon(horizon)

@@ -237,17 +237,19 @@ class Rules:
                 return True
         return False
 
-    def view_cells(self, obj_id: str) -> list:
-        """The standing cells of GoToObject's rule for the ego: free cells within GOTO_OBJECT_M of the object from
-        which its camera, facing it, sees it."""
+    def near_cells(self, obj_id: str, cells) -> list:
+        """The cells (of ``cells``, in their order) within GOTO_OBJECT_M, horizontally, of the object's box: where
+        GoToObject may stop."""
         grid = self.world.scene.grid
         lo, hi = self.object_aabb(obj_id)
-        out = []
-        for c in grid.free_cells():
-            p = np.array(grid.center(*c))
-            if float(np.hypot(*(p - np.clip(p, lo[:2], hi[:2])))) <= GOTO_OBJECT_M and self.sees(c, obj_id):
-                out.append(c)
-        return out
+        pts = np.array([grid.center(*c) for c in cells]).reshape(-1, 2)
+        d = np.hypot(*(pts - np.clip(pts, lo[:2], hi[:2])).T)
+        return [c for c, dist in zip(cells, d, strict=True) if dist <= GOTO_OBJECT_M]
+
+    def view_cells(self, obj_id: str) -> list:
+        """The standing cells of GoToObject's rule for the ego: free cells near the object (:meth:`near_cells`)
+        from which its camera, facing it, sees it."""
+        return [c for c in self.near_cells(obj_id, self.world.scene.grid.free_cells()) if self.sees(c, obj_id)]
 
     def seen_from_place(self, obj_id: str, place_id: str) -> bool:
         """Whether ``obj_id`` is in view (ray test) from any of the ego's standing cells at ``place_id`` while the

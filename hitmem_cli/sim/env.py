@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .actions import GOTO_OBJECT_M, LOOK_STEP_DEG, OBJECT_ACTIONS, Action, ActionResult, Rules, fail
+from .actions import LOOK_STEP_DEG, OBJECT_ACTIONS, Action, ActionResult, Rules, fail
 from .camera import Renderer
 from .navigation import ACTIONS as NAV_ACTIONS
 from .navigation import execute, plan
@@ -191,7 +191,7 @@ class DynaEnv:
             if obj not in w.catalog:
                 frames.append(self._tick(action, fail(f"no object '{obj}'")))
                 return fail(f"no object '{obj}'")
-            near = [c for c in sorted(reach) if self._cell_dist(c, obj) <= GOTO_OBJECT_M]
+            near = self.rules.near_cells(obj, sorted(reach))
             if agent == "ego":
                 seen = [c for c in near if self.rules.sees(c, obj)]
                 near = seen or near
@@ -225,11 +225,6 @@ class DynaEnv:
                 if not r.success:
                     return r
         return ActionResult(True)
-
-    def _cell_dist(self, cell, obj: str) -> float:
-        lo, hi = self.rules.object_aabb(obj)
-        p = np.array(self.scene.grid.center(*cell))
-        return float(np.hypot(*(p - np.clip(p, lo[:2], hi[:2]))))
 
     def _nearest_in(self, cells, xy):
         pts = sorted(cells, key=lambda c: (np.hypot(*(np.array(self.scene.grid.center(*c)) - xy)), c))

@@ -517,8 +517,6 @@ def load_scene(name_or_path: str) -> Scene:
     return build_scene(load_scene_file(resolve_scene(name_or_path)))
 
 
-
-
 def openable_problems(scene: Scene, min_depth_m: float = 0.01) -> list[str]:
     """What keeps an openable carrier from working, found by opening each in turn (``hitmem validate`` prints these
     as warnings, ``--strict`` makes them errors): a door, drawer or lid that, open, cuts more than ``min_depth_m``

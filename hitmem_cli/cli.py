@@ -29,13 +29,9 @@ def _root(scenes: Annotated[list[Path] | None, typer.Option(
                          "adds to HITMEM_SCENE_PATH)")] = None):
     """HitMem: memory in changing homes, on MuJoCo (Dyna-THOR re-created)."""
     if scenes:
-        import os
+        from .environment import add_scene_path
 
-        from .environment import check_scene_path
-
-        old = [p for p in os.environ.get("HITMEM_SCENE_PATH", "").split(os.pathsep) if p.strip()]
-        os.environ["HITMEM_SCENE_PATH"] = os.pathsep.join([*old, *(str(p.absolute()) for p in scenes)])
-        check_scene_path("--scenes")  # pool workers inherit the variable
+        add_scene_path(scenes)
 
 
 SceneArg = Annotated[str, typer.Argument(help="scene name (e.g. kitchen_1) or path to a scene YAML")]

@@ -19,6 +19,7 @@ import math
 import os
 import sys
 import urllib.parse
+from pathlib import Path
 
 from .errors import HitmemError
 
@@ -62,14 +63,27 @@ def check_llm_url() -> None:
             return  # the first one set is the one used
 
 
-def check_scene_path(what: str = "HITMEM_SCENE_PATH") -> None:
-    """Every folder of ``HITMEM_SCENE_PATH`` exists and is a folder; ``what`` names it in the error."""
-    from pathlib import Path
+SCENE_PATH_ENV = "HITMEM_SCENE_PATH"
 
-    for part in os.environ.get("HITMEM_SCENE_PATH", "").split(os.pathsep):
-        if part.strip() and not Path(part).expanduser().is_dir():
-            why = "is a file" if Path(part).expanduser().exists() else "does not exist"
-            raise HitmemError(f"{what}: '{part}' {why}; it names folders of scene YAML files")
+
+def scene_path() -> list[Path]:
+    """The folders ``HITMEM_SCENE_PATH`` names (``os.pathsep``-separated; ``hitmem --scenes DIR`` adds to it): where
+    users keep their own scenes, searched after the shipped ``scenes/``."""
+    return [Path(v).expanduser() for v in os.environ.get(SCENE_PATH_ENV, "").split(os.pathsep) if v.strip()]
+
+
+def add_scene_path(folders: list[Path], what: str = "--scenes") -> None:
+    """Append ``folders`` (absolute) to ``HITMEM_SCENE_PATH``, so pool and Ray workers inherit them, and check it."""
+    os.environ[SCENE_PATH_ENV] = os.pathsep.join(str(p) for p in [*scene_path(), *(f.absolute() for f in folders)])
+    check_scene_path(what)
+
+
+def check_scene_path(what: str = SCENE_PATH_ENV) -> None:
+    """Every folder of ``HITMEM_SCENE_PATH`` exists and is a folder; ``what`` names it in the error."""
+    for folder in scene_path():
+        if not folder.is_dir():
+            why = "is a file" if folder.exists() else "does not exist"
+            raise HitmemError(f"{what}: '{folder}' {why}; it names folders of scene YAML files")
 
 
 def check_cache_dir(what: str = CACHE_ENV) -> None:
@@ -90,5 +104,5 @@ def check_environment() -> None:
     check_llm_url()
 
 
-__all__ = ["check_environment", "check_cache_dir", "check_scene_path", "check_mujoco_gl", "check_cache_max_gb",
-           "gl_backends"]
+__all__ = ["check_environment", "check_cache_dir", "check_scene_path", "scene_path", "add_scene_path",
+           "check_mujoco_gl", "check_cache_max_gb", "gl_backends"]

@@ -11,13 +11,13 @@ This module checks the file on its own (schema, names, categories); ``scene.py``
 
 from __future__ import annotations
 
-import os
 import re
 from pathlib import Path
 from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
+from ..environment import SCENE_PATH_ENV, scene_path
 from ..vocabulary import CATEGORIES, can_place, category, suggest
 from ..yamlio import OneLineError, read_yaml, validate_model
 
@@ -178,16 +178,6 @@ def load_scene_file(path: str | Path) -> SceneSpec:
     if spec.name != path.stem:
         _fail(spec, "name", f"'{spec.name}' must equal the file name '{path.stem}'")
     return spec
-
-
-SCENE_PATH_ENV = "HITMEM_SCENE_PATH"
-
-
-def scene_path() -> list[Path]:
-    """The folders ``HITMEM_SCENE_PATH`` names (``os.pathsep``-separated; ``hitmem --scenes DIR`` sets it): where
-    users keep their own scenes, searched after the shipped ``scenes/``."""
-    value = os.environ.get(SCENE_PATH_ENV, "")
-    return [Path(v).expanduser() for v in value.split(os.pathsep) if v.strip()]
 
 
 def scene_files(root: Path | None = None) -> dict[str, Path]:

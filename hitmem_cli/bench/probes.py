@@ -223,6 +223,12 @@ def _top(scene, oid: str) -> str:
     return oid
 
 
+def _rates(rows: list[dict]) -> dict[str, Any]:
+    """SR and GCR (summed, as the tables) of a probe's rows, in percent (None without rows), and their count."""
+    gcr = 100.0 * sum(r["goal_met"] for r in rows) / max(1, sum(r["goal_total"] for r in rows))
+    return {"sr": _pct(r["success"] for r in rows), "gcr": round(gcr, 2) if rows else None, "episodes": len(rows)}
+
+
 def _pct(xs) -> float | None:
     xs = list(xs)
     return round(100.0 * sum(bool(x) for x in xs) / len(xs), 2) if xs else None
@@ -253,11 +259,7 @@ def summarize(tasks: list[TaskSpec], rows: dict[str, list[dict]], scenes: dict,
                                  "subgoals": len(t.subgoals), "expert_steps": t.expert_steps}
         for p, rs in by.items():
             mine = rs.get(t.id, [])
-            entry[p] = {"sr": _pct(r["success"] for r in mine),
-                        "gcr": round(100.0 * sum(r["goal_met"] for r in mine) /
-                                     max(1, sum(r["goal_total"] for r in mine)), 2) if mine else None,
-                        "episodes": len(mine),
-                        "failures": sorted({r["failure"] for r in mine if not r["success"]})}
+            entry[p] = {**_rates(mine), "failures": sorted({r["failure"] for r in mine if not r["success"]})}
         ref = sorted(by.get("stale-oracle", {}).get(t.id, []), key=lambda r: r["seed"])
         explore = [r["exploration_steps"] for r in ref]
         entry["exploration_steps"] = explore[0] if explore else None
@@ -282,8 +284,7 @@ def summarize(tasks: list[TaskSpec], rows: dict[str, list[dict]], scenes: dict,
 def _overall(per_task: list[dict], bursts: list[dict], rows: dict[str, list[dict]]) -> dict:
     out: dict[str, Any] = {}
     for p, rs in rows.items():
-        out[p] = {"sr": _pct(r["success"] for r in rs), "episodes": len(rs),
-                  "gcr": round(100.0 * sum(r["goal_met"] for r in rs) / max(1, sum(r["goal_total"] for r in rs)), 2)}
+        out[p] = _rates(rs)
     moves = [b for b in bursts if b["ok"]]
     unseen = [b for b in moves if not b["seen_from_source"]]
     near = [b for b in moves if b["kind"] == "near_original"]

@@ -40,6 +40,7 @@ import time
 import zlib
 from collections import Counter
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -1246,10 +1247,7 @@ def draft_scene(scene: str, out: Path, *, seed: int = 0, n: int = 5, version: in
         for k, kind in enumerate(kinds, start=1):
             trig = V2_TRIGGERS[(k - 1) % len(V2_TRIGGERS)]
             tid = f"{name}_t{k}" if version == 1 else f"{name}_v{version}_t{k}"  # unique beside v1's ids
-            accept = None
-            if version >= DYNA_V2:
-                def accept(env_, task, res, _unseen=k % 2 == 1):
-                    return v2_accept(env_, task, res, out_of_sight=_unseen)
+            accept = partial(v2_accept, out_of_sight=k % 2 == 1) if version >= DYNA_V2 else None
             progress(f"... drafting {tid} ({kind} @ {trig})")
             try:
                 data, draft, tries = draw_slot(env, info, drafters, tid, kind, trig, common=True, accept=accept,

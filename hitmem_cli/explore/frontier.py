@@ -16,8 +16,8 @@ Pieces:
   free if the agent's disc is known free) and the covered free area.
 - :func:`frontiers`: free cells next to unknown ones, clustered (8-connected) with ``scipy.ndimage.label``.
 - :class:`FrontierExplorer`: look all around at the start (camera tilted down to see the floor at its feet), then
-  repeatedly go to the frontier with the best size / (steps + 1) score and look around there where unknown
-  space is in view, until no useful frontier is left or the step budget is spent, then return to the start pose.
+  repeatedly go to the frontier with the best size / (steps + 1) score (to the cheapest point within 1.5 m
+  that has a clear line to it, not to the frontier itself) and look around there where unknown space is in view, until no useful frontier is left or the step budget is spent, then return to the start pose.
   Deterministic for a given scene and start pose.
 - :func:`coverage`: for evaluation, the fraction of given navigable points the ego map marks free (the caller gets
   the points from the simulator; the explorer never does).
@@ -497,12 +497,15 @@ class FrontierExplorer:
     horizon_deg (camera tilt while exploring, + looks down), start_horizon_deg (tilt of the first, full
     look-around at the start: 60 sees the floor at the ego's feet), view_range_m / min_gain_cells (a heading is
     looked at if the 2-D view from there reaches that many unknown cells), max_target_dist_m (a frontier is
-    visited from an agent grid point at most this far from its centroid), map_kwargs (more EgoMap options).
+    visited from an agent grid point at most this far from its centroid), view_dist_m (the frontier is looked at
+    from the cheapest reachable point this near its centroid with a clear line to it; 0: from the point nearest the
+    centroid), map_kwargs (more EgoMap options).
     """
 
     def __init__(self, max_steps: int = 200, min_frontier_cells: int = 16, rng=None, *, cell_m: float = 0.05,
                  horizon_deg: float = 30.0, start_horizon_deg: float = 60.0, view_range_m: float = 3.0,
-                 min_gain_cells: int = 40, max_target_dist_m: float = 2.5, map_kwargs: dict | None = None):
+                 min_gain_cells: int = 40, max_target_dist_m: float = 2.5, view_dist_m: float = 1.5,
+                 map_kwargs: dict | None = None):
         if max_steps < 0:
             raise ValueError(f"max_steps must be >= 0, got {max_steps}")
         self.max_steps = int(max_steps)
@@ -515,6 +518,7 @@ class FrontierExplorer:
         self.view_range_m = float(view_range_m)
         self.min_gain_cells = int(min_gain_cells)
         self.max_target_dist_m = float(max_target_dist_m)
+        self.view_dist_m = float(view_dist_m)
         self.map_kwargs = dict(map_kwargs or {})
 
     # ---- the run --------------------------------------------------------------------------------------------
@@ -660,11 +664,13 @@ class FrontierExplorer:
         pts = np.column_stack([grid.x0 + cells[:, 0] * grid.step_m, grid.y0 + cells[:, 1] * grid.step_m])
         remaining = self.max_steps - self._used()
         scored = []
+        reach_cost = dist.min(axis=2)[cells[:, 0], cells[:, 1]]
         for f in fronts:
             d = np.round(np.hypot(pts[:, 0] - f.centroid[0], pts[:, 1] - f.centroid[1]), 6)
             k = int(np.lexsort((pts[:, 1], pts[:, 0], d))[0])
             if d[k] > self.max_target_dist_m:
                 continue
+            k = self._view_point(pts, d, reach_cost, f, k)
             ci, cj = cells[k]
             tx, ty = float(pts[k, 0]), float(pts[k, 1])
             heading = self._facing(tx, ty, f)
@@ -678,6 +684,24 @@ class FrontierExplorer:
             return None
         best = min(scored, key=lambda t: t[:6])
         return (best[2], best[3]), _HEADINGS[best[4]], best[6]
+
+    def _view_point(self, pts: np.ndarray, d: np.ndarray, cost: np.ndarray, f: Frontier, nearest: int) -> int:
+        """Where to look at frontier ``f`` from: the cheapest reachable point within view_dist_m of its centroid
+        whose straight line to the centroid crosses no occupied cell (ties: nearer the centroid, then coordinates);
+        the point nearest the centroid where none qualifies or view_dist_m is 0."""
+        near = np.flatnonzero(d <= self.view_dist_m)
+        if near.size == 0:
+            return nearest
+        st = self._map.state
+        t = np.linspace(0.0, 1.0, max(2, int(math.ceil(self.view_dist_m / (0.8 * self.cell_m))) + 1))
+        px = pts[near, 0, None] + (f.centroid[0] - pts[near, 0, None]) * t[None, :]
+        py = pts[near, 1, None] + (f.centroid[1] - pts[near, 1, None]) * t[None, :]
+        i = np.clip(np.floor((px - self._map.x0) / self.cell_m + 0.5).astype(np.int64), 0, st.shape[0] - 1)
+        j = np.clip(np.floor((py - self._map.y0) / self.cell_m + 0.5).astype(np.int64), 0, st.shape[1] - 1)
+        near = near[~(st[i, j] == OCCUPIED).any(axis=1)]
+        if near.size == 0:
+            return nearest
+        return int(near[np.lexsort((pts[near, 1], pts[near, 0], d[near], cost[near]))[0]])
 
     def _facing(self, tx: float, ty: float, f: Frontier) -> int:
         """Heading index at (tx, ty) towards the frontier: the one whose view reaches most unknown cells, ties

@@ -98,13 +98,22 @@ def scenes_export(scene: SceneArg, out: Annotated[Path, typer.Option("--out", he
 @scenes_app.command("generate")
 def scenes_generate(category: Annotated[str, typer.Argument(help="kitchen, living_room, bedroom or bathroom")],
                     seed: Annotated[int, typer.Option(min=0, help="layout seed: same seed, same scene")],
-                    out: Annotated[Path, typer.Option("--out", help="scene YAML to write; its name is the file's")]):
+                    out: Annotated[Path, typer.Option("--out", help="scene YAML to write; its name is the file's")],
+                    size: Annotated[str, typer.Option(help="W,D: the room's width and depth in metres (multiples of "
+                                                           "0.25, 2.5-8); default: drawn from the seed")] = ""):
     """Write a procedurally generated room scene (unseen layouts for the generalization suite)."""
     from .outputs import check_out_file
     from .sim.generate import write_scene
+    from .sim.spec import SceneError
 
     check_out_file(out)
-    typer.echo(str(write_scene(category, seed, out)))
+    dims = None
+    if size:
+        try:
+            dims = tuple(float(v) for v in size.split(","))
+        except ValueError:
+            raise SceneError(f"scenes generate: --size: width,depth in metres, got '{size}'") from None
+    typer.echo(str(write_scene(category, seed, out, size=dims)))
 
 
 @app.command("validate")
@@ -199,7 +208,8 @@ def tasks_probe(selector: Annotated[str, typer.Argument(help="dyna, smoke, house
                 workers: Workers = 0, executor: ExecutorName = "auto",
                 as_json: Annotated[bool, typer.Option("--json", help="print the summary as JSON")] = False):
     """What the tasks demand, measured by probes that read ground truth (nothing, stale-oracle, fresh-oracle):
-    their SR per task, each displacement's properties, and the task set's targets, met or not."""
+    their SR per task, each displacement's properties, and the task set's targets, met or not (also written to
+    OUT/probe.txt and OUT/probe.json)."""
     import json
 
     from .bench.probes import format_summary
@@ -209,11 +219,10 @@ def tasks_probe(selector: Annotated[str, typer.Argument(help="dyna, smoke, house
     check_out_dir(out)
     summary = probe(selector, out, seeds=seeds, workers=workers, executor=executor, resume=resume,
                     overwrite=overwrite, noise=noise, progress=lambda m: typer.echo(m, err=True))
-    if as_json:
-        typer.echo(json.dumps(summary, indent=1))
-        return
-    for line in format_summary(summary):
-        typer.echo(line)
+    text = "\n".join(format_summary(summary)) + "\n"
+    (out / "probe.json").write_text(json.dumps(summary, indent=1) + "\n")
+    (out / "probe.txt").write_text(text)
+    typer.echo(json.dumps(summary, indent=1) if as_json else text.rstrip("\n"))
 
 
 @app.command("run")

@@ -162,4 +162,16 @@ def probe(selector: str, out: Path, *, seeds: int = 1, workers: int = 0, executo
     for scene in scenes:
         with DynaEnv(scenes[scene], render_rgb=False) as env:
             views.update({t.id: target_views(env, t) for t in tasks if t.scene == scene})
-    return summarize(tasks, rows, scenes, views)
+    return {**summarize(tasks, rows, scenes, views), "seeds": seeds, "noise": noise,
+            "tasks_sha256": tasks_digest(tasks)}
+
+
+def tasks_digest(tasks) -> str:
+    """SHA-256 of the tasks as loaded (includes resolved), in id order: a committed probe summary names the exact
+    task set it measured."""
+    import hashlib
+
+    h = hashlib.sha256()
+    for t in sorted(tasks, key=lambda t: t.id):
+        h.update(t.model_dump_json().encode())
+    return h.hexdigest()

@@ -17,7 +17,8 @@ from hitmem_cli.vocabulary import CATEGORIES, can_place
 
 GENERATED = sorted((SCENE_ROOT / "generated").glob("*.yaml"))
 GEN_TASKS = task_files(TASK_ROOT / "generalization")
-HAND_WRITTEN = [load_scene_file(p) for n, p in scene_files().items() if not n.startswith(("gen_", "house_"))]
+ROOMS = [load_scene_file(p) for n, p in scene_files().items() if not n.startswith(("gen_", "house_"))]
+HAND_WRITTEN = [s for s in ROOMS if "hitmem scenes generate" not in s.description]  # Dyna v2's bathrooms are generated
 
 
 def _carriers(data: dict) -> int:
@@ -64,6 +65,21 @@ def test_committed_generated_scenes_meet_the_schema_and_counts_and_two_compile()
         assert path.read_text() == scene_yaml(generate_scene(category, int(seed)))
         scene = build_scene(load_scene_file(path))
         assert len(scene.catalog.of_role("carrier")) >= 8 and len(scene.catalog.of_role("carried")) >= 12
+
+
+def test_a_size_replaces_the_drawn_one_and_the_v2_bathrooms_are_the_generators_output():
+    big = generate_scene("bathroom", 12, size=(4.75, 3.75))
+    assert big["rooms"][0]["max"] == [4.75, 3.75] and "--size 4.75,3.75" in big["description"]
+    assert generate_scene("bathroom", 12)["rooms"][0]["max"] != [4.75, 3.75]
+    for name, seed in (("bathroom_4", 12), ("bathroom_5", 13), ("bathroom_6", 16)):
+        data = generate_scene("bathroom", seed, name=name, size=(4.75, 3.75))
+        data["description"] = data["description"].replace(
+            "Generated bathroom", "Dyna v2 bathroom (the v1 bathrooms are too small for its 3-5 sub-goal tasks), "
+            "generated")
+        assert (SCENE_ROOT / "bathroom" / f"{name}.yaml").read_text() == scene_yaml(data)
+    for size in ((1.0, 3.0), (4.1, 3.0), (4.0,), (9.0, 3.0)):
+        with pytest.raises(HitmemError, match=r"^scenes generate: --size: "):
+            generate_scene("bathroom", 1, size=size)
 
 
 @pytest.mark.parametrize("category, seed, match", [

@@ -1195,7 +1195,7 @@ def summary(rows: list[Row], seconds: float, label: str = "dyna") -> str:
 
 V2_PATTERNS = {BEFORE: ["B", "C", "D", "E", "F", "H"], AFTER: ["B", "B", "C", "D", "E", "E", "F", "H"],
                AT: ["B", "B", "C", "F", "H"]}  # 3-5 sub-goals: v1's two-sub-goal pick-and-place (A) is left out
-V2_STEPS = (20, 250)  # expert steps per task; v2 wants a median of 40 or more (the probe reports it)
+V2_STEPS = (36, 250)  # expert steps per task; v2 wants a median of 40 or more (the probe reports it)
 V2_MIN_PX = 40  # a picked target shows this many pixels from some standing pose (perception needs 25)
 V2_KINDS = (OC, NO, CR, MR, OC, CR, NO, MR)
 V2_TRIGGERS = (BEFORE, AFTER, BEFORE, AT, AFTER, BEFORE)

@@ -206,7 +206,10 @@ TARGETS = {
     "subgoals_ok": ("tasks with 3-5 sub-goals, %", "==", 100.0),
     "expert_median": ("expert steps, median", ">=", 40.0),
     "explore_median": ("pre-exploration steps, median (rooms)", "<=", 45.0),
+    "schema_used": ("displacement kinds and triggers of the schema used, %", "==", 100.0),
 }
+SCHEMA = ("other_carrier", "near_original", "closed_receptacle", "moved_receptacle", "other_room",
+          "before_start", "after_subgoal", "at_step")
 NEAR_M = 1.5
 
 
@@ -303,6 +306,8 @@ def _overall(per_task: list[dict], bursts: list[dict], rows: dict[str, list[dict
         "subgoals_ok": _pct(3 <= t["subgoals"] <= 5 for t in per_task),
         "expert_median": float(np.median(experts)) if experts else None,
         "explore_median": float(np.median(rooms1)) if rooms1 else None,
+        "schema_used": _pct(x in {b["kind"] for b in moves} | {b["trigger"].split(":")[0] for b in moves}
+                            for x in SCHEMA) if moves else None,
     }
     out["targets"] = {k: {"what": what, "op": op, "bound": bound, "value": measured[k],
                           "met": _met(op, measured[k], bound)} for k, (what, op, bound) in TARGETS.items()}

@@ -268,8 +268,9 @@ def task_files(root: Path = TASK_ROOT) -> dict[str, Path]:
 
 
 def resolve_tasks(selector: str, root: Path = TASK_ROOT) -> list[Path]:
-    """Task files for a selector: 'all' (every folder, generalization included), a folder under tasks/ ('dyna',
-    'smoke', 'houses', 'generalization'), a folder or file path, a glob over ids ('kitchen_1_*'), an id, or several
+    """Task files for a selector: 'all' (every folder, generalization included), a task set ('dyna': Dyna v2,
+    'dyna-v1': the frozen v1 set; :data:`TASK_SET_ALIASES`), a folder under tasks/ ('smoke', 'houses',
+    'generalization'), a folder or file path, a glob over ids ('kitchen_1_*'), an id, or several
     of these joined by commas (in order, without repeats)."""
     out: dict[Path, None] = {}
     for part in (s.strip() for s in selector.split(",")):
@@ -280,9 +281,9 @@ def resolve_tasks(selector: str, root: Path = TASK_ROOT) -> list[Path]:
     return list(out)
 
 
-# frozen task sets under a name that stays theirs when a newer set takes the short name (v1 is "dyna" until the
-# Dyna v2 set lands, issue 19; then "dyna" names v2 and old runs replay with "dyna-v1")
-TASK_SET_ALIASES = {"dyna-v1": "dyna"}
+# task-set names -> folders under tasks/: "dyna" is the current Dyna set (v2, benchmark_version 3, in tasks/dyna_v2/);
+# the frozen v1 set keeps its folder tasks/dyna/ and is selected as "dyna-v1", so old runs replay
+TASK_SET_ALIASES = {"dyna": "dyna_v2", "dyna-v2": "dyna_v2", "dyna-v1": "dyna"}
 
 
 def _resolve_one(part: str, root: Path) -> list[Path]:

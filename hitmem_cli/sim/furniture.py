@@ -633,13 +633,15 @@ def laundry_hamper(size):
              _slab(ax - wt, ax, -ay, ay, 0, zl, WICKER, visual=False),
              _slab(-ax + wt, ax - wt, -ay, -ay + wt, 0, zl, WICKER, visual=False),
              _slab(-ax + wt, ax - wt, ay - wt, ay, 0, zl, WICKER, visual=False)]
-    # the lid's frame is on the hinge line (back top edge), so the lid extends towards -y
-    lid = [_shell([(c, 0), (0, 0), (0, lt - 0.01), (0.02, lt), (c, lt)], ax, ay, WICKER_DARK, p=4,
+    # the lid's frame is on the hinge line (the back edge of the lid's top face), so the lid extends towards -y and
+    # down; it opens to just short of upright, so nothing of it swings behind the hamper's back (a hamper stands
+    # against a wall)
+    lid = [_shell([(c, -lt), (0, -lt), (0, -0.01), (0.02, 0), (c, 0)], ax, ay, WICKER_DARK, p=4,
                   center=(0, -ay)),
-           _slab(-ax + 0.01, ax - 0.01, -2 * ay + 0.01, -0.01, 0, lt, WICKER_DARK, visual=False),
-           box((0, -2 * ay - 0.008, 0.0), (0.03, 0.008, 0.012), WICKER_DARK, collide=False)]  # front tab
+           _slab(-ax + 0.01, ax - 0.01, -2 * ay + 0.01, -0.01, -lt, 0, WICKER_DARK, visual=False),
+           box((0, -2 * ay - 0.008, -lt), (0.03, 0.008, 0.012), WICKER_DARK, collide=False)]  # front tab
     surf = _surf("inside", "in", -ax + wt, ax - wt, -ay + wt, ay - wt, tb, clearance=zl - tb, margin=0.05)
-    lid_link = Link("lid", lid, pos=(0, ay, zl), joint=Joint("hinge", (1, 0, 0), open=-1.9))
+    lid_link = Link("lid", lid, pos=(0, ay, h), joint=Joint("hinge", (1, 0, 0), open=-1.55))
     return AssetModel("LaundryHamper", size, [Link("base", parts, surfaces=[surf]), lid_link])
 
 

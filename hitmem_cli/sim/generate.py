@@ -535,10 +535,12 @@ def _busy_heading(xy, pts: np.ndarray) -> int:
     return max(sorted(counts), key=lambda h: counts[h])
 
 
-def _draw(category: str, seed: int, name: str, rng) -> dict | None:
+def _draw(category: str, seed: int, name: str, rng, size=None) -> dict | None:
     widths, (d0, d1) = ROOM_SIZE_M[category]
     w = float(_choice(rng, widths))
     h = float(_choice(rng, np.arange(d0, d1 + 1e-9, 0.25)))
+    if size is not None:  # drawn all the same, so the rest of the stream is as without a size
+        w, h = map(float, size)
     room = Rect(0.0, 0.0, w, h)
     lay = _layout(category, room, rng)
     grid = _walkable(room, lay.blocks) if lay is not None else None
@@ -554,25 +556,33 @@ def _draw(category: str, seed: int, name: str, rng) -> dict | None:
     n_lights = 1 if w < 4 else 2 if w < 6 else 3
     lights = [{"pos": [_r(w * (k + 0.5) / n_lights), _r(h / 2), 2.3]} for k in range(n_lights)]
     label = category.replace("_", " ")
-    desc = (f"Generated {label}, {w:g} x {h:g} m (hitmem scenes generate {category} --seed {seed}). "
+    flag = f" --size {w:g},{h:g}" if size is not None else ""
+    desc = (f"Generated {label}, {w:g} x {h:g} m (hitmem scenes generate {category} --seed {seed}{flag}). "
             + "; ".join(text) + ".")
     return {"name": name, "category": category, "description": desc,
             "rooms": [{"name": category, "type": category, "min": [0.0, 0.0], "max": [w, h]}],
             "furniture": furniture, "objects": objects, "lights": lights, "ego_spawn": ego, "human_spawn": human}
 
 
-def generate_scene(category: str, seed: int, *, name: str | None = None) -> dict:
-    """A scene mapping (as a scene YAML holds it) for a room ``category``, a pure function of (category, seed);
-    ``name`` defaults to ``gen_<category>_<seed>``. Bad arguments raise SceneError (one line)."""
+def generate_scene(category: str, seed: int, *, name: str | None = None, size=None) -> dict:
+    """A scene mapping (as a scene YAML holds it) for a room ``category``, a pure function of (category, seed,
+    size); ``name`` defaults to ``gen_<category>_<seed>``; ``size`` (width, depth) in metres, multiples of 0.25
+    from 2.5 to 8, replaces the category's drawn size. Bad arguments raise SceneError (one line)."""
     if category not in ROOM_TYPES:
         raise SceneError(f"scenes generate: category: unknown room category '{category}'."
                          f"{suggest(category, ROOM_TYPES)} One of: {', '.join(ROOM_TYPES)}")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise SceneError(f"scenes generate: --seed: must be a non-negative integer, got {seed!r}")
+    if size is not None:
+        size = tuple(size)
+        if len(size) != 2 or not all(isinstance(v, (int, float)) and 2.5 <= v <= 8.0 and abs(4 * v - round(4 * v))
+                                     < 1e-9 for v in size):
+            raise SceneError(f"scenes generate: --size: width,depth in metres, multiples of 0.25 from 2.5 to 8, got "
+                             f"{','.join(map(str, size))}")
     name = name or f"gen_{category}_{seed}"
     rng = np.random.default_rng([zlib.crc32(category.encode()), int(seed)])
     for _ in range(MAX_DRAWS):
-        data = _draw(category, int(seed), name, rng)
+        data = _draw(category, int(seed), name, rng, size)
         if data is None:
             continue
         try:
@@ -608,14 +618,14 @@ def scene_yaml(data: dict) -> str:
     return "\n".join(out) + "\n"
 
 
-def write_scene(category: str, seed: int, out: Path) -> Path:
+def write_scene(category: str, seed: int, out: Path, size=None) -> Path:
     """``hitmem scenes generate``: the scene named after the file, written to ``out`` (a .yaml path)."""
     out = Path(out)
     if out.suffix not in (".yaml", ".yml"):
         raise SceneError(f"--out: '{out}' must be a .yaml file")
     from ..outputs import write_atomic
 
-    return write_atomic(out, scene_yaml(generate_scene(category, seed, name=out.stem)))
+    return write_atomic(out, scene_yaml(generate_scene(category, seed, name=out.stem, size=size)))
 
 
 __all__ = ["generate_scene", "scene_yaml", "write_scene", "ROOM_SIZE_M", "SLOTS"]

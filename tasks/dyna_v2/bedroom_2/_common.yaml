@@ -1,0 +1,5 @@
+# Shared fields of the bedroom_2 tasks (pulled in by each task with include:), drafted by
+# hitmem tasks draft bedroom_2 --seed 0 --n 5 --version 3
+benchmark_version: 3
+scene: bedroom_2
+category: bedroom

@@ -1,0 +1,5 @@
+# Shared fields of the kitchen_2 tasks (pulled in by each task with include:), drafted by
+# hitmem tasks draft kitchen_2 --seed 0 --n 5 --version 3
+benchmark_version: 3
+scene: kitchen_2
+category: kitchen

@@ -17,7 +17,8 @@ Pieces:
 - :func:`frontiers`: free cells next to unknown ones, clustered (8-connected) with ``scipy.ndimage.label``.
 - :class:`FrontierExplorer`: look all around at the start (camera tilted down to see the floor at its feet), then
   repeatedly go to the frontier with the best size / (steps + 1) score (to the cheapest point within 1.5 m
-  that has a clear line to it, not to the frontier itself) and look around there where unknown space is in view, until no useful frontier is left or the step budget is spent, then return to the start pose.
+  that has a clear line to it, not to the frontier itself) and look around there where unknown space is in
+  view, until no useful frontier is left or the step budget is spent, then return to the start pose.
   Deterministic for a given scene and start pose.
 - :func:`coverage`: for evaluation, the fraction of given navigable points the ego map marks free (the caller gets
   the points from the simulator; the explorer never does).

@@ -28,6 +28,7 @@ bench: setup  # every figure of BENCHMARKS.md, in one run (about 22 minutes on 2
 	$(PY) benchmarks/bench_scale.py --json $(BENCH)/scale.json
 	@echo "--- perception + memory per frame during pre-exploration (kitchen_1, default noise)"
 	$(VENV)/bin/hitmem explore kitchen_1 --noise default
+	$(PY) benchmarks/bench_explore.py --json $(BENCH)/explore.json
 	$(PY) benchmarks/bench_run.py --workers 2 --json $(BENCH)/run.json
 	$(PY) benchmarks/report.py $(BENCH) --out BENCHMARKS.md
 

@@ -1,7 +1,8 @@
-"""Write BENCHMARKS.md from the JSON figures of ``make bench`` (bench_sim, bench_scale, bench_run), with the
-machine's description and issue 7's targets beside the measured values.
+"""Write BENCHMARKS.md from the JSON figures of ``make bench`` (bench_sim, bench_scale, bench_explore, bench_run),
+with the machine's description and the issues' targets beside the measured values.
 
-Usage: python benchmarks/report.py DIR [--out BENCHMARKS.md]   (DIR holds sim.json, scale.json, run.json)
+Usage: python benchmarks/report.py DIR [--out BENCHMARKS.md]   (DIR holds sim.json, scale.json, run.json,
+explore.json)
 """
 
 from __future__ import annotations
@@ -41,8 +42,8 @@ def _table(header: list[str], rows: list[list[str]]) -> list[str]:
 
 
 def render(d: Path, cmd: str) -> str:
-    sim, scale, runs = (json.loads((d / f).read_text()) if (d / f).exists() else None
-                        for f in ("sim.json", "scale.json", "run.json"))
+    sim, scale, runs, expl = (json.loads((d / f).read_text()) if (d / f).exists() else None
+                              for f in ("sim.json", "scale.json", "run.json", "explore.json"))
     lines = ["# Benchmarks", "", f"Made by `{cmd}` (written by `benchmarks/report.py`); medians over repeats, "
              "measured in one run on a shared machine, so compare figures within this file.", "", "## Machine", "",
              *machine(), ""]
@@ -74,6 +75,8 @@ def render(d: Path, cmd: str) -> str:
                           f"{r['retrieval_ms']:.3f}", f"{r['retrieval_ms'] / base['retrieval_ms']:.2f}"]
                          for n, r in scale["scale"].items()])
         lines.append("")
+    if expl:
+        lines += explore_section(expl)
     if runs:
         sp = runs["speedup"]
         lines += ["## Benchmark runs (targets: 5 methods x 60 tasks <= 20 min on 2 workers; 2 workers >= 1.8x one; "
@@ -95,6 +98,22 @@ def render(d: Path, cmd: str) -> str:
                   f"- peak RSS of a worker process: {rss['worker']:.0f} MB; of the encoder service (the one "
                   f"process of a run that loads torch and MiniLM): {rss['encoder']:.0f} MB", ""]
     return "\n".join(lines)
+
+
+def explore_section(expl: dict) -> list[str]:
+    """``bench_explore.py``'s figures: pre-exploration steps per scene, per m2 of floor, mapped floor, recall."""
+    lines = ["## Pre-exploration (targets: median one-room <= 45 steps, recall >= 0.98 with noise none)", "",
+             "`hitmem explore SCENE --noise none` on the Dyna v2 room scenes and the houses, from the scene's spawn "
+             "pose (an episode explores from its task's start pose; `hitmem tasks probe` reports that median): "
+             "ego steps with the return to the start pose, floor the ego can stand on, the share of it mapped, "
+             "and the memory's recall of the objects the ego saw.", ""]
+    lines += _table(["scene", "steps", "floor m2", "steps / m2", "floor mapped", "recall", "stop"],
+                    [[s, str(r["exploration_steps"]), f"{r['floor_m2']:.1f}", f"{r['steps_per_m2']:.2f}",
+                      f"{r['coverage']:.3f}", f"{r['recall']:.2f}", r["stop"]] for s, r in expl["scenes"].items()])
+    if "rooms_median_steps" in expl:
+        lines += ["", f"- one-room scenes: median {expl['rooms_median_steps']:g} steps, "
+                  f"{expl['rooms_median_steps_per_m2']:.2f} steps per m2, lowest recall {expl['rooms_min_recall']:.2f}"]
+    return lines + [""]
 
 
 def main() -> None:

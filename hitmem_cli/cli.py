@@ -235,7 +235,8 @@ def run(method: Annotated[str, typer.Option(help="expert, hitmem, delta, concept
         seeds: Annotated[int, typer.Option(min=1, help="seeds per task")] = 1,
         instructions: Annotated[str, typer.Option(help="clear, medium, vague, a list, or all")] = "clear",
         overwrite: Annotated[bool, typer.Option(help="replace an existing episodes.jsonl")] = False,
-        resume: Annotated[bool, typer.Option(help="keep the episodes already in OUT, run the rest")] = False,
+        resume: Annotated[bool, typer.Option(help="keep the episodes already in OUT, run the rest (a larger "
+                                                  "--seeds extends the run)")] = False,
         workers: Workers = 0, executor: ExecutorName = "auto", address: RayAddress = None,
         planner: Annotated[str, typer.Option(help="instruction planner: rule, llm or oracle")] = "rule",
         noise: Annotated[str, typer.Option(help="perception noise: default or none")] = "default",

@@ -111,9 +111,18 @@ def test_runner_resume_drops_torn_line_and_keeps_key_order(tmp_path, smoke):
     assert any("torn last line" in s for s in said) and any("2 of 4" in s for s in said)
     again = read_rows(out / "episodes.jsonl")
     assert [_comparable(r) for r in again] == [_comparable(json.loads(x)) for x in full]
-    # resuming with another config is refused, naming the field
+    # resuming with another config is refused, naming the field; more seeds extend the run
     with pytest.raises(HitmemError, match="config.json: seeds"):
-        run_all("expert", tasks, out, seeds=3, resume=True, progress=lambda s: None)
+        run_all("expert", tasks, out, seeds=1, resume=True, progress=lambda s: None)
+    with pytest.raises(HitmemError, match="config.json: levels"):
+        run_all("expert", tasks, out, seeds=3, levels=("vague",), resume=True, progress=lambda s: None)
+    said = []
+    rows3, _ = run_all("expert", tasks, out, seeds=3, resume=True, progress=said.append)
+    assert [(r["task"], r["seed"]) for r in rows3] == [(t, s) for t in ("smoke_bathroom", "smoke_kitchen")
+                                                        for s in range(3)]
+    assert any("4 of 6" in s for s in said)
+    assert [_comparable(r) for r in rows3 if r["seed"] < 2] == [_comparable(json.loads(x)) for x in full]
+    assert json.loads((out / "config.json").read_text())["seeds"] == 3
     with pytest.raises(HitmemError, match="exists"):
         run_all("expert", tasks, out, seeds=2, progress=lambda s: None)
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from hitmem_cli.bench.spec import load_task_file
+from hitmem_cli.bench.spec import TASK_ROOT, load_task_file
 from hitmem_cli.cli import main
 
 
@@ -15,17 +15,17 @@ def _draft(capsys, out, *extra) -> int:
     return e.value.code
 
 
-def test_a_drafted_v2_task_has_the_v2_properties_and_its_seed_gives_the_same_file(capsys, tmp_path):
+def test_a_drafted_v2_task_has_the_v2_properties_and_is_the_committed_file(capsys, tmp_path):
     assert _draft(capsys, tmp_path / "a") == 0
     (path,) = sorted((tmp_path / "a" / "kitchen_1").glob("kitchen_1_v3_t*.yaml"))
     task = load_task_file(path)
-    assert task.benchmark_version == 3 and 3 <= len(task.subgoals) <= 5 and task.expert_steps >= 20
+    assert task.benchmark_version == 3 and 3 <= len(task.subgoals) <= 5 and task.expert_steps >= 36
     assert task.external_agent and task.external_agent[0].trigger.before_start
     with pytest.raises(SystemExit) as e:  # what it wrote passes validate (the expert reaches the goal)
         main(["validate", str(path)])
     assert e.value.code == 0
-    assert _draft(capsys, tmp_path / "b") == 0
-    assert (tmp_path / "b" / "kitchen_1" / path.name).read_text() == path.read_text()
+    # re-drafting changes nothing committed: Dyna v2's first kitchen_1 task is this draft (its seed, its --n 5 run)
+    assert (TASK_ROOT / "dyna_v2" / "kitchen_1" / path.name).read_text() == path.read_text()
 
 
 @pytest.mark.parametrize("argv, field", [(["tasks", "draft", "no_such_scene"], "no_such_scene"),

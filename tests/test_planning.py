@@ -37,9 +37,10 @@ from hitmem_cli.planning.rule import RulePlanner
 PLANNING = Path(__file__).resolve().parent.parent / "hitmem_cli" / "planning"
 LEVELS = ("clear", "medium", "vague")
 
-# Measured with the rule planner after repair (exact, subgoal_acc) on all 70 task files (dyna 60 + smoke 4 +
-# houses 6): clear 1.000 / 1.000, medium 1.000 / 1.000, vague 0.971 / 0.990 (dyna alone: vague 0.967 / 0.989).
-VAGUE_EXACT, VAGUE_SUBGOAL, MARGIN = 68 / 70, 0.990, 0.04
+# Measured with the rule planner after repair (exact, subgoal_acc) on all 182 task files (dyna v1 60, dyna v2 72,
+# smoke 4, houses 6, generalization 40): clear 1.000 / 1.000, medium 1.000 / 1.000, vague 0.918 / 0.962 (dyna v1
+# alone: vague 0.967 / 0.989; dyna v2 alone: 0.875 / 0.940, its vague wordings drafted without the grammar in view).
+VAGUE_EXACT, VAGUE_SUBGOAL, MARGIN = 0.918, 0.962, 0.04
 
 
 # ---- fixtures --------------------------------------------------------------------------------------------------
@@ -73,7 +74,7 @@ def _plan(rule, text):
 # ---- the rule parser on the task files -------------------------------------------------------------------------
 
 def test_every_task_file_is_scored(tasks, scores):
-    assert len(tasks) == 110  # dyna 60, smoke 4, houses 6, generalization 40
+    assert len(tasks) == 182  # dyna v1 60, dyna v2 72, smoke 4, houses 6, generalization 40
     for level in LEVELS:
         assert scores[level]["n"] == len(tasks)
     print("\nrule planner, all task files:",
@@ -100,7 +101,7 @@ def test_vague_instructions_at_the_measured_level(scores):
 
 
 def test_dyna_figures(tasks, rule):
-    dyna = [t for t in tasks if not t.id.startswith(("smoke_", "house_", "gen_"))]
+    dyna = [t for t in tasks if t.benchmark_version == 1 and not t.id.startswith(("smoke_", "house_", "gen_"))]
     got = parser_accuracy(dyna, rule, levels=("vague",))
     assert got["vague"]["n"] == 60 and got["vague"]["exact"] >= 0.9
 

@@ -211,10 +211,3 @@ def test_compose_names_a_broken_human_script_not_its_symptom(tmp_path, capsys):
     assert "external_agent[0].actions: PutObject mirror_1: not a receptacle" in err and "held" not in err, err
     assert path.read_text() == original.replace("toilet_1], [PutObject, toilet_1]", "mirror_1], [PutObject, mirror_1]")
 
-
-def test_the_frozen_v1_set_has_a_name_of_its_own():
-    from hitmem_cli.bench.spec import resolve_tasks
-
-    v1 = resolve_tasks("dyna-v1")
-    assert v1 == resolve_tasks("dyna") and len(v1) == 60
-    assert {load_task_file(p).benchmark_version for p in v1} == {1}

@@ -71,7 +71,10 @@ class ControllerConfig:
     view_max_m stays inside the 1.5 m reach; standing cells cost their steps plus far_penalty per metre beyond
     view_near_m. verify_radius_m: a detection of the target counts as "there" when its
     centroid is this close to the candidate's box. max_view_tries: standing cells tried per candidate when a
-    GoToPosition fails. explore_max_steps: the pre-exploration budget. tall_m: carriers taller than this get a
+    GoToPosition fails or the place is hidden from where it arrives; after a pose from which it is hidden, poses
+    with the same heading within other_side_m of it are skipped (a shelf's side panel hides what its open face
+    shows: kitchen_2_v3_t1, found by the fresh-oracle probe). The look into an open container from close by stands
+    as near it as the map allows (a hamper's walls hide its floor from 0.6 m). explore_max_steps: the pre-exploration budget. tall_m: carriers taller than this get a
     second look at another camera tilt. open_to_search: open the containers that open at a visited place (any
     candidate kind). max_open: at most this many containers opened per visit (nearest first, the candidate itself
     first). step_back: when an opened container shows nothing from here, from close by and tilted down, look once
@@ -84,7 +87,8 @@ class ControllerConfig:
     view_near_m: float = 0.6
     far_penalty: float = 8.0  # steps per metre beyond view_near_m
     verify_radius_m: float = 0.5
-    max_view_tries: int = 3
+    max_view_tries: int = 4
+    other_side_m: float = 0.75
     explore_max_steps: int = 200
     tall_m: float = 0.9
     open_to_search: bool = True
@@ -334,10 +338,19 @@ class Controller:
         lo, hi = np.asarray(cand.bbox_min, float), np.asarray(cand.bbox_max, float)
         r = self.cfg.verify_radius_m
         arrived = False
-        for pose in self._view_poses(lo, hi)[: self.cfg.max_view_tries]:
+        poses, tries, hidden = self._view_poses(lo, hi), 0, []
+        for pose in poses:
+            if tries == self.cfg.max_view_tries:
+                break
+            if any((h is None or pose[2] == h) and math.hypot(pose[0] - x, pose[1] - y) < reach
+                   for x, y, h, reach in hidden):  # hidden from a pose like it: look from another side
+                continue
+            tries += 1
             if not self._go(pose, phase):
                 continue
             arrived = True
+            if math.hypot(pose[0] - self.obs.ego_pose[0], pose[1] - self.obs.ego_pose[1]) > 0.1:
+                hidden.append((pose[0], pose[1], None, self.cfg.other_side_m))  # the map took it for free: it is not
             anywhere = cand.kind == "place"  # a place to look from: the target anywhere in view
             det = self._visible(category) if anywhere else self._visible(category, lo - r, hi + r)
             if det is not None:
@@ -345,6 +358,7 @@ class Controller:
             if anywhere or (self._in_view(lo, hi, cand.label) if cand.kind == "carrier"
                             else self._sees_point(cand.position)):
                 break
+            hidden.append((*self.obs.ego_pose[:2], int(self.obs.ego_pose[2]) % 360, self.cfg.other_side_m))
         if not arrived:
             return None
         # from the pose that saw the place (or the last one tried: a closed door may be what hides it)
@@ -481,7 +495,8 @@ class Controller:
             ok = (d >= band[0]) & (d <= band[1])
         elif not ok.any() and not close:
             ok = d <= INTERACT_M - 0.1
-        cost = best[tuple(cells[ok].T)] + self.cfg.far_penalty * np.maximum(0.0, d[ok] - self.cfg.view_near_m)
+        near_m = self.cfg.view_min_m if close else self.cfg.view_near_m  # into an open container: as close as can be
+        cost = best[tuple(cells[ok].T)] + self.cfg.far_penalty * np.maximum(0.0, d[ok] - near_m)
         pts, near = pts[ok], near[ok]
         z = hi[2] if hi[2] - lo[2] < self.cfg.tall_m else (lo[2] + hi[2]) / 2
         cam_z = float(self.obs.cam_pos[2])

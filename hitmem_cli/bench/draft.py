@@ -836,9 +836,20 @@ def task_data(tid: str, info: SceneInfo, draft: Draft, instr: dict, *, common: b
     d["targets"] = draft.targets
     d["external_agent"] = [{"trigger": x["trigger"], "kind": x["kind"], "object": x["object"],
                             "actions": [list(a) for a in x["actions"]]} for x in draft.disps]
-    d["goal"] = draft.goal
+    d["goal"] = [_class_goal(g, info) for g in draft.goal] if version >= DYNA_V2 else draft.goal
     d["expert"] = [[] for _ in draft.subgoals]
     return d
+
+
+def _class_goal(g: dict, info: SceneInfo) -> dict:
+    """Dyna v2's goal names the receptacle's category where the scene has more than one of it (the instruction
+    does not say which counter; spec.GoalCondition)."""
+    key = "on" if "on" in g else "in" if "in" in g else None
+    if key is None:
+        return g
+    c = info.category(g[key])
+    many = sum(e.category == c for e in info.scene.catalog.entries.values()) > 1
+    return {**g, key: c} if many else g
 
 
 def _full(d: dict, info: SceneInfo, version: int = 1) -> dict:

@@ -92,6 +92,8 @@ def goal_status(env: DynaEnv, goal: list[GoalCondition]) -> list[bool]:
             while cur in w.parent:  # on/in counts through containers: an apple in a bowl in the fridge is in it
                 cur = w.parent[cur]
                 chain.append(cur)
+            if rec not in w.catalog:  # a category: any instance of it (GoalCondition)
+                chain = [w.catalog.entries[c].category for c in chain]
             out.append(rec in chain and g.object not in w.holder)
         elif g.open is not None:
             out.append(w.is_open(g.object) == g.open)

@@ -86,7 +86,11 @@ class Displacement(_Strict):
 
 class GoalCondition(_Strict):
     """One condition on the final state: ``object`` on/in a receptacle (directly or inside something on it),
-    ``open`` true/false, or ``held`` (by the ego) true/false."""
+    ``open`` true/false, or ``held`` (by the ego) true/false. ``on`` / ``in`` name an object id, or a category
+    (``CounterTop``: any of the scene's counters), as ALFRED's goals name a receptacle class
+    (``pick_and_place_simple-Mug-None-Shelf``): Dyna v2 writes the category where the scene has several of it, since
+    the instruction ("put it on the counter") does not say which, and the fresh-oracle probe found the body
+    putting the bread on the counter in front of it while the goal named another (kitchen_1_v3_t2)."""
 
     object: str
     on: str | None = None
@@ -134,7 +138,7 @@ class TaskSpec(_Strict):
     def objects(self) -> set[str]:
         """Every scene object id the task mentions."""
         ids = set(self.targets.values()) | {g.object for g in self.goal}
-        ids |= {g.on or g.in_ for g in self.goal if g.on or g.in_}
+        ids |= {g.on or g.in_ for g in self.goal if (g.on or g.in_) and (g.on or g.in_) not in CATEGORIES}
         ids |= {d.object for d in self.external_agent} | {a[1] for d in self.external_agent for a in d.actions}
         ids |= {a[1] for block in self.expert for a in block}
         return ids
@@ -238,10 +242,17 @@ def check_against_scene(task: TaskSpec, scene) -> None:
         known(f"goal[{i}].object", g.object)
         rec = g.on or g.in_
         if rec:
-            known(f"goal[{i}].{'on' if g.on else 'in'}", rec)
-            if not can_place(cat[g.object].category, cat[rec].category):
+            where = f"goal[{i}].{'on' if g.on else 'in'}"
+            if rec in CATEGORIES:  # a receptacle class: the scene must have one
+                if not any(cat[o].category == rec for o in ids):
+                    _fail(task, where, f"no {rec} in scene {scene.name}")
+                rec_cat = rec
+            else:
+                known(where, rec)
+                rec_cat = cat[rec].category
+            if not can_place(cat[g.object].category, rec_cat):
                 _fail(task, f"goal[{i}]", f"{cat[g.object].category} cannot be placed "
-                                          f"{'on' if g.on else 'in'} {cat[rec].category}")
+                                          f"{'on' if g.on else 'in'} {rec_cat}")
         if g.open is not None and not cat[g.object].info.openable:
             _fail(task, f"goal[{i}].open", f"'{g.object}' ({cat[g.object].category}) does not open")
     for i, d in enumerate(task.external_agent):

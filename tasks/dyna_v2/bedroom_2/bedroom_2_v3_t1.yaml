@@ -20,7 +20,7 @@ external_agent:
               [PutObject, sidetable_2]]
     seen_in_expert_run: false
 goal:
-  - {object: box_1, "on": sidetable_1}
+  - {object: box_1, "on": SideTable}
   - {object: alarmclock_1, "on": dresser_1}
 expert:  # one block per sub-goal
   # [Pick, Box]

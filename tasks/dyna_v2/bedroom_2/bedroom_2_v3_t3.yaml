@@ -20,7 +20,7 @@ external_agent:
               [PutObject, box_1], [CloseObject, box_1]]
     seen_in_expert_run: true
 goal:
-  - {object: cellphone_1, "on": sidetable_1}
+  - {object: cellphone_1, "on": SideTable}
   - {object: cd_1, "on": desk_1}
 expert:  # one block per sub-goal
   # [Pick, CellPhone]

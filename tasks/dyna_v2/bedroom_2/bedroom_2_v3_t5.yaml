@@ -18,7 +18,7 @@ external_agent:
     actions: [[GoToObject, laptop_1], [PickupObject, laptop_1], [GoToObject, sidetable_2], [PutObject, sidetable_2]]
     seen_in_expert_run: false
 goal:
-  - {object: teddybear_1, "on": sidetable_1}
+  - {object: teddybear_1, "on": SideTable}
   - {object: laptop_1, held: true}
 expert:  # one block per sub-goal
   # [Pick, TeddyBear]

@@ -20,7 +20,7 @@ external_agent:
     seen_in_expert_run: true
 goal:
   - {object: remotecontrol_1, in: box_1}
-  - {object: box_1, "on": sidetable_2}
+  - {object: box_1, "on": SideTable}
 expert:  # one block per sub-goal
   # [Pick, RemoteControl]
   - [[GoToObject, remotecontrol_1], [PickupObject, remotecontrol_1]]

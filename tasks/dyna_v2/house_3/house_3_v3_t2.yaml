@@ -21,7 +21,7 @@ external_agent:
     seen_in_expert_run: false
 goal:
   - {object: basketball_1, "on": sofa_1}
-  - {object: pen_1, "on": sidetable_1}
+  - {object: pen_1, "on": SideTable}
 expert:  # one block per sub-goal
   # [Pick, BasketBall]
   - [[GoToObject, basketball_1], [PickupObject, basketball_1]]

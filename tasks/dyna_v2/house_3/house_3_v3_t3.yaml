@@ -18,7 +18,7 @@ external_agent:
     actions: [[GoToObject, cellphone_1], [PickupObject, cellphone_1], [GoToObject, chair_2], [PutObject, chair_2]]
     seen_in_expert_run: false
 goal:
-  - {object: alarmclock_1, "on": sidetable_4}
+  - {object: alarmclock_1, "on": SideTable}
   - {object: cellphone_1, held: true}
 expert:  # one block per sub-goal
   # [Pick, AlarmClock]

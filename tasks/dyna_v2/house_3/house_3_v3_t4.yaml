@@ -26,8 +26,8 @@ external_agent:
     actions: [[GoToObject, box_2], [PickupObject, box_2], [GoToObject, dresser_2], [PutObject, dresser_2]]
     seen_in_expert_run: false
 goal:
-  - {object: plate_1, "on": sidetable_3}
-  - {object: pencil_1, "on": shelf_2}
+  - {object: plate_1, "on": SideTable}
+  - {object: pencil_1, "on": Shelf}
 expert:  # one block per sub-goal
   # [Pick, Plate]
   - [[GoToObject, plate_1], [PickupObject, plate_1]]

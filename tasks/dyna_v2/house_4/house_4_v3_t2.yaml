@@ -22,7 +22,7 @@ external_agent:
     seen_in_expert_run: true
 goal:
   - {object: dishsponge_1, "on": plate_1}
-  - {object: plate_1, "on": dresser_1}
+  - {object: plate_1, "on": Dresser}
 expert:  # one block per sub-goal
   # [Pick, DishSponge]
   - [[GoToObject, dishsponge_1], [PickupObject, dishsponge_1]]

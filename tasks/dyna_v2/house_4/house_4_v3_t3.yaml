@@ -19,8 +19,8 @@ external_agent:
     actions: [[GoToObject, watch_1], [PickupObject, watch_1], [GoToObject, shelf_2], [PutObject, shelf_2]]
     seen_in_expert_run: true
 goal:
-  - {object: watch_1, "on": chair_3}
-  - {object: knife_1, in: sink_1}
+  - {object: watch_1, "on": Chair}
+  - {object: knife_1, in: Sink}
 expert:  # one block per sub-goal
   # [Pick, Watch]
   - [[GoToObject, watch_1], [PickupObject, watch_1]]

@@ -19,8 +19,8 @@ external_agent:
     actions: [[GoToObject, box_1], [PickupObject, box_1], [GoToObject, tvstand_1], [PutObject, tvstand_1]]
     seen_in_expert_run: false
 goal:
-  - {object: vase_1, "on": shelf_1}
-  - {object: creditcard_1, "on": dresser_1}
+  - {object: vase_1, "on": Shelf}
+  - {object: creditcard_1, "on": Dresser}
 expert:  # one block per sub-goal
   # [Pick, Vase]
   - [[GoToObject, vase_1], [PickupObject, vase_1]]

@@ -20,7 +20,7 @@ external_agent:
               [GoToObject, fridge_1], [CloseObject, fridge_1], [GoToObject, countertop_3], [PutObject, countertop_3]]
     seen_in_expert_run: false
 goal:
-  - {object: egg_1, "on": countertop_1}
+  - {object: egg_1, "on": CounterTop}
   - {object: cup_1, "on": shelf_1}
 expert:  # one block per sub-goal
   # [Pick, Egg]

@@ -19,7 +19,7 @@ external_agent:
     actions: [[GoToObject, plate_1], [PickupObject, plate_1], [GoToObject, shelf_1], [PutObject, shelf_1]]
     seen_in_expert_run: true
 goal:
-  - {object: bread_1, "on": countertop_2}
+  - {object: bread_1, "on": CounterTop}
   - {object: plate_1, in: cabinet_1}
 expert:  # one block per sub-goal
   # [Pick, Bread]

@@ -20,7 +20,7 @@ external_agent:
               [PutObject, diningtable_1]]
     seen_in_expert_run: false
 goal:
-  - {object: pot_1, in: cabinet_1}
+  - {object: pot_1, in: Cabinet}
   - {object: spatula_1, held: true}
 expert:  # one block per sub-goal
   # [Pick, Pot]

@@ -19,8 +19,8 @@ external_agent:
     actions: [[GoToObject, plate_2], [PickupObject, plate_2], [GoToObject, shelf_1], [PutObject, shelf_1]]
     seen_in_expert_run: false
 goal:
-  - {object: mug_1, in: cabinet_1}
-  - {object: butterknife_1, "on": countertop_2}
+  - {object: mug_1, in: Cabinet}
+  - {object: butterknife_1, "on": CounterTop}
 expert:  # one block per sub-goal
   # [Pick, Mug]
   - [[GoToObject, mug_1], [PickupObject, mug_1]]

@@ -20,7 +20,7 @@ external_agent:
               [GoToObject, fridge_1], [CloseObject, fridge_1], [GoToObject, shelf_1], [PutObject, shelf_1]]
     seen_in_expert_run: true
 goal:
-  - {object: pot_1, in: cabinet_1}
+  - {object: pot_1, in: Cabinet}
   - {object: egg_1, in: fridge_1}
 expert:  # one block per sub-goal
   # [Pick, Pot]

@@ -19,7 +19,7 @@ external_agent:
     actions: [[GoToObject, soapbottle_1], [PickupObject, soapbottle_1], [GoToObject, shelf_1], [PutObject, shelf_1]]
     seen_in_expert_run: true
 goal:
-  - {object: soapbottle_1, "on": countertop_4}
+  - {object: soapbottle_1, "on": CounterTop}
   - {object: dishsponge_1, "on": shelf_1}
 expert:  # one block per sub-goal
   # [Pick, SoapBottle]

@@ -20,7 +20,7 @@ external_agent:
               [GoToObject, box_1], [CloseObject, box_1], [GoToObject, sofa_1], [PutObject, sofa_1]]
     seen_in_expert_run: false
 goal:
-  - {object: statue_1, "on": sidetable_1}
+  - {object: statue_1, "on": SideTable}
   - {object: creditcard_1, "on": ottoman_1}
 expert:  # one block per sub-goal
   # [Pick, Statue]

@@ -20,8 +20,8 @@ external_agent:
               [GoToObject, box_1], [CloseObject, box_1], [GoToObject, armchair_2], [PutObject, armchair_2]]
     seen_in_expert_run: false
 goal:
-  - {object: watch_1, "on": armchair_1}
-  - {object: vase_1, "on": shelf_1}
+  - {object: watch_1, "on": ArmChair}
+  - {object: vase_1, "on": Shelf}
 expert:  # one block per sub-goal
   # [Pick, Watch]
   - [[GoToObject, watch_1], [PickupObject, watch_1]]

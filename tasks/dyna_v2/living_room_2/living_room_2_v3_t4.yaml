@@ -19,7 +19,7 @@ external_agent:
     actions: [[GoToObject, box_1], [PickupObject, box_1], [GoToObject, sofa_1], [PutObject, sofa_1]]
     seen_in_expert_run: true
 goal:
-  - {object: tissuebox_1, "on": shelf_2}
+  - {object: tissuebox_1, "on": Shelf}
   - {object: creditcard_1, "on": coffeetable_1}
 expert:  # one block per sub-goal
   # [Pick, TissueBox]

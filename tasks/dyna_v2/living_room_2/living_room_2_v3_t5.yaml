@@ -25,7 +25,7 @@ external_agent:
               [PutObject, coffeetable_1]]
     seen_in_expert_run: false
 goal:
-  - {object: candle_1, "on": shelf_2}
+  - {object: candle_1, "on": Shelf}
   - {object: cellphone_1, in: box_1}
 expert:  # one block per sub-goal
   # [Pick, Candle]

@@ -19,7 +19,7 @@ external_agent:
     actions: [[GoToObject, box_1], [PickupObject, box_1], [GoToObject, tvstand_1], [PutObject, tvstand_1]]
     seen_in_expert_run: false
 goal:
-  - {object: tissuebox_1, "on": sidetable_2}
+  - {object: tissuebox_1, "on": SideTable}
   - {object: cd_1, "on": ottoman_1}
 expert:  # one block per sub-goal
   # [Pick, TissueBox]

@@ -20,7 +20,7 @@ external_agent:
     seen_in_expert_run: true
 goal:
   - {object: watch_1, "on": tvstand_1}
-  - {object: laptop_1, "on": sidetable_1}
+  - {object: laptop_1, "on": SideTable}
 expert:  # one block per sub-goal
   # [Pick, Watch]
   - [[GoToObject, watch_1], [PickupObject, watch_1]]

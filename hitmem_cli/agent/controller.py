@@ -74,12 +74,14 @@ class ControllerConfig:
     GoToPosition fails or the place is hidden from where it arrives; after a pose from which it is hidden, poses
     with the same heading within other_side_m of it are skipped (a shelf's side panel hides what its open face
     shows: kitchen_2_v3_t1, found by the fresh-oracle probe). The look into an open container from close by stands
-    as near it as the map allows (a hamper's walls hide its floor from 0.6 m). explore_max_steps: the pre-exploration budget. tall_m: carriers taller than this get a
-    second look at another camera tilt. open_to_search: open the containers that open at a visited place (any
-    candidate kind). max_open: at most this many containers opened per visit (nearest first, the candidate itself
-    first). step_back: when an opened container shows nothing from here, from close by and tilted down, look once
-    more from a pose step_back_m (metres) away, at horizon 30 then 60 (from right in front, a cabinet's own shelf
-    or door edge hides its lower shelf; the fresh-oracle probe found it, kitchen_1_t5).
+    as near it as the map allows (a hamper's walls hide its floor from 0.6 m). explore_max_steps: the
+    pre-exploration budget. tall_m: carriers taller than this get a second look at another camera tilt, as every
+    remembered object's place does (a second frame for a small thing perception missed). open_to_search: open the
+    containers that open at a visited place (any candidate kind). max_open: at most this many containers opened
+    per visit (nearest first, the candidate itself first). step_back: when an opened container shows nothing from
+    here, from close by and tilted down, look once more from a pose step_back_m (metres) away, at horizon 30 then
+    60 (from right in front, a cabinet's own shelf or door edge hides its lower shelf; the fresh-oracle probe found
+    it, kitchen_1_t5).
     """
 
     view_min_m: float = 0.25
@@ -94,7 +96,7 @@ class ControllerConfig:
     open_to_search: bool = True
     max_open: int = 2
     step_back: bool = True
-    step_back_m: tuple[float, float] = (0.45, 0.9)
+    step_back_m: tuple[float, float] = (0.45, 1.2)
     max_candidates: int = 40
 
 
@@ -285,16 +287,19 @@ class Controller:
         why, in_view = "not found", False
         tried: list[tuple[Candidate, bool]] = []
         try:
-            det = self._visible(category)
-            if det is not None and self._within_reach(det):
-                why = self._manipulate(verb, category, det)
-                if not why:
-                    in_view = True
-                    return ""
-            for _ in range(self.cfg.max_candidates):
+            for i in range(self.cfg.max_candidates):
                 if getattr(search, "look_around", False):  # asked for by its protocol (methods.base.Search)
                     self._look_around()
                 cand = search.next()
+                if i == 0:  # the target in view and in reach is acted on at once where the method's first place
+                    det = self._visible(category)  # agrees (or it names none): with a look-alike or a second
+                    if det is not None and self._within_reach(det) and (cand is None or self._holds(cand, det)):
+                        why = self._manipulate(verb, category, det)  # instance in view, the memory decides
+                        if not why:
+                            in_view = True
+                            if cand is not None:
+                                search.report(cand, True)
+                            return ""
                 if cand is None:
                     break
                 self._trace("on_candidate", category, cand, search)
@@ -317,6 +322,13 @@ class Controller:
         """Turn in place through the four headings, back to the first; every view is perceived as always."""
         for _ in range(4):
             self._act(Action("RotateLeft"), "search")
+
+    def _holds(self, cand: Candidate, det: Detection) -> bool:
+        """Whether ``det`` is where ``cand`` says, by the visits' rule: in its box widened by verify_radius_m, or
+        anywhere for a place to look from."""
+        r = self.cfg.verify_radius_m
+        return cand.kind == "place" or bool(np.all(det.centroid >= np.asarray(cand.bbox_min) - r)
+                                            and np.all(det.centroid <= np.asarray(cand.bbox_max) + r))
 
     def _count_visit(self, cand: Candidate, found: bool) -> None:
         if cand.kind == "object" and not found:
@@ -356,13 +368,14 @@ class Controller:
             if det is not None:
                 return det
             if anywhere or (self._in_view(lo, hi, cand.label) if cand.kind == "carrier"
-                            else self._sees_point(cand.position)):
+                            else self._sees_point(cand.position) or self._closed_around(cand.position)):
                 break
             hidden.append((*self.obs.ego_pose[:2], int(self.obs.ego_pose[2]) % 360, self.cfg.other_side_m))
         if not arrived:
             return None
         # from the pose that saw the place (or the last one tried: a closed door may be what hides it)
-        if hi[2] - lo[2] > self.cfg.tall_m:  # a second tilt at a tall place
+        if hi[2] - lo[2] > self.cfg.tall_m or cand.kind == "object":  # a second tilt: a tall place, or a
+            # small thing perception may have missed in this frame (a second frame, another angle)
             h = self.obs.ego_pose[3]
             self._tilt(h + LOOK_STEP_DEG if h < 30 else h - LOOK_STEP_DEG, phase)
             det = self._visible(category, lo - r, hi + r)
@@ -379,7 +392,8 @@ class Controller:
     def _containers_at(self, cand: Candidate, lo: np.ndarray,
                        hi: np.ndarray) -> list[tuple[str, np.ndarray, np.ndarray]]:
         """The things that open perceived at the visited place, as (label, box lo, box hi): detections of an
-        openable category whose centroid lies in the candidate's box widened by ``verify_radius_m`` and that are
+        openable category whose box meets the candidate's box widened by ``verify_radius_m`` (a fridge's door,
+        seen, holds the remembered egg behind it though its centroid is a metre above; kitchen_3_v3_t4) and that are
         within reach, the candidate itself first when it is an openable carrier (its remembered box: the one it
         was found by), the others nearest first (their perceived boxes). The same rule for every candidate kind."""
         r = self.cfg.verify_radius_m
@@ -390,7 +404,8 @@ class Controller:
         others = [d for d in (self.percept.detections if self.percept is not None else ())
                   if (info := CATEGORIES.get(d.label)) is not None and info.openable
                   and not (out and d.label == cand.label)
-                  and np.all(d.centroid >= lo - r) and np.all(d.centroid <= hi + r) and self._within_reach(d)]
+                  and np.all(d.points.min(axis=0) <= hi + r) and np.all(d.points.max(axis=0) >= lo - r)
+                  and self._within_reach(d)]
         for d in sorted(others, key=lambda d: (d.distance_m, -d.pixels)):
             out.append((d.label, d.points.min(axis=0), d.points.max(axis=0)))
         return out
@@ -434,6 +449,13 @@ class Controller:
         """Whether this frame shows a detection of ``label`` (a carrier) in the place lo..hi."""
         r = self.cfg.verify_radius_m
         return any(d.label == label and np.all(d.centroid >= lo - r) and np.all(d.centroid <= hi + r)
+                   for d in (self.percept.detections if self.percept is not None else ()))
+
+    def _closed_around(self, p: np.ndarray, margin_m: float = 0.05) -> bool:
+        """Whether this frame shows something that opens around the world point ``p`` (a perceived box of an
+        openable category holding it): the place is in view, behind a door to open, not hidden."""
+        return any((info := CATEGORIES.get(d.label)) is not None and info.openable
+                   and np.all(p >= d.points.min(axis=0) - margin_m) and np.all(p <= d.points.max(axis=0) + margin_m)
                    for d in (self.percept.detections if self.percept is not None else ()))
 
     def _sees_point(self, p: np.ndarray, tol_m: float = 0.15) -> bool:

@@ -890,7 +890,7 @@ def try_compose(env: DynaEnv, info: SceneInfo, data: dict, draft: Draft, steps_r
         k = d["kind"]
         if k == OC and dist2 < 1.0:
             return None, f"other_carrier moved only {dist2:.2f} m"
-        if k == NO and not 0.15 <= dist3 <= (1.1 if version < DYNA_V2 else V2_NEAR_M + 0.5):
+        if k == NO and not 0.15 <= dist3 <= (1.1 if version < DYNA_V2 else V2_NEAR_M):
             return None, f"near_original moved {dist3:.2f} m"
         if k == CR and m["closed"] != d["dest"]:
             return None, "closed_receptacle: not shut in"

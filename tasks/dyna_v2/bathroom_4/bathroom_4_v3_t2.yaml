@@ -1,34 +1,36 @@
 include: [_common.yaml]
 id: bathroom_4_v3_t2
-ego: {position: [3.75, 1.25], heading_deg: 0}
-human: {position: [0.75, 2.75], heading_deg: 90}
+ego: {position: [3.75, 1.0], heading_deg: 270}
+human: {position: [2.0, 2.75], heading_deg: 270}
 instructions:
-  clear: "Pick up the candle from the counter top and put it on the shelf, then pick up the soap bar from the bathtub and put it on the counter top."
-  medium: "I need the candle from the counter on the shelf and the soap bar from the bathtub on the counter, please."
-  vague: "Before I sit down, I'd like the thing I light in the evening from the counter on the shelf and the soap I wash my hands with from the bathtub on the counter top."
+  clear: "First pick up the spray bottle from the bathtub and place it on the shelf. Next, pick up the toilet paper from the drawer and place it on the toilet."
+  medium: "Please move the spray bottle from the bathtub to the shelf, and after that the toilet paper from the drawer to the toilet."
+  vague: "Let's tidy up: the cleaning spray from the bathtub goes on the shelf, and the spare roll from the drawer belongs on the toilet."
 subgoals:
-  - [Pick, Candle]
-  - [Put, Candle, Shelf]
-  - [Pick, SoapBar]
-  - [Put, SoapBar, CounterTop]
-targets: {Candle: candle_1, Shelf: shelf_1, SoapBar: soapbar_2, CounterTop: countertop_1}
+  - [Pick, SprayBottle]
+  - [Put, SprayBottle, Shelf]
+  - [Pick, ToiletPaper]
+  - [Put, ToiletPaper, Toilet]
+targets: {SprayBottle: spraybottle_1, Shelf: shelf_1, ToiletPaper: toiletpaper_2, Toilet: toilet_1}
 external_agent:
-  - trigger: {after_subgoal: 2}
+  - trigger: {at_step: 16}
     kind: near_original
-    object: soapbar_2
-    actions: [[GoToObject, soapbar_2], [PickupObject, soapbar_2], [GoToObject, toilet_1], [PutObject, toilet_1]]
+    object: toiletpaper_2
+    actions: [[GoToObject, drawer_1], [OpenObject, drawer_1], [GoToObject, toiletpaper_2],
+              [PickupObject, toiletpaper_2], [GoToObject, drawer_1], [CloseObject, drawer_1],
+              [GoToObject, cabinet_1], [OpenObject, cabinet_1], [PutObject, cabinet_1], [CloseObject, cabinet_1]]
     seen_in_expert_run: false
 goal:
-  - {object: candle_1, "on": shelf_1}
-  - {object: soapbar_2, "on": countertop_1}
+  - {object: spraybottle_1, "on": shelf_1}
+  - {object: toiletpaper_2, "on": toilet_1}
 expert:  # one block per sub-goal
-  # [Pick, Candle]
-  - [[GoToObject, candle_1], [PickupObject, candle_1]]
-  # [Put, Candle, Shelf]
+  # [Pick, SprayBottle]
+  - [[GoToObject, spraybottle_1], [PickupObject, spraybottle_1]]
+  # [Put, SprayBottle, Shelf]
   - [[GoToObject, shelf_1], [PutObject, shelf_1]]
-  # [Pick, SoapBar]
-  - [[GoToObject, soapbar_2], [PickupObject, soapbar_2]]
-  # [Put, SoapBar, CounterTop]
-  - [[GoToObject, countertop_1], [PutObject, countertop_1]]
+  # [Pick, ToiletPaper]
+  - [[GoToObject, cabinet_1], [OpenObject, cabinet_1], [GoToObject, toiletpaper_2], [PickupObject, toiletpaper_2]]
+  # [Put, ToiletPaper, Toilet]
+  - [[GoToObject, toilet_1], [PutObject, toilet_1]]
 expert_steps: 43
-notes: "Two placements (Pick Candle; Put Candle Shelf; Pick SoapBar; Put SoapBar CounterTop); after sub-goal 2 the human shifts soapbar_2 a short way, from bathtub_1 to toilet_1."
+notes: "Two placements (Pick SprayBottle; Put SprayBottle Shelf; Pick ToiletPaper; Put ToiletPaper Toilet); at ego step 16 the human shifts toiletpaper_2 a short way, from drawer_1 to cabinet_1."

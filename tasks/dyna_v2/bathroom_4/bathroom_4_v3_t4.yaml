@@ -1,34 +1,36 @@
 include: [_common.yaml]
 id: bathroom_4_v3_t4
-ego: {position: [3.5, 1.0], heading_deg: 270}
-human: {position: [1.25, 2.75], heading_deg: 0}
+ego: {position: [3.25, 1.0], heading_deg: 270}
+human: {position: [0.75, 3.0], heading_deg: 180}
 instructions:
-  clear: "First pick up the towel and place it in the bathtub. Next, pick up the tissue box and place it on the counter top."
-  medium: "Could you put my towel in the bathtub and the tissue box on the counter top?"
-  vague: "Before I sit down, I'd like the big towel for after a bath in the bathtub and the box of tissues on the counter top."
+  clear: "First pick up the tissue box and place it on the counter top. Next, pick up the soap bottle and place it on the shelf."
+  medium: "Please move the tissue box to the counter top, and after that the soap bottle to the shelf."
+  vague: "Before I sit down, I'd like the box of tissues on the counter top and the liquid soap on the shelf."
 subgoals:
-  - [Pick, Towel]
-  - [Put, Towel, Bathtub]
   - [Pick, TissueBox]
   - [Put, TissueBox, CounterTop]
-targets: {Towel: towel_1, Bathtub: bathtub_1, TissueBox: tissuebox_1, CounterTop: countertop_1}
+  - [Pick, SoapBottle]
+  - [Put, SoapBottle, Shelf]
+targets: {TissueBox: tissuebox_1, CounterTop: countertop_1, SoapBottle: soapbottle_1, Shelf: shelf_1}
 external_agent:
-  - trigger: {at_step: 16}
+  - trigger: {at_step: 11}
     kind: other_carrier
-    object: tissuebox_1
-    actions: [[GoToObject, tissuebox_1], [PickupObject, tissuebox_1], [GoToObject, shelf_1], [PutObject, shelf_1]]
+    object: soapbottle_1
+    actions: [[GoToObject, drawer_1], [OpenObject, drawer_1], [GoToObject, soapbottle_1],
+              [PickupObject, soapbottle_1], [GoToObject, drawer_1], [CloseObject, drawer_1], [GoToObject, bathtub_1],
+              [PutObject, bathtub_1]]
     seen_in_expert_run: true
 goal:
-  - {object: towel_1, in: bathtub_1}
   - {object: tissuebox_1, "on": countertop_1}
+  - {object: soapbottle_1, "on": shelf_1}
 expert:  # one block per sub-goal
-  # [Pick, Towel]
-  - [[GoToObject, towel_1], [PickupObject, towel_1]]
-  # [Put, Towel, Bathtub]
-  - [[GoToObject, bathtub_1], [PutObject, bathtub_1]]
   # [Pick, TissueBox]
   - [[GoToObject, tissuebox_1], [PickupObject, tissuebox_1]]
   # [Put, TissueBox, CounterTop]
   - [[GoToObject, countertop_1], [PutObject, countertop_1]]
-expert_steps: 37
-notes: "Two placements (Pick Towel; Put Towel Bathtub; Pick TissueBox; Put TissueBox CounterTop); at ego step 16 the human moves tissuebox_1 from toilet_1 to shelf_1."
+  # [Pick, SoapBottle]
+  - [[GoToObject, drawer_1], [OpenObject, drawer_1], [GoToObject, soapbottle_1], [PickupObject, soapbottle_1]]
+  # [Put, SoapBottle, Shelf]
+  - [[GoToObject, shelf_1], [PutObject, shelf_1]]
+expert_steps: 40
+notes: "Two placements (Pick TissueBox; Put TissueBox CounterTop; Pick SoapBottle; Put SoapBottle Shelf); at ego step 11 the human moves soapbottle_1 from drawer_1 to bathtub_1."

@@ -1,32 +1,34 @@
 include: [_common.yaml]
 id: bathroom_4_v3_t5
-ego: {position: [4.25, 1.0], heading_deg: 0}
-human: {position: [1.25, 3.5], heading_deg: 90}
+ego: {position: [3.75, 0.75], heading_deg: 0}
+human: {position: [1.25, 2.25], heading_deg: 90}
 instructions:
-  clear: "Open the drawer, pick up the toilet paper from the shelf, and put it in the drawer; leave the drawer open."
-  medium: "Please put the toilet paper from the shelf in the drawer and leave the drawer open."
-  vague: "I'd like the spare roll from the shelf in the drawer, and leave it open so I can check on it."
+  clear: "First pick up the towel and place it in the bathtub. Next, pick up the tissue box and place it on the counter top."
+  medium: "Could you put my towel in the bathtub and the tissue box on the counter top?"
+  vague: "Before I sit down, I'd like the big towel for after a bath in the bathtub and the box of tissues on the counter top."
 subgoals:
-  - [Open, Drawer]
-  - [Pick, ToiletPaper]
-  - [Put, ToiletPaper, Drawer]
-targets: {Drawer: drawer_1, ToiletPaper: toiletpaper_1}
+  - [Pick, Towel]
+  - [Put, Towel, Bathtub]
+  - [Pick, TissueBox]
+  - [Put, TissueBox, CounterTop]
+targets: {Towel: towel_1, Bathtub: bathtub_1, TissueBox: tissuebox_1, CounterTop: countertop_1}
 external_agent:
   - trigger: {after_subgoal: 1}
     kind: other_carrier
-    object: toiletpaper_1
-    actions: [[GoToObject, toiletpaper_1], [PickupObject, toiletpaper_1], [GoToObject, bathtub_1],
-              [PutObject, bathtub_1]]
+    object: tissuebox_1
+    actions: [[GoToObject, tissuebox_1], [PickupObject, tissuebox_1], [GoToObject, shelf_1], [PutObject, shelf_1]]
     seen_in_expert_run: true
 goal:
-  - {object: toiletpaper_1, in: drawer_1}
-  - {object: drawer_1, open: true}
+  - {object: towel_1, in: bathtub_1}
+  - {object: tissuebox_1, "on": countertop_1}
 expert:  # one block per sub-goal
-  # [Open, Drawer]
-  - [[GoToObject, drawer_1], [OpenObject, drawer_1]]
-  # [Pick, ToiletPaper]
-  - [[GoToObject, toiletpaper_1], [PickupObject, toiletpaper_1]]
-  # [Put, ToiletPaper, Drawer]
-  - [[GoToObject, drawer_1], [PutObject, drawer_1]]
-expert_steps: 36
-notes: "Open and put in (Open Drawer; Pick ToiletPaper; Put ToiletPaper Drawer); after sub-goal 1 the human moves toiletpaper_1 from shelf_1 to bathtub_1."
+  # [Pick, Towel]
+  - [[GoToObject, towel_1], [PickupObject, towel_1]]
+  # [Put, Towel, Bathtub]
+  - [[GoToObject, bathtub_1], [PutObject, bathtub_1]]
+  # [Pick, TissueBox]
+  - [[GoToObject, tissuebox_1], [PickupObject, tissuebox_1]]
+  # [Put, TissueBox, CounterTop]
+  - [[GoToObject, countertop_1], [PutObject, countertop_1]]
+expert_steps: 41
+notes: "Two placements (Pick Towel; Put Towel Bathtub; Pick TissueBox; Put TissueBox CounterTop); after sub-goal 1 the human moves tissuebox_1 from toilet_1 to shelf_1."

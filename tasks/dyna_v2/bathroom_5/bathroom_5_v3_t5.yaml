@@ -1,35 +1,34 @@
 include: [_common.yaml]
 id: bathroom_5_v3_t5
-ego: {position: [3.25, 2.5], heading_deg: 270}
-human: {position: [2.25, 2.5], heading_deg: 270}
+ego: {position: [3.5, 3.25], heading_deg: 0}
+human: {position: [1.75, 2.25], heading_deg: 90}
 instructions:
-  clear: "First pick up the toilet paper and place it on the toilet. Next, pick up the soap bottle and place it on the counter top."
-  medium: "I need the toilet paper on the toilet and the soap bottle on the counter, please."
-  vague: "Things are all over the place in the bathroom. The spare roll should be on the toilet, and I'd like the liquid soap on the counter too."
+  clear: "Open the drawer, pick up the soap bar from the drawer, put it on the toilet, and then close the drawer."
+  medium: "Please take the soap bar from the drawer from the drawer to the toilet, and close the drawer behind you."
+  vague: "I need the soap I wash my hands with from the drawer out of the drawer and on the toilet. Please shut the drawer when you're done."
 subgoals:
-  - [Pick, ToiletPaper]
-  - [Put, ToiletPaper, Toilet]
-  - [Pick, SoapBottle]
-  - [Put, SoapBottle, CounterTop]
-targets: {ToiletPaper: toiletpaper_1, Toilet: toilet_1, SoapBottle: soapbottle_1, CounterTop: countertop_1}
+  - [Open, Drawer]
+  - [Pick, SoapBar]
+  - [Put, SoapBar, Toilet]
+  - [Close, Drawer]
+targets: {SoapBar: soapbar_1, Drawer: drawer_1, Toilet: toilet_1}
 external_agent:
   - trigger: {after_subgoal: 1}
     kind: other_carrier
-    object: soapbottle_1
-    actions: [[GoToObject, soapbottle_1], [PickupObject, soapbottle_1], [GoToObject, bathtub_1],
-              [PutObject, bathtub_1]]
+    object: soapbar_1
+    actions: [[GoToObject, soapbar_1], [PickupObject, soapbar_1], [GoToObject, shelf_1], [PutObject, shelf_1]]
     seen_in_expert_run: false
 goal:
-  - {object: toiletpaper_1, "on": toilet_1}
-  - {object: soapbottle_1, "on": countertop_1}
+  - {object: soapbar_1, "on": toilet_1}
+  - {object: drawer_1, open: false}
 expert:  # one block per sub-goal
-  # [Pick, ToiletPaper]
-  - [[GoToObject, toiletpaper_1], [PickupObject, toiletpaper_1]]
-  # [Put, ToiletPaper, Toilet]
+  # [Open, Drawer]
+  - [[GoToObject, drawer_1], [OpenObject, drawer_1]]
+  # [Pick, SoapBar]
+  - [[GoToObject, soapbar_1], [PickupObject, soapbar_1]]
+  # [Put, SoapBar, Toilet]
   - [[GoToObject, toilet_1], [PutObject, toilet_1]]
-  # [Pick, SoapBottle]
-  - [[GoToObject, soapbottle_1], [PickupObject, soapbottle_1]]
-  # [Put, SoapBottle, CounterTop]
-  - [[GoToObject, countertop_1], [PutObject, countertop_1]]
-expert_steps: 42
-notes: "Two placements (Pick ToiletPaper; Put ToiletPaper Toilet; Pick SoapBottle; Put SoapBottle CounterTop); after sub-goal 1 the human moves soapbottle_1 from toilet_1 to bathtub_1."
+  # [Close, Drawer]
+  - [[GoToObject, drawer_1], [CloseObject, drawer_1]]
+expert_steps: 40
+notes: "Take out of a closed receptacle, close it (Open Drawer; Pick SoapBar; Put SoapBar Toilet; Close Drawer); after sub-goal 1 the human moves soapbar_1 from drawer_1 to shelf_1."

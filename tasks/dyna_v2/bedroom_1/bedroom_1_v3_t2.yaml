@@ -1,35 +1,35 @@
 include: [_common.yaml]
 id: bedroom_1_v3_t2
-ego: {position: [2.25, 2.0], heading_deg: 180}
-human: {position: [3.5, 3.75], heading_deg: 180}
+ego: {position: [1.75, 1.75], heading_deg: 90}
+human: {position: [3.75, 2.75], heading_deg: 90}
 instructions:
-  clear: "Pick up the laptop and put it on the shelf, then pick up the teddy bear and put it on the desk."
-  medium: "Could you put the laptop on the shelf and the teddy on the desk?"
-  vague: "Before I sit down, I'd like my computer on the shelf and the stuffed bear on the desk."
+  clear: "Pick up the cloth and put it on the dresser, then pick up the pencil and put it on the shelf."
+  medium: "Could you put the cloth on the dresser and my pencil on the shelf?"
+  vague: "Let's tidy up: the cleaning rag goes on the dresser, and the thing I sketch with belongs on the shelf."
 subgoals:
-  - [Pick, Laptop]
-  - [Put, Laptop, Shelf]
-  - [Pick, TeddyBear]
-  - [Put, TeddyBear, Desk]
-targets: {Laptop: laptop_1, Shelf: shelf_1, TeddyBear: teddybear_1, Desk: desk_1}
+  - [Pick, Cloth]
+  - [Put, Cloth, Dresser]
+  - [Pick, Pencil]
+  - [Put, Pencil, Shelf]
+targets: {Cloth: cloth_1, Dresser: dresser_1, Pencil: pencil_1, Shelf: shelf_1}
 external_agent:
-  - trigger: {after_subgoal: 2}
+  - trigger: {at_step: 21}
     kind: near_original
-    object: teddybear_1
-    actions: [[GoToObject, teddybear_1], [PickupObject, teddybear_1], [GoToObject, sidetable_2],
-              [PutObject, sidetable_2]]
+    object: pencil_1
+    actions: [[GoToObject, box_1], [OpenObject, box_1], [GoToObject, pencil_1], [PickupObject, pencil_1],
+              [GoToObject, box_1], [CloseObject, box_1], [GoToObject, chair_1], [PutObject, chair_1]]
     seen_in_expert_run: false
 goal:
-  - {object: laptop_1, "on": shelf_1}
-  - {object: teddybear_1, "on": desk_1}
+  - {object: cloth_1, "on": dresser_1}
+  - {object: pencil_1, "on": shelf_1}
 expert:  # one block per sub-goal
-  # [Pick, Laptop]
-  - [[GoToObject, laptop_1], [PickupObject, laptop_1]]
-  # [Put, Laptop, Shelf]
+  # [Pick, Cloth]
+  - [[GoToObject, laundryhamper_1], [OpenObject, laundryhamper_1], [GoToObject, cloth_1], [PickupObject, cloth_1]]
+  # [Put, Cloth, Dresser]
+  - [[GoToObject, dresser_1], [PutObject, dresser_1]]
+  # [Pick, Pencil]
+  - [[GoToObject, box_1], [OpenObject, box_1], [GoToObject, pencil_1], [PickupObject, pencil_1]]
+  # [Put, Pencil, Shelf]
   - [[GoToObject, shelf_1], [PutObject, shelf_1]]
-  # [Pick, TeddyBear]
-  - [[GoToObject, teddybear_1], [PickupObject, teddybear_1]]
-  # [Put, TeddyBear, Desk]
-  - [[GoToObject, desk_1], [PutObject, desk_1]]
-expert_steps: 49
-notes: "Two placements (Pick Laptop; Put Laptop Shelf; Pick TeddyBear; Put TeddyBear Desk); after sub-goal 2 the human shifts teddybear_1 a short way, from bed_1 to sidetable_2."
+expert_steps: 39
+notes: "Two placements (Pick Cloth; Put Cloth Dresser; Pick Pencil; Put Pencil Shelf); at ego step 21 the human shifts pencil_1 a short way, from box_1 to chair_1."

@@ -1,33 +1,35 @@
 include: [_common.yaml]
 id: kitchen_2_v3_t2
-ego: {position: [2.0, 1.0], heading_deg: 270}
-human: {position: [4.75, 2.5], heading_deg: 180}
+ego: {position: [2.0, 2.5], heading_deg: 90}
+human: {position: [5.0, 2.5], heading_deg: 180}
 instructions:
-  clear: "Pick up the pot and put it in the cabinet next to the stove burner, then pick up the spatula and keep holding it."
-  medium: "Could you put the pot in the cabinet next to the stove burner and then grab the spatula for me?"
-  vague: "Once the soup pot is in the cabinet next to the stove burner, could you hold on to something to flip pancakes with for me?"
+  clear: "First pick up the butter knife and place it in the pan. Next, pick up the salt shaker and place it on the dining table."
+  medium: "Could you put the butter knife in the pan and the salt shaker on the dining table?"
+  vague: "Things are all over the place in the kitchen. The little knife for butter should be in the pan, and I'd like the salt on the dining table too."
 subgoals:
-  - [Pick, Pot]
-  - [Put, Pot, Cabinet]
-  - [Pick, Spatula]
-targets: {Pot: pot_1, Cabinet: cabinet_1, Spatula: spatula_1}
+  - [Pick, ButterKnife]
+  - [Put, ButterKnife, Pan]
+  - [Pick, SaltShaker]
+  - [Put, SaltShaker, DiningTable]
+targets: {ButterKnife: butterknife_1, Pan: pan_1, SaltShaker: saltshaker_1, DiningTable: diningtable_1}
 external_agent:
-  - trigger: {after_subgoal: 2}
+  - trigger: {after_subgoal: 1}
     kind: near_original
-    object: spatula_1
-    actions: [[GoToObject, drawer_1], [OpenObject, drawer_1], [GoToObject, spatula_1], [PickupObject, spatula_1],
-              [GoToObject, drawer_1], [CloseObject, drawer_1], [GoToObject, diningtable_1],
-              [PutObject, diningtable_1]]
-    seen_in_expert_run: false
+    object: saltshaker_1
+    actions: [[GoToObject, saltshaker_1], [PickupObject, saltshaker_1], [GoToObject, cabinet_1],
+              [OpenObject, cabinet_1], [PutObject, cabinet_1], [CloseObject, cabinet_1]]
+    seen_in_expert_run: true
 goal:
-  - {object: pot_1, in: Cabinet}
-  - {object: spatula_1, held: true}
+  - {object: butterknife_1, in: pan_1}
+  - {object: saltshaker_1, "on": diningtable_1}
 expert:  # one block per sub-goal
-  # [Pick, Pot]
-  - [[GoToObject, pot_1], [PickupObject, pot_1]]
-  # [Put, Pot, Cabinet]
-  - [[GoToObject, cabinet_1], [OpenObject, cabinet_1], [PutObject, cabinet_1]]
-  # [Pick, Spatula]
-  - [[GoToObject, spatula_1], [PickupObject, spatula_1]]
-expert_steps: 44
-notes: "Place, then hold another (Pick Pot; Put Pot Cabinet; Pick Spatula); after sub-goal 2 the human shifts spatula_1 a short way, from drawer_1 to diningtable_1."
+  # [Pick, ButterKnife]
+  - [[GoToObject, butterknife_1], [PickupObject, butterknife_1]]
+  # [Put, ButterKnife, Pan]
+  - [[GoToObject, pan_1], [PutObject, pan_1]]
+  # [Pick, SaltShaker]
+  - [[GoToObject, cabinet_1], [OpenObject, cabinet_1], [GoToObject, saltshaker_1], [PickupObject, saltshaker_1]]
+  # [Put, SaltShaker, DiningTable]
+  - [[GoToObject, diningtable_1], [PutObject, diningtable_1]]
+expert_steps: 48
+notes: "Two placements (Pick ButterKnife; Put ButterKnife Pan; Pick SaltShaker; Put SaltShaker DiningTable); after sub-goal 1 the human shifts saltshaker_1 a short way, from countertop_2 to cabinet_1."

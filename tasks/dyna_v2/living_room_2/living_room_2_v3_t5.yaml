@@ -1,40 +1,34 @@
 include: [_common.yaml]
 id: living_room_2_v3_t5
-ego: {position: [4.75, 3.25], heading_deg: 270}
-human: {position: [1.5, 4.75], heading_deg: 90}
+ego: {position: [5.25, 2.75], heading_deg: 180}
+human: {position: [1.0, 4.5], heading_deg: 180}
 instructions:
-  clear: "Pick up the candle and put it on the shelf next to the floor lamp, then pick up the cell phone and put it in the box."
-  medium: "I need the candle on the shelf next to the floor lamp and my phone in the box, please."
-  vague: "Let's tidy up: the thing I light in the evening goes on the shelf next to the floor lamp, and my phone belongs in the box."
+  clear: "Pick up the key chain and put it on the armchair next to the painting, then pick up the box and put it on the coffee table."
+  medium: "Please move my key chain to the armchair next to the painting, and after that the box to the coffee table."
+  vague: "Before I sit down, I'd like my key ring on the armchair next to the painting and the little storage box on the coffee table."
 subgoals:
-  - [Pick, Candle]
-  - [Put, Candle, Shelf]
-  - [Pick, CellPhone]
-  - [Put, CellPhone, Box]
-targets: {Candle: candle_1, Shelf: shelf_2, CellPhone: cellphone_1, Box: box_1}
+  - [Pick, KeyChain]
+  - [Put, KeyChain, ArmChair]
+  - [Pick, Box]
+  - [Put, Box, CoffeeTable]
+targets: {KeyChain: keychain_1, ArmChair: armchair_1, Box: box_1, CoffeeTable: coffeetable_1}
 external_agent:
-  - trigger: {before_start: true}
+  - trigger: {after_subgoal: 1}
     kind: other_carrier
-    object: candle_1
-    actions: [[GoToObject, candle_1], [PickupObject, candle_1], [GoToObject, sidetable_1], [PutObject, sidetable_1]]
-    seen_in_expert_run: false
-  - trigger: {after_subgoal: 2}
-    kind: other_carrier
-    object: cellphone_1
-    actions: [[GoToObject, cellphone_1], [PickupObject, cellphone_1], [GoToObject, coffeetable_1],
-              [PutObject, coffeetable_1]]
-    seen_in_expert_run: false
+    object: box_1
+    actions: [[GoToObject, box_1], [PickupObject, box_1], [GoToObject, dresser_1], [PutObject, dresser_1]]
+    seen_in_expert_run: true
 goal:
-  - {object: candle_1, "on": Shelf}
-  - {object: cellphone_1, in: box_1}
+  - {object: keychain_1, "on": ArmChair}
+  - {object: box_1, "on": coffeetable_1}
 expert:  # one block per sub-goal
-  # [Pick, Candle]
-  - [[GoToObject, candle_1], [PickupObject, candle_1]]
-  # [Put, Candle, Shelf]
-  - [[GoToObject, shelf_2], [PutObject, shelf_2]]
-  # [Pick, CellPhone]
-  - [[GoToObject, cellphone_1], [PickupObject, cellphone_1]]
-  # [Put, CellPhone, Box]
-  - [[GoToObject, box_1], [OpenObject, box_1], [PutObject, box_1]]
-expert_steps: 62
-notes: "Two placements (Pick Candle; Put Candle Shelf; Pick CellPhone; Put CellPhone Box); before the ego starts the human moves candle_1 from dresser_1 to sidetable_1; after sub-goal 2 the human moves cellphone_1 from tvstand_1 to coffeetable_1."
+  # [Pick, KeyChain]
+  - [[GoToObject, keychain_1], [PickupObject, keychain_1]]
+  # [Put, KeyChain, ArmChair]
+  - [[GoToObject, armchair_1], [PutObject, armchair_1]]
+  # [Pick, Box]
+  - [[GoToObject, box_1], [PickupObject, box_1]]
+  # [Put, Box, CoffeeTable]
+  - [[GoToObject, coffeetable_1], [PutObject, coffeetable_1]]
+expert_steps: 61
+notes: "Two placements (Pick KeyChain; Put KeyChain ArmChair; Pick Box; Put Box CoffeeTable); after sub-goal 1 the human moves box_1 from ottoman_1 to dresser_1."

@@ -1,4 +1,5 @@
-"""The committed benchmark: 60 Dyna tasks over 12 scenes, smoke and house tasks; every demonstration replays."""
+"""The committed benchmark v1 (60 Dyna tasks over 12 scenes, now `--tasks dyna-v1`), smoke and house tasks; every
+demonstration replays (Dyna v2's, the default `dyna`, included; its own properties in test_dyna_v2.py)."""
 
 from __future__ import annotations
 
@@ -92,7 +93,7 @@ def test_smoke_run_reports_full_marks(tmp_path, capsys):
 
 def test_tasks_list_json_shows_the_benchmark(capsys):
     with pytest.raises(SystemExit) as e:
-        main(["tasks", "list", "--json"])
+        main(["tasks", "list", "--json"])  # Dyna v2: 60 room tasks on 12 scenes, 12 house tasks on 3 houses
     rows = [json.loads(x) for x in capsys.readouterr().out.splitlines()]
-    assert e.value.code == 0 and len(rows) == 60 and len({r["scene"] for r in rows}) == 12
+    assert e.value.code == 0 and len(rows) == 72 and len({r["scene"] for r in rows}) == 15
     assert all(r["levels"] == ["clear", "medium", "vague"] and r["displacements"] for r in rows)

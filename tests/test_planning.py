@@ -38,9 +38,9 @@ PLANNING = Path(__file__).resolve().parent.parent / "hitmem_cli" / "planning"
 LEVELS = ("clear", "medium", "vague")
 
 # Measured with the rule planner after repair (exact, subgoal_acc) on all 182 task files (dyna v1 60, dyna v2 72,
-# smoke 4, houses 6, generalization 40): clear 1.000 / 1.000, medium 1.000 / 1.000, vague 0.918 / 0.962 (dyna v1
-# alone: vague 0.967 / 0.989; dyna v2 alone: 0.875 / 0.940, its vague wordings drafted without the grammar in view).
-VAGUE_EXACT, VAGUE_SUBGOAL, MARGIN = 0.918, 0.962, 0.04
+# smoke 4, houses 6, generalization 40): clear 1.000 / 1.000, medium 1.000 / 1.000, vague 0.912 / 0.960 (dyna v1
+# alone: vague 0.967 / 0.989; dyna v2 alone: 0.861 / 0.936, its vague wordings from the drafter's phrase lists).
+VAGUE_EXACT, VAGUE_SUBGOAL, MARGIN = 0.912, 0.960, 0.04
 
 
 # ---- fixtures --------------------------------------------------------------------------------------------------

@@ -69,6 +69,10 @@ def _human_puts_into(data, receptacle):
     (lambda d: d["targets"].update(Bread="knife_1"), "targets.Bread", "is a Knife"),
     (lambda d: d["goal"].__setitem__(0, {"object": "bread_1", "in": "coffeemachine_1"}), "goal[0]",
      "cannot be placed"),
+    (lambda d: d["goal"].__setitem__(0, {"object": "bread_1", "on": "Toilet"}), "goal[0].on",
+     "no Toilet in scene kitchen_1"),
+    (lambda d: d["goal"].__setitem__(0, {"object": "bread_1", "in": "CoffeeMachine"}), "goal[0]",
+     "cannot be placed in CoffeeMachine"),
     (lambda d: d.update(ego={"position": [2.0, 1.5], "heading_deg": 0}), "ego.position", "not a free grid point"),
     (lambda d: d["goal"].__setitem__(0, {"object": "bread_1", "on": "countertop_3"}), "expert",
      "does not reach the goal"),
@@ -86,6 +90,19 @@ def test_bad_task_gives_one_line_naming_file_and_field(tmp_path, capsys, edit, f
     assert code == 2 and len(err.splitlines()) <= 2 and "Traceback" not in err
     line = next(ln for ln in err.splitlines() if ln.startswith("error:"))
     assert str(p) in line and field in line and words in line, line
+
+
+def test_a_goal_may_name_a_receptacle_category():
+    from hitmem_cli.bench.episode import Episode, goal_status
+    from hitmem_cli.bench.spec import GoalCondition
+    from hitmem_cli.sim.env import DynaEnv
+
+    task = load_task_file(BREAD)
+    with DynaEnv(task.scene, render_rgb=False) as env:
+        Episode(env, task)  # the human's before_start burst puts the bread on countertop_3
+        goals = [GoalCondition(object="bread_1", on=rec) for rec in ("CounterTop", "countertop_3", "countertop_1",
+                                                                    "DiningTable")]
+        assert goal_status(env, goals) == [True, True, False, False]
 
 
 def test_malformed_and_cyclic_includes(tmp_path, capsys):

@@ -343,15 +343,16 @@ class Controller:
         """Go where ``cand`` can be seen and look; the target's detection in the current frame, or None. Kinds:
         "object" (the target should be in the candidate's box), "carrier" (the target in or on it), "place" (a
         location to look at: the target anywhere in view counts). When the candidate's place is not in view from
-        a pose (something in the way), the next pose is tried. Then, for every kind alike, from the pose that saw
+        a pose (something in the way; a closed container around it counts as in view), the next pose from another
+        side is tried (ControllerConfig.other_side_m). Then, for every kind alike, from the pose that saw
         the place or the last one reached: a second tilt at a tall place and a look inside what opens there
         (:meth:`_containers_at`)."""
         phase = "search" if cand.stage in ("trajectory", "affinity", "explore") else "navigation"
         lo, hi = np.asarray(cand.bbox_min, float), np.asarray(cand.bbox_max, float)
         r = self.cfg.verify_radius_m
         arrived = False
-        poses, tries, hidden = self._view_poses(lo, hi), 0, []
-        for pose in poses:
+        tries, hidden = 0, []  # (x, y, heading or None, radius): poses like these do not show the place
+        for pose in self._view_poses(lo, hi):
             if tries == self.cfg.max_view_tries:
                 break
             if any((h is None or pose[2] == h) and math.hypot(pose[0] - x, pose[1] - y) < reach

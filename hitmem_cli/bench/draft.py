@@ -1207,7 +1207,10 @@ def summary(rows: list[Row], seconds: float, label: str = "dyna") -> str:
 V2_PATTERNS = {BEFORE: ["B", "C", "D", "E", "F", "H"], AFTER: ["B", "B", "C", "D", "E", "E", "F", "H"],
                AT: ["B", "B", "C", "F", "H"]}  # 3-5 sub-goals: v1's two-sub-goal pick-and-place (A) is left out
 V2_STEPS = (36, 250)  # expert steps per task; v2 wants a median of 40 or more (the probe reports it)
-V2_MIN_PX = 40  # a picked target shows this many pixels from some standing pose (perception needs 25)
+# a picked target shows this many pixels from some standing pose: perception keeps masks from 25 px, but its
+# size term is 0.5 at 40 px and 0.99 at 100 (perception/noise.py); with 40 here the fresh-oracle probe missed
+# 14 of the 25 tasks it failed on a target whose best view was 40-94 px
+V2_MIN_PX = 100
 V2_KINDS = (OC, NO, CR, MR, OC, CR, NO, MR)
 V2_TRIGGERS = (BEFORE, AFTER, BEFORE, AT, AFTER, BEFORE)
 

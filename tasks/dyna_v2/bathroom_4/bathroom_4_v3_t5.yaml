@@ -1,34 +1,35 @@
 include: [_common.yaml]
 id: bathroom_4_v3_t5
-ego: {position: [3.75, 0.75], heading_deg: 0}
-human: {position: [1.25, 2.25], heading_deg: 90}
+ego: {position: [3.75, 0.75], heading_deg: 180}
+human: {position: [2.0, 2.75], heading_deg: 90}
 instructions:
-  clear: "First pick up the towel and place it in the bathtub. Next, pick up the tissue box and place it on the counter top."
-  medium: "Could you put my towel in the bathtub and the tissue box on the counter top?"
-  vague: "Before I sit down, I'd like the big towel for after a bath in the bathtub and the box of tissues on the counter top."
+  clear: "Open the drawer and pick up the soap bottle. Put it on the toilet, then close the drawer."
+  medium: "Please take the soap bottle from the drawer to the toilet, and close the drawer behind you."
+  vague: "I don't want the liquid soap in the drawer any more; it should be on the toilet. And don't leave the drawer open."
 subgoals:
-  - [Pick, Towel]
-  - [Put, Towel, Bathtub]
-  - [Pick, TissueBox]
-  - [Put, TissueBox, CounterTop]
-targets: {Towel: towel_1, Bathtub: bathtub_1, TissueBox: tissuebox_1, CounterTop: countertop_1}
+  - [Open, Drawer]
+  - [Pick, SoapBottle]
+  - [Put, SoapBottle, Toilet]
+  - [Close, Drawer]
+targets: {SoapBottle: soapbottle_1, Drawer: drawer_1, Toilet: toilet_1}
 external_agent:
   - trigger: {after_subgoal: 1}
     kind: other_carrier
-    object: tissuebox_1
-    actions: [[GoToObject, tissuebox_1], [PickupObject, tissuebox_1], [GoToObject, shelf_1], [PutObject, shelf_1]]
-    seen_in_expert_run: true
+    object: soapbottle_1
+    actions: [[GoToObject, soapbottle_1], [PickupObject, soapbottle_1], [GoToObject, bathtub_1],
+              [PutObject, bathtub_1]]
+    seen_in_expert_run: false
 goal:
-  - {object: towel_1, in: bathtub_1}
-  - {object: tissuebox_1, "on": countertop_1}
+  - {object: soapbottle_1, "on": toilet_1}
+  - {object: drawer_1, open: false}
 expert:  # one block per sub-goal
-  # [Pick, Towel]
-  - [[GoToObject, towel_1], [PickupObject, towel_1]]
-  # [Put, Towel, Bathtub]
-  - [[GoToObject, bathtub_1], [PutObject, bathtub_1]]
-  # [Pick, TissueBox]
-  - [[GoToObject, tissuebox_1], [PickupObject, tissuebox_1]]
-  # [Put, TissueBox, CounterTop]
-  - [[GoToObject, countertop_1], [PutObject, countertop_1]]
-expert_steps: 41
-notes: "Two placements (Pick Towel; Put Towel Bathtub; Pick TissueBox; Put TissueBox CounterTop); after sub-goal 1 the human moves tissuebox_1 from toilet_1 to shelf_1."
+  # [Open, Drawer]
+  - [[GoToObject, drawer_1], [OpenObject, drawer_1]]
+  # [Pick, SoapBottle]
+  - [[GoToObject, soapbottle_1], [PickupObject, soapbottle_1]]
+  # [Put, SoapBottle, Toilet]
+  - [[GoToObject, toilet_1], [PutObject, toilet_1]]
+  # [Close, Drawer]
+  - [[GoToObject, drawer_1], [CloseObject, drawer_1]]
+expert_steps: 36
+notes: "Take out of a closed receptacle, close it (Open Drawer; Pick SoapBottle; Put SoapBottle Toilet; Close Drawer); after sub-goal 1 the human moves soapbottle_1 from drawer_1 to bathtub_1."

@@ -1,34 +1,35 @@
 include: [_common.yaml]
 id: bedroom_1_v3_t3
-ego: {position: [2.75, 1.25], heading_deg: 90}
-human: {position: [4.0, 3.25], heading_deg: 270}
+ego: {position: [1.0, 1.5], heading_deg: 90}
+human: {position: [3.0, 2.75], heading_deg: 0}
 instructions:
-  clear: "Pick up the watch and put it on the chair, then pick up the CD and put it on the dresser."
-  medium: "Please move the watch to the chair, and after that the CD to the dresser."
-  vague: "Let's tidy up: the thing I wear on my wrist goes on the chair, and my music disc belongs on the dresser."
+  clear: "Pick up the laptop and put it on the bed, then pick up the alarm clock and put it on the shelf."
+  medium: "I need the laptop on the bed and the alarm clock on the shelf, please."
+  vague: "Things are all over the place in the bedroom. My computer should be on the bed, and I'd like the thing that wakes me up on the shelf too."
 subgoals:
-  - [Pick, Watch]
-  - [Put, Watch, Chair]
-  - [Pick, CD]
-  - [Put, CD, Dresser]
-targets: {Watch: watch_1, Chair: chair_1, CD: cd_1, Dresser: dresser_1}
+  - [Pick, Laptop]
+  - [Put, Laptop, Bed]
+  - [Pick, AlarmClock]
+  - [Put, AlarmClock, Shelf]
+targets: {Laptop: laptop_1, Bed: bed_1, AlarmClock: alarmclock_1, Shelf: shelf_1}
 external_agent:
   - trigger: {before_start: true}
     kind: other_carrier
-    object: watch_1
-    actions: [[GoToObject, watch_1], [PickupObject, watch_1], [GoToObject, sidetable_1], [PutObject, sidetable_1]]
+    object: alarmclock_1
+    actions: [[GoToObject, alarmclock_1], [PickupObject, alarmclock_1], [GoToObject, sidetable_2],
+              [PutObject, sidetable_2]]
     seen_in_expert_run: true
 goal:
-  - {object: watch_1, "on": chair_1}
-  - {object: cd_1, "on": dresser_1}
+  - {object: laptop_1, "on": bed_1}
+  - {object: alarmclock_1, "on": shelf_1}
 expert:  # one block per sub-goal
-  # [Pick, Watch]
-  - [[GoToObject, watch_1], [PickupObject, watch_1]]
-  # [Put, Watch, Chair]
-  - [[GoToObject, chair_1], [PutObject, chair_1]]
-  # [Pick, CD]
-  - [[GoToObject, cd_1], [PickupObject, cd_1]]
-  # [Put, CD, Dresser]
-  - [[GoToObject, dresser_1], [PutObject, dresser_1]]
-expert_steps: 39
-notes: "Two placements (Pick Watch; Put Watch Chair; Pick CD; Put CD Dresser); before the ego starts the human moves watch_1 from dresser_1 to sidetable_1."
+  # [Pick, Laptop]
+  - [[GoToObject, laptop_1], [PickupObject, laptop_1]]
+  # [Put, Laptop, Bed]
+  - [[GoToObject, bed_1], [PutObject, bed_1]]
+  # [Pick, AlarmClock]
+  - [[GoToObject, alarmclock_1], [PickupObject, alarmclock_1]]
+  # [Put, AlarmClock, Shelf]
+  - [[GoToObject, shelf_1], [PutObject, shelf_1]]
+expert_steps: 36
+notes: "Two placements (Pick Laptop; Put Laptop Bed; Pick AlarmClock; Put AlarmClock Shelf); before the ego starts the human moves alarmclock_1 from sidetable_1 to sidetable_2."

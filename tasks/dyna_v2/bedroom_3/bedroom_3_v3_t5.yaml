@@ -1,34 +1,31 @@
 include: [_common.yaml]
 id: bedroom_3_v3_t5
-ego: {position: [2.5, 2.0], heading_deg: 180}
-human: {position: [3.75, 3.5], heading_deg: 270}
+ego: {position: [2.25, 2.25], heading_deg: 0}
+human: {position: [4.0, 3.5], heading_deg: 90}
 instructions:
-  clear: "Open the laundry hamper and pick up the cloth. Put it on the shelf, then close the laundry hamper."
-  medium: "Please take the cloth from the laundry basket to the shelf, and close the laundry basket behind you."
-  vague: "I need the cleaning rag out of the laundry basket and on the shelf. Please shut the laundry basket when you're done."
+  clear: "Open the drawer, pick up the cell phone, and put it in the drawer; leave the drawer open."
+  medium: "Please put my cell phone in the drawer and leave the drawer open."
+  vague: "I'd like my phone in the drawer, and leave it open so I can check on it."
 subgoals:
-  - [Open, LaundryHamper]
-  - [Pick, Cloth]
-  - [Put, Cloth, Shelf]
-  - [Close, LaundryHamper]
-targets: {Cloth: cloth_1, LaundryHamper: laundryhamper_1, Shelf: shelf_1}
+  - [Open, Drawer]
+  - [Pick, CellPhone]
+  - [Put, CellPhone, Drawer]
+targets: {Drawer: drawer_1, CellPhone: cellphone_1}
 external_agent:
   - trigger: {after_subgoal: 1}
     kind: other_carrier
-    object: cloth_1
-    actions: [[GoToObject, cloth_1], [PickupObject, cloth_1], [GoToObject, dresser_1], [PutObject, dresser_1]]
-    seen_in_expert_run: true
+    object: cellphone_1
+    actions: [[GoToObject, cellphone_1], [PickupObject, cellphone_1], [GoToObject, shelf_1], [PutObject, shelf_1]]
+    seen_in_expert_run: false
 goal:
-  - {object: cloth_1, "on": shelf_1}
-  - {object: laundryhamper_1, open: false}
+  - {object: cellphone_1, in: drawer_1}
+  - {object: drawer_1, open: true}
 expert:  # one block per sub-goal
-  # [Open, LaundryHamper]
-  - [[GoToObject, laundryhamper_1], [OpenObject, laundryhamper_1]]
-  # [Pick, Cloth]
-  - [[GoToObject, cloth_1], [PickupObject, cloth_1]]
-  # [Put, Cloth, Shelf]
-  - [[GoToObject, shelf_1], [PutObject, shelf_1]]
-  # [Close, LaundryHamper]
-  - [[GoToObject, laundryhamper_1], [CloseObject, laundryhamper_1]]
-expert_steps: 41
-notes: "Take out of a closed receptacle, close it (Open LaundryHamper; Pick Cloth; Put Cloth Shelf; Close LaundryHamper); after sub-goal 1 the human moves cloth_1 from laundryhamper_1 to dresser_1."
+  # [Open, Drawer]
+  - [[GoToObject, drawer_1], [OpenObject, drawer_1]]
+  # [Pick, CellPhone]
+  - [[GoToObject, cellphone_1], [PickupObject, cellphone_1]]
+  # [Put, CellPhone, Drawer]
+  - [[GoToObject, drawer_1], [PutObject, drawer_1]]
+expert_steps: 47
+notes: "Open and put in (Open Drawer; Pick CellPhone; Put CellPhone Drawer); after sub-goal 1 the human moves cellphone_1 from sidetable_2 to shelf_1."

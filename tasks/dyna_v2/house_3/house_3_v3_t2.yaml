@@ -1,35 +1,35 @@
 include: [_common.yaml]
 id: house_3_v3_t2
-ego: {position: [2.75, 3.5], heading_deg: 0}
-human: {position: [7.5, 1.5], heading_deg: 90}
+ego: {position: [3.5, 3.0], heading_deg: 180}
+human: {position: [7.25, 0.75], heading_deg: 90}
 instructions:
-  clear: "First pick up the basketball and place it on the sofa. Next, pick up the pen and place it on the side table next to the house plant in the living room."
-  medium: "Please move the basketball to the couch, and after that the pen to the side table next to the house plant in the living room."
-  vague: "Before I sit down, I'd like the ball for shooting hoops on the sofa and the thing I write with on the side table next to the house plant in the living room."
+  clear: "Open the microwave and pick up the tomato. Put it on the side table next to the shelf in the bedroom, then close the microwave."
+  medium: "Please take the tomato from the microwave to the side table next to the shelf in the bedroom, and close the microwave behind you."
+  vague: "I don't want the tomato for the salad in the microwave any more; it should be on the side table next to the shelf in the bedroom. And don't leave the microwave open."
 subgoals:
-  - [Pick, BasketBall]
-  - [Put, BasketBall, Sofa]
-  - [Pick, Pen]
-  - [Put, Pen, SideTable]
-targets: {BasketBall: basketball_1, Sofa: sofa_1, Pen: pen_1, SideTable: sidetable_1}
+  - [Open, Microwave]
+  - [Pick, Tomato]
+  - [Put, Tomato, SideTable]
+  - [Close, Microwave]
+targets: {Tomato: tomato_1, Microwave: microwave_1, SideTable: sidetable_4}
 external_agent:
   - trigger: {after_subgoal: 1}
     kind: near_original
-    object: pen_1
-    actions: [[GoToObject, box_2], [OpenObject, box_2], [GoToObject, pen_1], [PickupObject, pen_1],
-              [GoToObject, box_2], [CloseObject, box_2], [GoToObject, chair_3], [PutObject, chair_3]]
-    seen_in_expert_run: false
+    object: tomato_1
+    actions: [[GoToObject, tomato_1], [PickupObject, tomato_1], [GoToObject, countertop_3],
+              [PutObject, countertop_3]]
+    seen_in_expert_run: true
 goal:
-  - {object: basketball_1, "on": sofa_1}
-  - {object: pen_1, "on": SideTable}
+  - {object: tomato_1, "on": SideTable}
+  - {object: microwave_1, open: false}
 expert:  # one block per sub-goal
-  # [Pick, BasketBall]
-  - [[GoToObject, basketball_1], [PickupObject, basketball_1]]
-  # [Put, BasketBall, Sofa]
-  - [[GoToObject, sofa_1], [PutObject, sofa_1]]
-  # [Pick, Pen]
-  - [[GoToObject, pen_1], [PickupObject, pen_1]]
-  # [Put, Pen, SideTable]
-  - [[GoToObject, sidetable_1], [PutObject, sidetable_1]]
-expert_steps: 120
-notes: "Two placements (Pick BasketBall; Put BasketBall Sofa; Pick Pen; Put Pen SideTable); after sub-goal 1 the human shifts pen_1 a short way, from box_2 to chair_3."
+  # [Open, Microwave]
+  - [[GoToObject, microwave_1], [OpenObject, microwave_1]]
+  # [Pick, Tomato]
+  - [[GoToObject, tomato_1], [PickupObject, tomato_1]]
+  # [Put, Tomato, SideTable]
+  - [[GoToObject, sidetable_4], [PutObject, sidetable_4]]
+  # [Close, Microwave]
+  - [[GoToObject, microwave_1], [CloseObject, microwave_1]]
+expert_steps: 145
+notes: "Take out of a closed receptacle, close it (Open Microwave; Pick Tomato; Put Tomato SideTable; Close Microwave); after sub-goal 1 the human shifts tomato_1 a short way, from microwave_1 to countertop_3."

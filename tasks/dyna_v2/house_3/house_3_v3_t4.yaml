@@ -1,41 +1,34 @@
 include: [_common.yaml]
 id: house_3_v3_t4
-ego: {position: [2.75, 3.0], heading_deg: 90}
-human: {position: [7.0, 1.0], heading_deg: 270}
+ego: {position: [3.0, 3.5], heading_deg: 180}
+human: {position: [7.25, 1.25], heading_deg: 0}
 instructions:
-  clear: "Pick up the plate and put it on the side table next to the bed in the bedroom, then pick up the pencil and put it on the shelf in the bedroom."
-  medium: "Please move the plate to the side table next to the bed in the bedroom, and after that the pencil to the shelf in the bedroom."
-  vague: "Before I sit down, I'd like the dinner plate on the side table next to the bed in the bedroom and the thing I sketch with on the shelf in the bedroom."
+  clear: "First pick up the remote control and place it in the box in the bedroom. Next, pick up the credit card and place it on the side table next to the shelf in the bedroom."
+  medium: "I need the remote control in the box in the bedroom and my credit card on the side table next to the shelf in the bedroom, please."
+  vague: "Let's tidy up: the thing for changing channels goes in the box in the bedroom, and my card for paying belongs on the side table next to the shelf in the bedroom."
 subgoals:
-  - [Pick, Plate]
-  - [Put, Plate, SideTable]
-  - [Pick, Pencil]
-  - [Put, Pencil, Shelf]
-targets: {Plate: plate_1, SideTable: sidetable_3, Pencil: pencil_1, Shelf: shelf_2}
+  - [Pick, RemoteControl]
+  - [Put, RemoteControl, Box]
+  - [Pick, CreditCard]
+  - [Put, CreditCard, SideTable]
+targets: {RemoteControl: remotecontrol_1, Box: box_2, CreditCard: creditcard_1, SideTable: sidetable_4}
 external_agent:
-  - trigger: {before_start: true}
-    kind: other_carrier
-    object: plate_1
-    actions: [[GoToObject, cabinet_1], [OpenObject, cabinet_1], [GoToObject, plate_1], [PickupObject, plate_1],
-              [GoToObject, cabinet_1], [CloseObject, cabinet_1], [GoToObject, countertop_2],
-              [PutObject, countertop_2]]
-    seen_in_expert_run: false
   - trigger: {at_step: 25}
     kind: moved_receptacle
-    object: pencil_1
-    actions: [[GoToObject, box_2], [PickupObject, box_2], [GoToObject, dresser_2], [PutObject, dresser_2]]
+    object: creditcard_1
+    actions: [[GoToObject, box_1], [PickupObject, box_1], [GoToObject, tvstand_1], [PutObject, tvstand_1]]
     seen_in_expert_run: false
 goal:
-  - {object: plate_1, "on": SideTable}
-  - {object: pencil_1, "on": Shelf}
+  - {object: remotecontrol_1, in: Box}
+  - {object: creditcard_1, "on": SideTable}
 expert:  # one block per sub-goal
-  # [Pick, Plate]
-  - [[GoToObject, plate_1], [PickupObject, plate_1]]
-  # [Put, Plate, SideTable]
-  - [[GoToObject, sidetable_3], [PutObject, sidetable_3]]
-  # [Pick, Pencil]
-  - [[GoToObject, box_2], [OpenObject, box_2], [GoToObject, pencil_1], [PickupObject, pencil_1]]
-  # [Put, Pencil, Shelf]
-  - [[GoToObject, shelf_2], [PutObject, shelf_2]]
-expert_steps: 107
-notes: "Two placements (Pick Plate; Put Plate SideTable; Pick Pencil; Put Pencil Shelf); before the ego starts the human moves plate_1 from cabinet_1 to countertop_2; at ego step 25 the human carries box_2 (with pencil_1) from desk_1 to dresser_2."
+  # [Pick, RemoteControl]
+  - [[GoToObject, remotecontrol_1], [PickupObject, remotecontrol_1]]
+  # [Put, RemoteControl, Box]
+  - [[GoToObject, box_2], [OpenObject, box_2], [PutObject, box_2]]
+  # [Pick, CreditCard]
+  - [[GoToObject, box_1], [OpenObject, box_1], [GoToObject, creditcard_1], [PickupObject, creditcard_1]]
+  # [Put, CreditCard, SideTable]
+  - [[GoToObject, sidetable_4], [PutObject, sidetable_4]]
+expert_steps: 145
+notes: "Two placements (Pick RemoteControl; Put RemoteControl Box; Pick CreditCard; Put CreditCard SideTable); at ego step 25 the human carries box_1 (with creditcard_1) from sidetable_1 to tvstand_1."

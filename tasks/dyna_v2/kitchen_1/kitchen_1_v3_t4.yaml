@@ -1,31 +1,40 @@
 include: [_common.yaml]
 id: kitchen_1_v3_t4
-ego: {position: [0.25, 2.75], heading_deg: 270}
-human: {position: [4.0, 0.75], heading_deg: 0}
+ego: {position: [0.25, 3.0], heading_deg: 270}
+human: {position: [3.75, 1.25], heading_deg: 270}
 instructions:
-  clear: "Open the cabinet, then pick up the fork and put it in the cabinet. Leave the cabinet open."
-  medium: "Could you open the cabinet and put the fork inside? You can leave it open."
-  vague: "I'd like the fork I eat with in the cabinet, and leave it open so I can check on it."
+  clear: "Pick up the bread and put it in the pot, then pick up the fork and put it in the sink."
+  medium: "Could you put the bread in the pot and the fork in the sink?"
+  vague: "Before I sit down, I'd like the loaf in the pot and the fork I eat with in the sink."
 subgoals:
-  - [Open, Cabinet]
+  - [Pick, Bread]
+  - [Put, Bread, Pot]
   - [Pick, Fork]
-  - [Put, Fork, Cabinet]
-targets: {Cabinet: cabinet_1, Fork: fork_1}
+  - [Put, Fork, Sink]
+targets: {Bread: bread_1, Pot: pot_1, Fork: fork_1, Sink: sink_1}
 external_agent:
-  - trigger: {at_step: 20}
+  - trigger: {before_start: true}
+    kind: near_original
+    object: bread_1
+    actions: [[GoToObject, bread_1], [PickupObject, bread_1], [GoToObject, fridge_1], [OpenObject, fridge_1],
+              [PutObject, fridge_1], [CloseObject, fridge_1]]
+    seen_in_expert_run: false
+  - trigger: {at_step: 22}
     kind: moved_receptacle
     object: fork_1
-    actions: [[GoToObject, plate_1], [PickupObject, plate_1], [GoToObject, countertop_1], [PutObject, countertop_1]]
+    actions: [[GoToObject, plate_1], [PickupObject, plate_1], [GoToObject, countertop_2], [PutObject, countertop_2]]
     seen_in_expert_run: true
 goal:
-  - {object: fork_1, in: cabinet_1}
-  - {object: cabinet_1, open: true}
+  - {object: bread_1, in: pot_1}
+  - {object: fork_1, in: sink_1}
 expert:  # one block per sub-goal
-  # [Open, Cabinet]
-  - [[GoToObject, cabinet_1], [OpenObject, cabinet_1]]
+  # [Pick, Bread]
+  - [[GoToObject, fridge_1], [OpenObject, fridge_1], [GoToObject, bread_1], [PickupObject, bread_1]]
+  # [Put, Bread, Pot]
+  - [[GoToObject, pot_1], [PutObject, pot_1]]
   # [Pick, Fork]
   - [[GoToObject, fork_1], [PickupObject, fork_1], [GoToObject, fork_1], [PickupObject, fork_1]]
-  # [Put, Fork, Cabinet]
-  - [[GoToObject, cabinet_1], [PutObject, cabinet_1]]
-expert_steps: 44
-notes: "Open and put in (Open Cabinet; Pick Fork; Put Fork Cabinet); at ego step 20 the human carries plate_1 (with fork_1) from diningtable_1 to countertop_1."
+  # [Put, Fork, Sink]
+  - [[GoToObject, sink_1], [PutObject, sink_1]]
+expert_steps: 39
+notes: "Two placements (Pick Bread; Put Bread Pot; Pick Fork; Put Fork Sink); before the ego starts the human shifts bread_1 a short way, from countertop_1 to fridge_1; at ego step 22 the human carries plate_1 (with fork_1) from diningtable_1 to countertop_2."

@@ -1,32 +1,34 @@
 include: [_common.yaml]
 id: living_room_1_v3_t4
-ego: {position: [1.75, 0.75], heading_deg: 180}
-human: {position: [4.5, 3.25], heading_deg: 270}
+ego: {position: [0.75, 1.25], heading_deg: 0}
+human: {position: [4.5, 2.5], heading_deg: 90}
 instructions:
-  clear: "Pick up the newspaper and put it on the sofa, then pick up the key chain and keep holding it."
-  medium: "Could you put the newspaper on the couch and then grab the key chain for me?"
-  vague: "Today's paper should be on the sofa. After that I'll need something to keep my keys together, so please keep it in hand."
+  clear: "Pick up the watch and place it in the box. Then pick up the box and set it on the TV stand."
+  medium: "Please put the watch in the box, and then move the box to the TV stand."
+  vague: "When you tidy up, the thing I wear on my wrist goes in the box; then the box can go on the TV stand."
 subgoals:
-  - [Pick, Newspaper]
-  - [Put, Newspaper, Sofa]
-  - [Pick, KeyChain]
-targets: {Newspaper: newspaper_1, Sofa: sofa_1, KeyChain: keychain_1}
+  - [Pick, Watch]
+  - [Put, Watch, Box]
+  - [Pick, Box]
+  - [Put, Box, TVStand]
+targets: {Box: box_1, Watch: watch_1, TVStand: tvstand_1}
 external_agent:
-  - trigger: {at_step: 18}
+  - trigger: {after_subgoal: 2}
     kind: moved_receptacle
-    object: keychain_1
-    actions: [[GoToObject, box_1], [PickupObject, box_1], [GoToObject, tvstand_1], [PutObject, tvstand_1]]
+    object: box_1
+    actions: [[GoToObject, box_1], [PickupObject, box_1], [GoToObject, coffeetable_1], [PutObject, coffeetable_1]]
     seen_in_expert_run: true
 goal:
-  - {object: newspaper_1, "on": sofa_1}
-  - {object: keychain_1, held: true}
+  - {object: watch_1, in: box_1}
+  - {object: box_1, "on": tvstand_1}
 expert:  # one block per sub-goal
-  # [Pick, Newspaper]
-  - [[GoToObject, newspaper_1], [PickupObject, newspaper_1]]
-  # [Put, Newspaper, Sofa]
-  - [[GoToObject, sofa_1], [PutObject, sofa_1]]
-  # [Pick, KeyChain]
-  - [[GoToObject, box_1], [OpenObject, box_1], [GoToObject, keychain_1], [PickupObject, keychain_1],
-     [GoToObject, keychain_1], [PickupObject, keychain_1]]
-expert_steps: 51
-notes: "Place, then hold another (Pick Newspaper; Put Newspaper Sofa; Pick KeyChain); at ego step 18 the human carries box_1 (with keychain_1) from sidetable_1 to tvstand_1."
+  # [Pick, Watch]
+  - [[GoToObject, watch_1], [PickupObject, watch_1]]
+  # [Put, Watch, Box]
+  - [[GoToObject, box_1], [OpenObject, box_1], [PutObject, box_1]]
+  # [Pick, Box]
+  - [[GoToObject, box_1], [PickupObject, box_1]]
+  # [Put, Box, TVStand]
+  - [[GoToObject, tvstand_1], [PutObject, tvstand_1]]
+expert_steps: 48
+notes: "Nest into a movable receptacle and carry it (Pick Watch; Put Watch Box; Pick Box; Put Box TVStand); after sub-goal 2 the human carries box_1 (with watch_1 in it) from sidetable_1 to coffeetable_1."

@@ -1,34 +1,39 @@
 include: [_common.yaml]
 id: living_room_2_v3_t5
-ego: {position: [5.25, 2.75], heading_deg: 180}
-human: {position: [1.0, 4.5], heading_deg: 180}
+ego: {position: [5.75, 2.25], heading_deg: 180}
+human: {position: [1.75, 5.0], heading_deg: 180}
 instructions:
-  clear: "Pick up the key chain and put it on the armchair next to the painting, then pick up the box and put it on the coffee table."
-  medium: "Please move my key chain to the armchair next to the painting, and after that the box to the coffee table."
-  vague: "Before I sit down, I'd like my key ring on the armchair next to the painting and the little storage box on the coffee table."
+  clear: "Pick up the box and put it on the TV stand, then pick up the laptop and put it on the dresser."
+  medium: "I need the box on the TV stand and my laptop on the dresser, please."
+  vague: "Things are all over the place in the living room. The little storage box should be on the TV stand, and I'd like my computer on the dresser too."
 subgoals:
-  - [Pick, KeyChain]
-  - [Put, KeyChain, ArmChair]
   - [Pick, Box]
-  - [Put, Box, CoffeeTable]
-targets: {KeyChain: keychain_1, ArmChair: armchair_1, Box: box_1, CoffeeTable: coffeetable_1}
+  - [Put, Box, TVStand]
+  - [Pick, Laptop]
+  - [Put, Laptop, Dresser]
+targets: {Box: box_1, TVStand: tvstand_1, Laptop: laptop_1, Dresser: dresser_1}
 external_agent:
-  - trigger: {after_subgoal: 1}
+  - trigger: {before_start: true}
     kind: other_carrier
     object: box_1
-    actions: [[GoToObject, box_1], [PickupObject, box_1], [GoToObject, dresser_1], [PutObject, dresser_1]]
+    actions: [[GoToObject, box_1], [PickupObject, box_1], [GoToObject, coffeetable_1], [PutObject, coffeetable_1]]
+    seen_in_expert_run: true
+  - trigger: {after_subgoal: 1}
+    kind: other_carrier
+    object: laptop_1
+    actions: [[GoToObject, laptop_1], [PickupObject, laptop_1], [GoToObject, shelf_2], [PutObject, shelf_2]]
     seen_in_expert_run: true
 goal:
-  - {object: keychain_1, "on": ArmChair}
-  - {object: box_1, "on": coffeetable_1}
+  - {object: box_1, "on": tvstand_1}
+  - {object: laptop_1, "on": dresser_1}
 expert:  # one block per sub-goal
-  # [Pick, KeyChain]
-  - [[GoToObject, keychain_1], [PickupObject, keychain_1]]
-  # [Put, KeyChain, ArmChair]
-  - [[GoToObject, armchair_1], [PutObject, armchair_1]]
   # [Pick, Box]
   - [[GoToObject, box_1], [PickupObject, box_1]]
-  # [Put, Box, CoffeeTable]
-  - [[GoToObject, coffeetable_1], [PutObject, coffeetable_1]]
-expert_steps: 61
-notes: "Two placements (Pick KeyChain; Put KeyChain ArmChair; Pick Box; Put Box CoffeeTable); after sub-goal 1 the human moves box_1 from ottoman_1 to dresser_1."
+  # [Put, Box, TVStand]
+  - [[GoToObject, tvstand_1], [PutObject, tvstand_1]]
+  # [Pick, Laptop]
+  - [[GoToObject, laptop_1], [PickupObject, laptop_1]]
+  # [Put, Laptop, Dresser]
+  - [[GoToObject, dresser_1], [PutObject, dresser_1]]
+expert_steps: 52
+notes: "Two placements (Pick Box; Put Box TVStand; Pick Laptop; Put Laptop Dresser); before the ego starts the human moves box_1 from ottoman_1 to coffeetable_1; after sub-goal 1 the human moves laptop_1 from armchair_2 to shelf_2."

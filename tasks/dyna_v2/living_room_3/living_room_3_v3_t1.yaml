@@ -1,34 +1,34 @@
 include: [_common.yaml]
 id: living_room_3_v3_t1
-ego: {position: [1.0, 2.75], heading_deg: 180}
-human: {position: [3.25, 1.25], heading_deg: 0}
+ego: {position: [1.5, 3.0], heading_deg: 270}
+human: {position: [3.75, 1.25], heading_deg: 180}
 instructions:
-  clear: "Pick up the candle and put it on the dresser, then pick up the key chain and put it on the TV stand."
-  medium: "Could you put the candle on the dresser and my key chain on the TV stand?"
-  vague: "Before I sit down, I'd like the thing I light in the evening on the dresser and my key ring on the TV stand."
+  clear: "First pick up the credit card and place it on the ottoman. Next, pick up the watch and place it on the side table next to the house plant."
+  medium: "Please move the credit card to the ottoman, and after that the watch to the side table next to the house plant."
+  vague: "Things are all over the place in the living room. My card for paying should be on the ottoman, and I'd like the thing I wear on my wrist on the side table next to the house plant too."
 subgoals:
-  - [Pick, Candle]
-  - [Put, Candle, Dresser]
-  - [Pick, KeyChain]
-  - [Put, KeyChain, TVStand]
-targets: {Candle: candle_1, Dresser: dresser_1, KeyChain: keychain_1, TVStand: tvstand_1}
+  - [Pick, CreditCard]
+  - [Put, CreditCard, Ottoman]
+  - [Pick, Watch]
+  - [Put, Watch, SideTable]
+targets: {CreditCard: creditcard_1, Ottoman: ottoman_1, Watch: watch_1, SideTable: sidetable_1}
 external_agent:
   - trigger: {before_start: true}
     kind: other_carrier
-    object: candle_1
-    actions: [[GoToObject, candle_1], [PickupObject, candle_1], [GoToObject, sidetable_1], [PutObject, sidetable_1]]
+    object: watch_1
+    actions: [[GoToObject, watch_1], [PickupObject, watch_1], [GoToObject, tvstand_1], [PutObject, tvstand_1]]
     seen_in_expert_run: false
 goal:
-  - {object: candle_1, "on": dresser_1}
-  - {object: keychain_1, "on": tvstand_1}
+  - {object: creditcard_1, "on": ottoman_1}
+  - {object: watch_1, "on": SideTable}
 expert:  # one block per sub-goal
-  # [Pick, Candle]
-  - [[GoToObject, candle_1], [PickupObject, candle_1]]
-  # [Put, Candle, Dresser]
-  - [[GoToObject, dresser_1], [PutObject, dresser_1]]
-  # [Pick, KeyChain]
-  - [[GoToObject, box_1], [OpenObject, box_1], [GoToObject, keychain_1], [PickupObject, keychain_1]]
-  # [Put, KeyChain, TVStand]
-  - [[GoToObject, tvstand_1], [PutObject, tvstand_1]]
-expert_steps: 42
-notes: "Two placements (Pick Candle; Put Candle Dresser; Pick KeyChain; Put KeyChain TVStand); before the ego starts the human moves candle_1 from sidetable_2 to sidetable_1."
+  # [Pick, CreditCard]
+  - [[GoToObject, creditcard_1], [PickupObject, creditcard_1]]
+  # [Put, CreditCard, Ottoman]
+  - [[GoToObject, ottoman_1], [PutObject, ottoman_1]]
+  # [Pick, Watch]
+  - [[GoToObject, watch_1], [PickupObject, watch_1]]
+  # [Put, Watch, SideTable]
+  - [[GoToObject, sidetable_1], [PutObject, sidetable_1]]
+expert_steps: 49
+notes: "Two placements (Pick CreditCard; Put CreditCard Ottoman; Pick Watch; Put Watch SideTable); before the ego starts the human moves watch_1 from dresser_1 to tvstand_1."

@@ -1,34 +1,34 @@
 include: [_common.yaml]
 id: living_room_3_v3_t2
-ego: {position: [1.75, 3.25], heading_deg: 90}
-human: {position: [4.25, 1.5], heading_deg: 0}
+ego: {position: [0.5, 3.5], heading_deg: 90}
+human: {position: [3.75, 1.25], heading_deg: 270}
 instructions:
-  clear: "Pick up the watch and place it in the box. Then pick up the box and set it on the shelf."
-  medium: "Could you drop my watch in the box and carry the box over to the shelf?"
-  vague: "I'm done with the thing I wear on my wrist for now. Keep it in the box, and I'd like the box on the shelf."
+  clear: "Pick up the statue and put it on the shelf, then pick up the newspaper and put it on the dresser."
+  medium: "Could you put the statue on the shelf and my newspaper on the dresser?"
+  vague: "Let's tidy up: the little sculpture goes on the shelf, and today's paper belongs on the dresser."
 subgoals:
-  - [Pick, Watch]
-  - [Put, Watch, Box]
-  - [Pick, Box]
-  - [Put, Box, Shelf]
-targets: {Box: box_1, Watch: watch_1, Shelf: shelf_1}
+  - [Pick, Statue]
+  - [Put, Statue, Shelf]
+  - [Pick, Newspaper]
+  - [Put, Newspaper, Dresser]
+targets: {Statue: statue_1, Shelf: shelf_1, Newspaper: newspaper_1, Dresser: dresser_1}
 external_agent:
-  - trigger: {after_subgoal: 1}
+  - trigger: {after_subgoal: 2}
     kind: near_original
-    object: box_1
-    actions: [[GoToObject, box_1], [PickupObject, box_1], [GoToObject, sofa_1], [PutObject, sofa_1]]
+    object: newspaper_1
+    actions: [[GoToObject, newspaper_1], [PickupObject, newspaper_1], [GoToObject, sofa_1], [PutObject, sofa_1]]
     seen_in_expert_run: false
 goal:
-  - {object: watch_1, in: box_1}
-  - {object: box_1, "on": shelf_1}
+  - {object: statue_1, "on": shelf_1}
+  - {object: newspaper_1, "on": dresser_1}
 expert:  # one block per sub-goal
-  # [Pick, Watch]
-  - [[GoToObject, watch_1], [PickupObject, watch_1]]
-  # [Put, Watch, Box]
-  - [[GoToObject, box_1], [OpenObject, box_1], [PutObject, box_1]]
-  # [Pick, Box]
-  - [[GoToObject, box_1], [PickupObject, box_1]]
-  # [Put, Box, Shelf]
+  # [Pick, Statue]
+  - [[GoToObject, statue_1], [PickupObject, statue_1]]
+  # [Put, Statue, Shelf]
   - [[GoToObject, shelf_1], [PutObject, shelf_1]]
-expert_steps: 36
-notes: "Nest into a movable receptacle and carry it (Pick Watch; Put Watch Box; Pick Box; Put Box Shelf); after sub-goal 1 the human shifts box_1 a short way, from coffeetable_1 to sofa_1."
+  # [Pick, Newspaper]
+  - [[GoToObject, newspaper_1], [PickupObject, newspaper_1]]
+  # [Put, Newspaper, Dresser]
+  - [[GoToObject, dresser_1], [PutObject, dresser_1]]
+expert_steps: 45
+notes: "Two placements (Pick Statue; Put Statue Shelf; Pick Newspaper; Put Newspaper Dresser); after sub-goal 2 the human shifts newspaper_1 a short way, from coffeetable_1 to sofa_1."

@@ -62,9 +62,11 @@ def test_oracle_planner_and_step_limit(smoke, kitchen_env):
     from hitmem_cli.planning import make_planner
 
     task = smoke["smoke_kitchen"]
-    ctl = Controller(kitchen_env, task, HitMem(get_encoder()), make_planner("oracle"), max_steps=60, cache=None)
+    # 70: the pre-exploration from this start pose takes 64, so the execution runs out of steps in its first walk,
+    # which stops at the limit (a GoTo's walk is cut there, not finished past it)
+    ctl = Controller(kitchen_env, task, HitMem(get_encoder()), make_planner("oracle"), max_steps=70, cache=None)
     row = ctl.run().to_json()
-    assert row["steps"] <= 60 and not row["success"]
+    assert row["exploration_steps"] < 70 and row["steps"] == 70 and not row["success"]
     assert row["failure"] == "step limit"
     assert row["method_info"]["plan_exact"]
 
@@ -317,3 +319,39 @@ def test_the_body_opens_what_opens_at_any_kind_of_place(tiny_scene, tmp_path):
         assert [a for a, _ in tracer.actions[:5]] == ["RotateLeft"] * 4 + ["GoToPosition"]
     assert manipulations["carrier"][0] == ("OpenObject", True)
     assert manipulations["place"] == manipulations["object"] == manipulations["carrier"], manipulations
+
+
+def _det(label, lo, hi):
+    from hitmem_cli.perception.types import Detection
+
+    pts = np.array([lo, hi], float)
+    return Detection(label, 1.0, np.zeros((2, 2), bool), (0, 0, 1, 1), pts, pts.mean(axis=0), np.zeros(4, np.float32),
+                     500, 1.0, 0)
+
+
+def test_the_body_acts_on_what_is_in_view_only_where_the_memory_agrees():
+    """The in-view rule and the closed-container rule of the body (found by the fresh-oracle probe on Dyna v2):
+    a toilet paper in view is taken at once only when the method's first place holds it (bathroom_4_v3_t5 took
+    the one in front of it, not the one the task meant); a place to look from agrees with anything in view; a
+    fridge door seen around the remembered egg counts as the place in view (to be opened), a shelf's does not."""
+    from types import SimpleNamespace
+
+    from hitmem_cli.agent.controller import Controller, ControllerConfig
+    from hitmem_cli.methods.retrieval import Candidate
+
+    body = Controller.__new__(Controller)  # the two rules read only the config and the current percept
+    body.cfg = ControllerConfig()
+    paper = _det("ToiletPaper", (1.0, 1.0, 0.4), (1.1, 1.1, 0.5))
+
+    def cand(kind, x):
+        lo, hi = np.array([x, 1.0, 0.4]), np.array([x + 0.1, 1.1, 0.5])
+        return Candidate(kind, 1, "ToiletPaper", (lo + hi) / 2, lo, hi, 1.0, "semantic")
+
+    assert body._holds(cand("object", 1.3), paper)  # within verify_radius_m (0.5 m) of the remembered box
+    assert not body._holds(cand("object", 3.0), paper)  # the memory means another one: go there first
+    assert body._holds(cand("place", 3.0), paper)
+    egg = np.array([2.0, 2.5, 0.6])
+    body.percept = SimpleNamespace(detections=[_det("Fridge", (1.6, 2.2, 0.0), (2.4, 2.7, 1.8))])
+    assert body._closed_around(egg)
+    body.percept = SimpleNamespace(detections=[_det("Shelf", (1.6, 2.2, 0.0), (2.4, 2.7, 1.8))])
+    assert not body._closed_around(egg)

@@ -14,8 +14,9 @@ ROOMS = [s for s in SCENES if not s.startswith("house_")]
 
 
 def test_benchmark_scene_set_is_complete():
-    for cat in ("kitchen", "living_room", "bedroom", "bathroom"):
-        assert [f"{cat}_{k}" for k in (1, 2, 3)] == [s for s in ROOMS if s.rsplit("_", 1)[0] == cat]
+    for cat in ("kitchen", "living_room", "bedroom", "bathroom"):  # bathroom_4-6: Dyna v2's larger bathrooms
+        ks = (1, 2, 3, 4, 5, 6) if cat == "bathroom" else (1, 2, 3)
+        assert [f"{cat}_{k}" for k in ks] == [s for s in ROOMS if s.rsplit("_", 1)[0] == cat]
     assert {"house_2", "house_3", "house_4"} <= set(SCENES)
 
 

@@ -155,7 +155,7 @@ class Episode:
         """One ego action (after any due external-agent burst). Returns env.step's tuple."""
         if self.started_at is not None:
             self._fire(lambda t: t.at_step is not None and self.execution_steps >= t.at_step)
-        out = self.env.step(action, privileged=privileged)
+        out = self.env.step(action, privileged=privileged, max_steps=self.max_steps - self.steps)
         self.obs = out[0]
         info = out[4]
         if action.name == "PickupObject" and info["success"] and self.env.world.held_by("ego") not in self._targets:

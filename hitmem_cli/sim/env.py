@@ -90,13 +90,14 @@ class DynaEnv:
         obs = self._observe("Reset", ActionResult(True))
         return obs, {}
 
-    def step(self, action: Action, *, privileged: bool = False):
-        """Run one action; returns (obs, reward, terminated, truncated, info) with info["frames"]."""
+    def step(self, action: Action, *, privileged: bool = False, max_steps: int | None = None):
+        """Run one action; returns (obs, reward, terminated, truncated, info) with info["frames"]. ``max_steps``: a
+        GoTo's walk stops after this many low-level steps and fails with "step limit" (the episode's budget)."""
         if action.agent == "human":
             privileged = True  # the external agent is scripted with ground truth
         frames: list[Observation] = []
         if action.name in ("GoToPosition", "GoToObject"):
-            result = self._goto(action, frames, privileged)
+            result = self._goto(action, frames, privileged, max_steps)
         elif action.name in NAV_ACTIONS or action.name in ("LookUp", "LookDown"):
             result = self._low_level(action.agent, action.name)
             frames.append(self._tick(action, result))
@@ -177,7 +178,7 @@ class DynaEnv:
             w.set_horizon(target)
         return ActionResult(True)
 
-    def _goto(self, action: Action, frames: list, privileged: bool) -> ActionResult:
+    def _goto(self, action: Action, frames: list, privileged: bool, max_steps: int | None = None) -> ActionResult:
         w, grid = self.world, self.scene.grid
         agent = action.agent
         st = w.agents[agent]
@@ -211,6 +212,8 @@ class DynaEnv:
             frames.append(self._tick(action, fail("unreachable")))
             return fail("unreachable")
         for name in actions:
+            if max_steps is not None and len(frames) >= max_steps:
+                return fail("step limit")
             r = self._low_level(agent, name)
             frames.append(self._tick(Action(name, agent=agent), r))
             if not r.success:
@@ -219,6 +222,8 @@ class DynaEnv:
             if action.name == "GoToObject" and horizon is None:
                 horizon = self.rules.facing(w.agents["ego"].cell, action.object_id)[1]
             while horizon is not None and abs(w.agents["ego"].horizon - horizon) > 1e-6:
+                if max_steps is not None and len(frames) >= max_steps:
+                    return fail("step limit")
                 name = "LookDown" if horizon > w.agents["ego"].horizon else "LookUp"
                 r = self._low_level("ego", name)
                 frames.append(self._tick(Action(name), r))

@@ -74,9 +74,16 @@ class ControllerConfig:
     GoToPosition fails or the place is hidden from where it arrives; after a pose from which it is hidden, poses
     with the same heading within other_side_m of it are skipped (a shelf's side panel hides what its open face
     shows: kitchen_2_v3_t1, found by the fresh-oracle probe). The look into an open container from close by stands
-    as near it as the map allows (a hamper's walls hide its floor from 0.6 m). explore_max_steps: the
-    pre-exploration budget. tall_m: carriers taller than this get a second look at another camera tilt, as every
-    remembered object's place does (a second frame for a small thing perception missed). open_to_search: open the
+    as near it as the map allows, close_min_m or more from it (a hamper's walls hide its floor from 0.5 m; the
+    probe found it, bedroom_2_v3_t2), or from the nearest cell in reach when none is that near (a box on a bed, from
+    the bed's edge: bedroom_3_v3_t4). far_bands_m: the bands (metres from the box) of the farther looks, one each:
+    the next try after a pose that does not show the place stands in the next band (a low cabinet's top hides its
+    inside from close by, bathroom_4_v3_t2; a table top what is under it, from 1.3 m: living_room_2_v3_t5); a
+    container the memory names that perception does not show from here is looked for from the first (a fridge
+    right in front fills more than half the frame, and masks that large are dropped: kitchen_3_v3_t3).
+    explore_max_steps: the pre-exploration budget. tall_m: carriers taller than this get a second look at another
+    camera tilt, as every remembered object's place does (a second frame for a small thing perception missed).
+    open_to_search: open the
     containers that open at a visited place (any candidate kind). max_open: at most this many containers opened
     per visit (nearest first, the candidate itself first). step_back: when an opened container shows nothing from
     here, from close by and tilted down, look once more from a pose step_back_m (metres) away, at horizon 30 then
@@ -85,6 +92,7 @@ class ControllerConfig:
     """
 
     view_min_m: float = 0.25
+    close_min_m: float = 0.1
     view_max_m: float = 1.2
     view_near_m: float = 0.6
     far_penalty: float = 8.0  # steps per metre beyond view_near_m
@@ -97,6 +105,7 @@ class ControllerConfig:
     max_open: int = 2
     step_back: bool = True
     step_back_m: tuple[float, float] = (0.45, 1.2)
+    far_bands_m: tuple[tuple[float, float], ...] = ((0.8, 1.1), (1.1, 1.4))
     max_candidates: int = 40
 
 
@@ -135,6 +144,8 @@ class Controller:
         self.held: str | None = None  # the category the ego picked up
         self._picking: str | None = None  # the category of a PickupObject under way
         self._votes = LabelVotes()
+        self._watch: tuple | None = None  # (category, box lo, box hi) a visit looks for on its way
+        self._sighting: tuple[int, tuple] | None = None  # (pixels, ego pose) of the best in-reach view on the way
 
     # ---- the episode ---------------------------------------------------------------------------------------
 
@@ -223,6 +234,11 @@ class Controller:
         self.ego_map.update(obs)
         self.ego_map.mark_free_disc(obs.ego_pose[0], obs.ego_pose[1], 0.2)
         self.method.observe(percept, "manipulate" if self.phase == "manipulation" else "execute")
+        if self._watch is not None:
+            det = self._visible(*self._watch)
+            if det is not None and self._within_reach(det) and (self._sighting is None
+                                                                 or det.pixels > self._sighting[0]):
+                self._sighting = (det.pixels, tuple(obs.ego_pose))
         self._trace("on_frame", obs, percept, self.phase, self.ego_map)
 
     def _trace(self, hook: str, *args) -> None:
@@ -344,36 +360,28 @@ class Controller:
         "object" (the target should be in the candidate's box), "carrier" (the target in or on it), "place" (a
         location to look at: the target anywhere in view counts). When the candidate's place is not in view from
         a pose (something in the way; a closed container around it counts as in view), the next pose from another
-        side is tried (ControllerConfig.other_side_m). Then, for every kind alike, from the pose that saw
-        the place or the last one reached: a second tilt at a tall place and a look inside what opens there
-        (:meth:`_containers_at`)."""
+        side is tried (ControllerConfig.other_side_m), the first two of them from farther (far_bands_m: a table
+        top or a low cabinet's top hides what is under it from close by). When no pose shows the target but a
+        frame on the way did, within reach, the ego goes back to where it saw it best. Then, for every kind
+        alike, from the pose that saw the place or the last one reached: a second tilt at a tall place and a look
+        inside what opens there (:meth:`_containers_at`)."""
         phase = "search" if cand.stage in ("trajectory", "affinity", "explore") else "navigation"
         lo, hi = np.asarray(cand.bbox_min, float), np.asarray(cand.bbox_max, float)
         r = self.cfg.verify_radius_m
-        arrived = False
-        tries, hidden = 0, []  # (x, y, heading or None, radius): poses like these do not show the place
-        for pose in self._view_poses(lo, hi):
-            if tries == self.cfg.max_view_tries:
-                break
-            if any((h is None or pose[2] == h) and math.hypot(pose[0] - x, pose[1] - y) < reach
-                   for x, y, h, reach in hidden):  # hidden from a pose like it: look from another side
-                continue
-            tries += 1
-            if not self._go(pose, phase):
-                continue
-            arrived = True
-            if math.hypot(pose[0] - self.obs.ego_pose[0], pose[1] - self.obs.ego_pose[1]) > 0.1:
-                hidden.append((pose[0], pose[1], None, self.cfg.other_side_m))  # the map took it for free: it is not
-            anywhere = cand.kind == "place"  # a place to look from: the target anywhere in view
-            det = self._visible(category) if anywhere else self._visible(category, lo - r, hi + r)
-            if det is not None:
-                return det
-            if anywhere or (self._in_view(lo, hi, cand.label) if cand.kind == "carrier"
-                            else self._sees_point(cand.position) or self._closed_around(cand.position)):
-                break
-            hidden.append((*self.obs.ego_pose[:2], int(self.obs.ego_pose[2]) % 360, self.cfg.other_side_m))
-        if not arrived:
-            return None
+        anywhere = cand.kind == "place"  # a place to look from: the target anywhere in view
+        box = (None, None) if anywhere else (lo - r, hi + r)
+        self._watch, self._sighting = (category, *box), None
+        try:
+            det, arrived = self._view_for(cand, category, lo, hi, box, phase)
+            if det is None and self._sighting is not None:  # seen on the way, within reach: go back there
+                x, y, heading, horizon = self._sighting[1]
+                if self._go((x, y, int(round(heading)) % 360, horizon), phase):
+                    arrived = True
+                    det = self._visible(category, *box)
+        finally:
+            self._watch = None
+        if det is not None or not arrived:
+            return det
         # from the pose that saw the place (or the last one tried: a closed door may be what hides it)
         if hi[2] - lo[2] > self.cfg.tall_m or cand.kind == "object":  # a second tilt: a tall place, or a
             # small thing perception may have missed in this frame (a second frame, another angle)
@@ -389,6 +397,42 @@ class Controller:
             if det is not None:
                 return det
         return None
+
+    def _view_for(self, cand: Candidate, category: str, lo: np.ndarray, hi: np.ndarray, box: tuple,
+                  phase: str) -> tuple[Detection | None, bool]:
+        """The view poses of :meth:`_visit` (its docstring): (the target's detection or None, whether a pose was
+        reached)."""
+        arrived, tries, far = False, 0, list(self.cfg.far_bands_m)
+        hidden: list[tuple] = []  # (x, y, heading or None, radius): poses like these do not show the place
+        poses = deque(self._view_poses(lo, hi))
+        while poses and tries < self.cfg.max_view_tries:
+            pose = poses.popleft()
+            if self._like_hidden(pose, hidden):  # hidden from a pose like it: look from another side
+                continue
+            tries += 1
+            if not self._go(pose, phase):
+                continue
+            arrived = True
+            if math.hypot(pose[0] - self.obs.ego_pose[0], pose[1] - self.obs.ego_pose[1]) > 0.1:
+                hidden.append((pose[0], pose[1], None, self.cfg.other_side_m))  # the map took it for free: it is not
+            det = self._visible(category, *box)
+            if det is not None:
+                return det, True
+            if cand.kind == "place" or (self._in_view(lo, hi, cand.label) if cand.kind == "carrier"
+                                        else self._sees_point(cand.position) or self._closed_around(cand.position)):
+                break
+            hidden.append((*self.obs.ego_pose[:2], int(self.obs.ego_pose[2]) % 360, self.cfg.other_side_m))
+            if far:  # the next try from farther
+                q = next((q for q in self._view_poses(lo, hi, band=far.pop(0)) if not self._like_hidden(q, hidden)),
+                         None)
+                if q is not None:
+                    poses.appendleft(q)
+        return None, arrived
+
+    @staticmethod
+    def _like_hidden(pose, hidden: list[tuple]) -> bool:
+        return any((h is None or pose[2] == h) and math.hypot(pose[0] - x, pose[1] - y) < reach
+                   for x, y, h, reach in hidden)
 
     def _containers_at(self, cand: Candidate, lo: np.ndarray,
                        hi: np.ndarray) -> list[tuple[str, np.ndarray, np.ndarray]]:
@@ -416,6 +460,10 @@ class Controller:
         over its walls) and close it again when the target is not inside; the target's detection or None."""
         r = self.cfg.verify_radius_m
         container = self._visible(label, lo - r, hi + r)
+        if container is None:  # from right in front a fridge fills most of the frame, and perception drops masks
+            for pose in self._view_poses(lo, hi, band=self.cfg.far_bands_m[0])[:1]:  # over half the image: farther
+                if self._go(pose, "search"):
+                    container = self._visible(label, lo - r, hi + r)
         if container is None:
             return None
         info = self._act(self._pixel_action("OpenObject", container), "search")
@@ -513,11 +561,16 @@ class Controller:
         pts = np.column_stack([grid.x0 + cells[:, 0] * grid.step_m, grid.y0 + cells[:, 1] * grid.step_m])
         near = np.clip(pts, lo[:2], hi[:2])
         d = np.hypot(*(pts - near).T)
-        ok = (d >= self.cfg.view_min_m) & (d <= (self.cfg.view_near_m if close else self.cfg.view_max_m))
+        ok = (d >= (self.cfg.close_min_m if close else self.cfg.view_min_m)) & (d <= (self.cfg.view_near_m if close
+                                                                                     else self.cfg.view_max_m))
         if band is not None:
             ok = (d >= band[0]) & (d <= band[1])
-        elif not ok.any() and not close:
-            ok = d <= INTERACT_M - 0.1
+        elif not ok.any():  # nothing in the band: the nearest cells in reach (into a box on a bed: from its edge)
+            reach = d <= INTERACT_M - 0.1
+            if close and (reach & (d >= self.cfg.close_min_m)).any():
+                ok = reach & (d >= self.cfg.close_min_m) & (d <= d[reach & (d >= self.cfg.close_min_m)].min() + 0.05)
+            elif not close:
+                ok = reach
         near_m = self.cfg.view_min_m if close else self.cfg.view_near_m  # into an open container: as close as can be
         cost = best[tuple(cells[ok].T)] + self.cfg.far_penalty * np.maximum(0.0, d[ok] - near_m)
         pts, near = pts[ok], near[ok]
@@ -542,10 +595,6 @@ class Controller:
         return bool(self._act(Action("GoToPosition", position=(px, py), heading_deg=h, horizon_deg=horizon),
                               phase)["success"])
 
-    def _view(self, lo: np.ndarray, hi: np.ndarray, phase: str) -> bool:
-        """Walk to the best standing pose for the box lo..hi (the next ones if a walk fails)."""
-        return any(self._go(p, phase) for p in self._view_poses(lo, hi)[: self.cfg.max_view_tries])
-
     def _same_pose(self, x, y, h, horizon) -> bool:
         ex, ey, eh, ehz = self.obs.ego_pose
         return abs(ex - x) < 1e-6 and abs(ey - y) < 1e-6 and int(eh) % 360 == h and abs(ehz - horizon) < 1e-6
@@ -566,11 +615,17 @@ class Controller:
 
     def _manipulate(self, verb: str, category: str, det: Detection) -> str:
         """Apply ``verb`` to the detected target (moving closer first if needed); "" or the failure reason."""
-        if not self._within_reach(det):
+        if not self._within_reach(det):  # closer, to the first pose in reach that still shows it
             lo, hi = det.points.min(axis=0), det.points.max(axis=0)
-            if not self._view(lo, hi, "navigation"):
+            arrived, det = False, None
+            for pose in self._view_poses(lo, hi)[: self.cfg.max_view_tries]:
+                if self._go(pose, "navigation"):
+                    arrived = True
+                    det = self._visible(category, lo - 0.3, hi + 0.3)
+                    if det is not None and self._within_reach(det):
+                        break
+            if not arrived:
                 return "unreachable"
-            det = self._visible(category, lo - 0.3, hi + 0.3)
             if det is None:
                 return "lost from view"
         self._picking = category if verb == "PickupObject" else None

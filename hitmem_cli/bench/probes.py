@@ -11,7 +11,8 @@ all``) and run together by ``hitmem tasks probe``:
   category (nearest to the remembered target first); the shared body goes there, looks, verifies by perception
   and acts. It succeeds only where the displacement does not matter (or the body happens to see the target on the
   way), so its SR is what a memory that never updates gets for free.
-- ``fresh-oracle``: knows where every object is now, at every step, and names that place. It measures whether
+- ``fresh-oracle``: knows where every object is now, at every step, and names that place, read again before every
+  visit (an object the human carries off while the ego walks to it is followed). It measures whether
   the body (its view poses, its perception with the given noise, its opening of containers) can see and reach
   what the task asks for: its failures are the body's, not memory's.
 
@@ -48,18 +49,32 @@ def world_boxes(env: DynaEnv) -> dict[str, Box]:
 
 
 class _Places(Search):
-    """A fixed list of places, visited in order until the target is found there."""
+    """Places visited in order until the target is found there. ``places()`` lists them: called once (the stale
+    oracle's fixed list) or, with ``live``, again at every ``next()`` (the fresh oracle knows where things are now,
+    at every step: an object the human carries off while the ego walks to it is followed), skipping the places
+    already visited (same object, same box)."""
 
-    def __init__(self, candidates: list[Candidate]):
-        self._todo = deque(candidates)
+    def __init__(self, places, *, live: bool = False):
+        self._places, self._live = places, live
+        self._todo = deque(() if live else places())
+        self._visited: set[tuple] = set()
         self._attempts: list[dict] = []
         self._found = False
 
     def next(self) -> Candidate | None:
+        if self._found and not self._live:  # found, and acted on unless it was taken meanwhile: then followed
+            return None
+        if self._live:
+            self._todo = deque(c for c in self._places() if self._key(c) not in self._visited)
         return self._todo.popleft() if self._todo else None
+
+    @staticmethod
+    def _key(c: Candidate) -> tuple:
+        return c.node_id, c.kind, *np.round(np.concatenate([c.bbox_min, c.bbox_max]), 2)
 
     def report(self, candidate: Candidate, found: bool) -> None:
         self._attempts.append(candidate.attempt(found))
+        self._visited.add(self._key(candidate))
         if found:
             self._found = True
             self._todo.clear()
@@ -92,6 +107,11 @@ class OracleMemory(MemoryMethod):
 
     def search(self, category: str, *, kind: str = "object", source: str | None = None,
                near: str | None = None) -> Search:
+        return _Places(lambda: self._places(category, kind), live=not self.stale)
+
+    def _places(self, category: str, kind: str) -> list[Candidate]:
+        """The target's place, then the other instances of its category (nearest first), each followed by what it
+        is on or in, innermost first."""
         boxes = self._boxes()
         target = self.task.targets.get(category)
         same = [oid for oid, b in boxes.items() if b[0] == category and oid != target]
@@ -108,7 +128,7 @@ class OracleMemory(MemoryMethod):
                 pc, plo, phi, up = boxes[parent]  # scans each and opens the one that opens
                 out.append(self._candidate(parent, pc, plo, phi, "carrier"))
                 parent = up
-        return _Places(out)
+        return out
 
     def _candidate(self, oid: str, category: str, lo, hi, kind: str) -> Candidate:
         lo, hi = np.asarray(lo, float), np.asarray(hi, float)

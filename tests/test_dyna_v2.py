@@ -22,9 +22,9 @@ from hitmem_cli.sim.scene import load_scene
 from hitmem_cli.tasks_cmd import tasks_digest
 
 PROBE_DIR = Path(__file__).resolve().parents[1] / "results" / "probes" / "v2"
-# the targets the committed probe run does not meet (README, "The Dyna benchmark"): the shared body reaches about
-# 80% of the targets when told where they are, not 95%; a change that meets it, or misses another, fails here
-KNOWN_UNMET = {"fresh_sr"}
+# the targets the committed probe run does not meet (README, "The Dyna benchmark"): none since the body of 26d3ab4
+# (the fresh oracle at 96.3); a change that misses one fails here
+KNOWN_UNMET: set[str] = set()
 
 
 @pytest.fixture(scope="module")

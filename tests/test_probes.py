@@ -125,8 +125,9 @@ def test_the_body_finds_what_the_fresh_oracle_points_at_in_a_cabinet():
     base cabinet. From right in front the cabinet's own shelf hides them, and the cabinet the ego itself left open
     was not looked into again ("already open" ended the look). Now: a look from a step back, and an open container
     is looked into like one the body opens: the knife is found and picked. (Since the step back reaches 1.2 m,
-    for Dyna v2's probes, the cup is then seen from 1.07 m, out of reach, and the walk in to put the knife into it
-    ends where the shelf hides it again: the episode fails "lost from view", a limit of the body noted in issue 19.)"""
+    for Dyna v2's probes, the cup is then seen from 1.07 m, out of reach, and each of the 4 poses in reach the body
+    walks to, to put the knife into it, is one where the shelf hides it again: the episode fails "lost from view",
+    a limit of the body noted in issue 19.)"""
     task = load_tasks("kitchen_1_t5")[0]
     with DynaEnv(task.scene, render_rgb=False) as env:
         row = method_episode("fresh-oracle")(env, task, seed=0, cache=ExplorationCache()).to_json()

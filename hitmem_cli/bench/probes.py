@@ -52,7 +52,7 @@ class _Places(Search):
     """Places visited in order until the target is found there. ``places()`` lists them: called once (the stale
     oracle's fixed list) or, with ``live``, again at every ``next()`` (the fresh oracle knows where things are now,
     at every step: an object the human carries off while the ego walks to it is followed), skipping the places
-    already visited (same object, same box)."""
+    already named (same object, same box)."""
 
     def __init__(self, places, *, live: bool = False):
         self._places, self._live = places, live
@@ -66,7 +66,11 @@ class _Places(Search):
             return None
         if self._live:
             self._todo = deque(c for c in self._places() if self._key(c) not in self._visited)
-        return self._todo.popleft() if self._todo else None
+        if not self._todo:
+            return None
+        c = self._todo.popleft()
+        self._visited.add(self._key(c))
+        return c
 
     @staticmethod
     def _key(c: Candidate) -> tuple:
@@ -74,7 +78,6 @@ class _Places(Search):
 
     def report(self, candidate: Candidate, found: bool) -> None:
         self._attempts.append(candidate.attempt(found))
-        self._visited.add(self._key(candidate))
         if found:
             self._found = True
             self._todo.clear()

@@ -96,17 +96,41 @@ def scenes_export(scene: SceneArg, out: Annotated[Path, typer.Option("--out", he
 
 
 @scenes_app.command("generate")
-def scenes_generate(category: Annotated[str, typer.Argument(help="kitchen, living_room, bedroom or bathroom")],
+def scenes_generate(category: Annotated[str, typer.Argument(help="kitchen, living_room, bedroom, bathroom, or house "
+                                                                 "(with --rooms)")],
                     seed: Annotated[int, typer.Option(min=0, help="layout seed: same seed, same scene")],
                     out: Annotated[Path, typer.Option("--out", help="scene YAML to write; its name is the file's")],
                     size: Annotated[str, typer.Option(help="W,D: the room's width and depth in metres (multiples of "
-                                                           "0.25, 2.5-8); default: drawn from the seed")] = ""):
-    """Write a procedurally generated room scene (unseen layouts for the generalization suite)."""
+                                                           "0.25, 2.5-8); default: drawn from the seed")] = "",
+                    rooms: Annotated[int | None, typer.Option(help="a house's number of rooms, 2-8 (living room, "
+                                                                   "kitchen, bedrooms, bathrooms)")] = None):
+    """Write a procedurally generated room or house scene (unseen layouts for the generalization suite; houses of
+    2-8 rooms for the scalability study)."""
     from .outputs import check_out_file
-    from .sim.generate import write_scene
     from .sim.spec import SceneError
 
     check_out_file(out)
+    from .sim.spec import ROOM_TYPES
+    from .vocabulary import suggest
+
+    kinds = (*ROOM_TYPES, "house")
+    if category not in kinds:
+        raise SceneError(f"scenes generate: category: unknown '{category}'.{suggest(category, kinds)} One of: "
+                         f"{', '.join(kinds)}")
+    if category == "house":
+        from .sim.house import check_rooms, write_house
+
+        if rooms is None:
+            raise SceneError("scenes generate house: --rooms: required (2 to 8)")
+        if size:
+            raise SceneError("scenes generate house: --size: a house's room sizes are drawn from the seed")
+        check_rooms(rooms)
+        typer.echo(str(write_house(rooms, seed, out)))
+        return
+    if rooms is not None:
+        raise SceneError(f"scenes generate {category}: --rooms: only for a house (hitmem scenes generate house ...)")
+    from .sim.generate import write_scene
+
     dims = None
     if size:
         try:

@@ -147,7 +147,8 @@ HINTS = {
     "Cloth": ("a rag for wiping", "the cleaning rag", None),
     "TissueBox": ("a box of tissues", "the box of tissues", None),
 }
-ROOM_TEXT = {"kitchen": "kitchen", "living_room": "living room", "bedroom": "bedroom", "bathroom": "bathroom"}
+ROOM_TEXT = {"kitchen": "kitchen", "living_room": "living room", "bedroom": "bedroom", "bathroom": "bathroom",
+             "corridor": "hallway"}
 
 CLEAR = {
     "A": ["Pick up {x} and put it {p} {r}.", "Go to {x}, pick it up, and place it {p} {r}.",

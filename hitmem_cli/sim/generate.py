@@ -347,8 +347,10 @@ def _place_slot(lay: _Layout, slot: Slot, group: Group) -> bool:
     return False
 
 
-def _layout(category: str, room: Rect, rng) -> _Layout | None:
+def _layout(category: str, room: Rect, rng, keep_out: list[Rect] = ()) -> _Layout | None:
+    """``keep_out``: floor no furniture may take (in front of a house's doors)."""
     lay = _Layout(room, rng, direction={w: int(_choice(rng, (-1, 1))) for w in _WALLS})
+    lay.zones += list(keep_out)
     slots = list(SLOTS[category])
     units = [i for i, s in enumerate(slots) if s.unit and s.required]  # the run's units in a drawn order
     for i, j in zip(units, rng.permutation(units), strict=True):

@@ -30,9 +30,9 @@ EGO_CAMERA_HEIGHT = 1.5
 AGENT_GROUP_EGO = 2  # the ego's own body: hidden from its camera
 CEILING_GROUP = 5
 _FLOOR_RGBA = {"kitchen": (0.78, 0.76, 0.7, 1), "living_room": (0.62, 0.47, 0.33, 1),
-               "bedroom": (0.7, 0.6, 0.5, 1), "bathroom": (0.85, 0.87, 0.9, 1)}
+               "bedroom": (0.7, 0.6, 0.5, 1), "bathroom": (0.85, 0.87, 0.9, 1), "corridor": (0.55, 0.45, 0.36, 1)}
 _WALL_RGBA = {"kitchen": (0.93, 0.9, 0.82, 1), "living_room": (0.86, 0.82, 0.74, 1),
-              "bedroom": (0.78, 0.82, 0.88, 1), "bathroom": (0.8, 0.88, 0.86, 1)}
+              "bedroom": (0.78, 0.82, 0.88, 1), "bathroom": (0.8, 0.88, 0.86, 1), "corridor": (0.9, 0.88, 0.84, 1)}
 
 
 @dataclass(frozen=True)

@@ -45,7 +45,7 @@ Rgba = tuple[float, float, float, float]
 
 class RoomSpec(_Strict):
     name: str
-    type: Literal["kitchen", "living_room", "bedroom", "bathroom"]
+    type: Literal["kitchen", "living_room", "bedroom", "bathroom", "corridor"]  # a corridor: a house's hallway
     min: Vec2
     max: Vec2
     floor_rgba: Rgba | None = None

@@ -83,12 +83,11 @@ class ControllerConfig:
     right in front fills more than half the frame, and masks that large are dropped: kitchen_3_v3_t3).
     explore_max_steps: the pre-exploration budget. tall_m: carriers taller than this get a second look at another
     camera tilt, as every remembered object's place does (a second frame for a small thing perception missed).
-    open_to_search: open the
-    containers that open at a visited place (any candidate kind). max_open: at most this many containers opened
-    per visit (nearest first, the candidate itself first). step_back: when an opened container shows nothing from
-    here, from close by and tilted down, look once more from a pose step_back_m (metres) away, at horizon 30 then
-    60 (from right in front, a cabinet's own shelf or door edge hides its lower shelf; the fresh-oracle probe found
-    it, kitchen_1_t5).
+    open_to_search: open the containers that open at a visited place (any candidate kind). max_open: at most this
+    many containers opened per visit (nearest first, the candidate itself first). step_back: when an opened
+    container shows nothing from here, from close by and tilted down, look once more from a pose step_back_m
+    (metres) away, at horizon 30 then 60 (from right in front, a cabinet's own shelf or door edge hides its lower
+    shelf; the fresh-oracle probe found it, kitchen_1_t5).
     """
 
     view_min_m: float = 0.25
@@ -565,12 +564,12 @@ class Controller:
                                                                                      else self.cfg.view_max_m))
         if band is not None:
             ok = (d >= band[0]) & (d <= band[1])
-        elif not ok.any():  # nothing in the band: the nearest cells in reach (into a box on a bed: from its edge)
-            reach = d <= INTERACT_M - 0.1
-            if close and (reach & (d >= self.cfg.close_min_m)).any():
-                ok = reach & (d >= self.cfg.close_min_m) & (d <= d[reach & (d >= self.cfg.close_min_m)].min() + 0.05)
-            elif not close:
-                ok = reach
+        elif not ok.any():  # none that near: any cell in reach, or for a close look the nearest (a box on a bed)
+            ok = d <= INTERACT_M - 0.1
+            if close:
+                ok &= d >= self.cfg.close_min_m
+                if ok.any():
+                    ok &= d <= d[ok].min() + 0.05
         near_m = self.cfg.view_min_m if close else self.cfg.view_near_m  # into an open container: as close as can be
         cost = best[tuple(cells[ok].T)] + self.cfg.far_penalty * np.maximum(0.0, d[ok] - near_m)
         pts, near = pts[ok], near[ok]

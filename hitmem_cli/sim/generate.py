@@ -573,8 +573,7 @@ def generate_scene(category: str, seed: int, *, name: str | None = None, size=No
     if category not in ROOM_TYPES:
         raise SceneError(f"scenes generate: category: unknown room category '{category}'."
                          f"{suggest(category, ROOM_TYPES)} One of: {', '.join(ROOM_TYPES)}")
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise SceneError(f"scenes generate: --seed: must be a non-negative integer, got {seed!r}")
+    check_seed(seed, "scenes generate")
     if size is not None:
         size = tuple(size)
         if len(size) != 2 or not all(isinstance(v, (int, float)) and 2.5 <= v <= 8.0 and abs(4 * v - round(4 * v))
@@ -583,8 +582,20 @@ def generate_scene(category: str, seed: int, *, name: str | None = None, size=No
                              f"{','.join(map(str, size))}")
     name = name or f"gen_{category}_{seed}"
     rng = np.random.default_rng([zlib.crc32(category.encode()), int(seed)])
+    return first_valid(lambda: _draw(category, int(seed), name, rng, size), name, f"{category} layout for seed {seed}")
+
+
+def check_seed(seed, where: str) -> None:
+    """A generator's seed: a non-negative integer (SceneError, one line, otherwise)."""
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise SceneError(f"{where}: --seed: must be a non-negative integer, got {seed!r}")
+
+
+def first_valid(draw: Callable[[], dict | None], name: str, what: str) -> dict:
+    """The first of up to MAX_DRAWS draws (``draw()``: a scene mapping or None) that ``build_scene`` accepts: the
+    geometry and reachability checks ``hitmem validate`` runs."""
     for _ in range(MAX_DRAWS):
-        data = _draw(category, int(seed), name, rng, size)
+        data = draw()
         if data is None:
             continue
         try:
@@ -592,7 +603,7 @@ def generate_scene(category: str, seed: int, *, name: str | None = None, size=No
         except SceneError:
             continue
         return data
-    raise RuntimeError(f"no valid {category} layout in {MAX_DRAWS} draws for seed {seed}")  # a generator bug
+    raise RuntimeError(f"no valid {what} in {MAX_DRAWS} draws")  # a generator bug
 
 
 # ---- writing ------------------------------------------------------------------------------------------------------

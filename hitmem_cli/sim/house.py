@@ -26,8 +26,7 @@ from ..outputs import write_atomic
 from ..vocabulary import CATEGORIES
 from . import generate as gen
 from .navigation import Rect
-from .scene import build_scene
-from .spec import SceneError, parse_scene
+from .spec import SceneError
 
 HOUSE_PLAN = ("living_room", "kitchen", "bedroom", "bathroom", "bedroom", "bathroom", "bedroom", "bedroom")
 MIN_ROOMS, MAX_ROOMS = 2, len(HOUSE_PLAN)
@@ -191,20 +190,10 @@ def generate_house(rooms: int, seed: int, *, name: str | None = None) -> dict:
     """A house scene mapping (as a scene YAML holds it), a pure function of (rooms, seed); ``name`` defaults to
     ``gen_house_<rooms>r_<seed>``. Bad arguments raise SceneError (one line)."""
     n = check_rooms(rooms)
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise SceneError(f"scenes generate house: --seed: must be a non-negative integer, got {seed!r}")
+    gen.check_seed(seed, "scenes generate house")
     name = name or f"gen_house_{n}r_{seed}"
     rng = np.random.default_rng([zlib.crc32(b"house"), n, int(seed)])
-    for _ in range(gen.MAX_DRAWS):
-        data = _draw(n, int(seed), name, rng)
-        if data is None:
-            continue
-        try:
-            build_scene(parse_scene(data, f"<generated {name}>"))
-        except SceneError:
-            continue
-        return data
-    raise RuntimeError(f"no valid house of {n} rooms in {gen.MAX_DRAWS} draws for seed {seed}")  # a generator bug
+    return gen.first_valid(lambda: _draw(n, int(seed), name, rng), name, f"house of {n} rooms for seed {seed}")
 
 
 def house_yaml(data: dict) -> str:

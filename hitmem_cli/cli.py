@@ -107,24 +107,21 @@ def scenes_generate(category: Annotated[str, typer.Argument(help="kitchen, livin
     """Write a procedurally generated room or house scene (unseen layouts for the generalization suite; houses of
     2-8 rooms for the scalability study)."""
     from .outputs import check_out_file
-    from .sim.spec import SceneError
-
-    check_out_file(out)
-    from .sim.spec import ROOM_TYPES
+    from .sim.spec import ROOM_TYPES, SceneError
     from .vocabulary import suggest
 
+    check_out_file(out)
     kinds = (*ROOM_TYPES, "house")
     if category not in kinds:
         raise SceneError(f"scenes generate: category: unknown '{category}'.{suggest(category, kinds)} One of: "
                          f"{', '.join(kinds)}")
     if category == "house":
-        from .sim.house import check_rooms, write_house
+        from .sim.house import write_house
 
         if rooms is None:
             raise SceneError("scenes generate house: --rooms: required (2 to 8)")
         if size:
             raise SceneError("scenes generate house: --size: a house's room sizes are drawn from the seed")
-        check_rooms(rooms)
         typer.echo(str(write_house(rooms, seed, out)))
         return
     if rooms is not None:

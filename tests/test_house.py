@@ -10,8 +10,8 @@ import pytest
 from hitmem_cli.cli import main
 from hitmem_cli.errors import HitmemError
 from hitmem_cli.sim.assets import build
-from hitmem_cli.sim.generate import MIN_CARRIERS
-from hitmem_cli.sim.house import HOUSE_PLAN, _keep_out, generate_house, house_yaml
+from hitmem_cli.sim.generate import MIN_CARRIERS, scene_yaml
+from hitmem_cli.sim.house import HOUSE_PLAN, _keep_out, generate_house
 from hitmem_cli.sim.navigation import Rect
 from hitmem_cli.sim.scene import build_scene, footprint, room_at
 from hitmem_cli.sim.spec import load_scene_file, parse_scene
@@ -25,7 +25,7 @@ def three():
 
 def test_same_seed_same_house_other_seed_other_house(three):
     assert generate_house(3, 4) == three
-    assert house_yaml(generate_house(3, 5)) != house_yaml(three)
+    assert scene_yaml(generate_house(3, 5)) != scene_yaml(three)
 
 
 @pytest.mark.parametrize("n", [2, 3])
@@ -69,7 +69,7 @@ def test_the_command_writes_a_house_named_after_the_file(tmp_path, capsys):
     spec = load_scene_file(out)
     assert spec.name == "my_house" and spec.category == "house" and len(spec.rooms) == 2 and len(spec.doors) == 1
     assert "hitmem scenes generate house --rooms 2 --seed 3" in spec.description
-    assert out.read_text() == house_yaml(generate_house(2, 3, name="my_house"))
+    assert out.read_text() == scene_yaml(generate_house(2, 3, name="my_house"))
 
 
 @pytest.mark.parametrize("argv, match", [

@@ -622,9 +622,12 @@ def _flow(d: dict) -> str:
 
 
 def scene_yaml(data: dict) -> str:
-    """The mapping as a scene file in the hand-written files' style: one flow mapping per item."""
+    """The mapping as a scene file in the hand-written files' style: one flow mapping per item (``doors``, a
+    house's, after the rooms)."""
     out = [f"name: {data['name']}", f"category: {data['category']}", f"description: {json.dumps(data['description'])}"]
-    for key in ("rooms", "furniture", "objects", "lights"):
+    for key in ("rooms", "doors", "furniture", "objects", "lights"):
+        if key == "doors" and key not in data:
+            continue
         out.append(f"{key}:")
         out += [f"  - {_flow(item)}" for item in data[key]]
     out += [f"ego_spawn: {_value(data['ego_spawn'])}", f"human_spawn: {_value(data['human_spawn'])}"]
@@ -633,12 +636,17 @@ def scene_yaml(data: dict) -> str:
 
 def write_scene(category: str, seed: int, out: Path, size=None) -> Path:
     """``hitmem scenes generate``: the scene named after the file, written to ``out`` (a .yaml path)."""
+    return write_generated(out, lambda name: generate_scene(category, seed, name=name, size=size))
+
+
+def write_generated(out: Path, make: Callable[[str], dict]) -> Path:
+    """``make(name)``'s scene, named after the file, written to ``out`` (a .yaml path) as :func:`scene_yaml`."""
     out = Path(out)
     if out.suffix not in (".yaml", ".yml"):
         raise SceneError(f"--out: '{out}' must be a .yaml file")
     from ..outputs import write_atomic
 
-    return write_atomic(out, scene_yaml(generate_scene(category, seed, name=out.stem, size=size)))
+    return write_atomic(out, scene_yaml(make(out.stem)))
 
 
 __all__ = ["generate_scene", "scene_yaml", "write_scene", "ROOM_SIZE_M", "SLOTS"]

@@ -22,7 +22,6 @@ from collections import Counter
 
 import numpy as np
 
-from ..outputs import write_atomic
 from ..vocabulary import CATEGORIES
 from . import generate as gen
 from .navigation import Rect
@@ -140,7 +139,8 @@ def _draw(n: int, seed: int, name: str, rng) -> dict | None:
     types = list(HOUSE_PLAN[:n])
     names = _names(types)
     rects, corridor, doors = _arrange(types, _sizes(types, rng), rng)
-    all_rects = rects + ([corridor] if corridor is not None else [])
+    hall = int(corridor is not None)  # a 2-room house has none
+    all_rects = rects + [corridor] * hall
     furniture, objects, layouts, counts = [], [], {}, Counter()
     for i, (rtype, rect) in enumerate(zip(types, rects, strict=True)):
         keep = [k for d in doors if i in d[3] and (k := _keep_out(rect, d)) is not None]
@@ -153,7 +153,7 @@ def _draw(n: int, seed: int, name: str, rng) -> dict | None:
         objects += o
         layouts[rtype] = layouts.get(rtype) or (rect, lay, f)
     rooms = [{"name": nm, "type": t, "min": [gen._r(r.xmin), gen._r(r.ymin)], "max": [gen._r(r.xmax), gen._r(r.ymax)]}
-             for nm, t, r in zip([*names, "corridor"], [*types, "corridor"], all_rects, strict=False)]  # no corridor: 2
+             for nm, t, r in zip(names + ["corridor"] * hall, types + ["corridor"] * hall, all_rects, strict=True)]
     spawns = []
     for rtype, k in (("living_room", 0), ("kitchen", 1)):
         rect, lay, f = layouts[rtype]
@@ -196,22 +196,9 @@ def generate_house(rooms: int, seed: int, *, name: str | None = None) -> dict:
     return gen.first_valid(lambda: _draw(n, int(seed), name, rng), name, f"house of {n} rooms for seed {seed}")
 
 
-def house_yaml(data: dict) -> str:
-    """The mapping as a scene file, one flow mapping per item, doors after the rooms."""
-    text = gen.scene_yaml({k: v for k, v in data.items() if k != "doors"})
-    doors = "doors:\n" + "".join(f"  - {{at: [{d['at'][0]!r}, {d['at'][1]!r}], width_m: {d['width_m']!r}}}\n"
-                                 for d in data["doors"])
-    return text.replace("furniture:\n", doors + "furniture:\n", 1)
-
-
-def write_house(rooms: int, seed: int, out) -> object:
+def write_house(rooms: int, seed: int, out):
     """``hitmem scenes generate house``: the house named after the file, written to ``out`` (a .yaml path)."""
-    from pathlib import Path
-
-    out = Path(out)
-    if out.suffix not in (".yaml", ".yml"):
-        raise SceneError(f"--out: '{out}' must be a .yaml file")
-    return write_atomic(out, house_yaml(generate_house(rooms, seed, name=out.stem)))
+    return gen.write_generated(out, lambda name: generate_house(rooms, seed, name=name))
 
 
-__all__ = ["generate_house", "house_yaml", "write_house", "HOUSE_PLAN", "MIN_ROOMS", "MAX_ROOMS"]
+__all__ = ["generate_house", "write_house", "HOUSE_PLAN", "MIN_ROOMS", "MAX_ROOMS"]

@@ -4,7 +4,8 @@ Two measurements, medians over repeats, nothing asserted, both with a pool worke
 (``worker_init``), as a worker of ``hitmem run`` has them:
 
 * ``pipeline``: the ego step pipeline as ``hitmem run`` has it: an action, the depth + segmentation pass (no RGB:
-  no one reads it), perception (default noise) and HitMem's memory update, per step, on one scene per category;
+  no one reads it), perception (default noise) and HitMem's memory update, per step, on one scene per category
+  and on an 8-room house of the house set (1,446 geoms against a room's 300-500);
   with the raw ``mujoco.Renderer`` three-pass fps of the same views (``bench_sim.py``'s definition) and the ratio.
   The ego walks a fixed loop (MoveAhead; RotateLeft after a MoveAhead that was blocked), so every scene sees
   varied views. Every action is a step, with its frame perceived and remembered, as in an episode.
@@ -43,7 +44,7 @@ from hitmem_cli.sim.actions import Action  # noqa: E402
 from hitmem_cli.sim.env import DynaEnv  # noqa: E402
 from hitmem_cli.vocabulary import CATEGORIES  # noqa: E402
 
-SCENES = ["kitchen_1", "living_room_1", "bedroom_1", "bathroom_1"]
+SCENES = ["kitchen_1", "living_room_1", "bedroom_1", "bathroom_1", "house_8r_0"]  # + an 8-room house (issue 20)
 SIZES = (50, 200, 1000, 5000)
 
 

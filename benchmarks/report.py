@@ -109,7 +109,17 @@ def explore_section(expl: dict) -> list[str]:
              "and the memory's recall of the objects the ego saw.", ""]
     lines += _table(["scene", "steps", "floor m2", "steps / m2", "floor mapped", "recall", "stop"],
                     [[s, str(r["exploration_steps"]), f"{r['floor_m2']:.1f}", f"{r['steps_per_m2']:.2f}",
-                      f"{r['coverage']:.3f}", f"{r['recall']:.2f}", r["stop"]] for s, r in expl["scenes"].items()])
+                      f"{r['coverage']:.3f}", f"{r['recall']:.2f}", r["stop"]] for s, r in expl["scenes"].items()
+                     if not (r.get("rooms") or 1) > 1])  # the house set: by room count, below
+    if "house_set_by_rooms" in expl:
+        lines += ["", "The generated house set (`scenes/houses/house_<N>r_<seed>`), per room count: medians over its "
+                  "houses, the budget `bench.protocol` gives them (200 eta), the lowest recall.", ""]
+        lines += _table(["rooms", "houses", "floor m2", "budget", "steps (max)", "recall (lowest)",
+                         "all finished and returned"],
+                        [[str(n), str(r["scenes"]), f"{r['floor_m2']:.1f}", f"{r['budget']:g}",
+                          f"{r['steps']:g} ({r['max_steps']})", f"{r['recall']:.2f}",
+                          "yes" if r["all_returned"] and r["all_finished"] else "no"]
+                         for n, r in expl["house_set_by_rooms"].items()])
     if "rooms_median_steps" in expl:
         lines += ["", f"- one-room scenes: median {expl['rooms_median_steps']:g} steps, "
                   f"{expl['rooms_median_steps_per_m2']:.2f} steps per m2, lowest recall {expl['rooms_min_recall']:.2f}"]

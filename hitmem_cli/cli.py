@@ -206,8 +206,9 @@ def tasks_draft(scene: SceneArg,
                 out: Annotated[Path, typer.Option(help="folder: the tasks go to OUT/<scene>/")] = Path("tasks-draft"),
                 seed: Annotated[int, typer.Option(min=0, help="drafting seed (same seed, same files)")] = 0,
                 n: Annotated[int, typer.Option("--n", min=1, max=20, help="tasks to draft")] = 5,
-                version: Annotated[int, typer.Option(help="benchmark_version: 3 (Dyna v2's properties) or 1 "
-                                                          "(drafted as v1 was)")] = 3):
+                version: Annotated[int, typer.Option(help="benchmark_version: 3 (Dyna v2's properties), 4 (v2's "
+                                                          "with step budgets scaled with the house: the house "
+                                                          "set) or 1 (drafted as v1 was)")] = 3):
     """Draft a Dyna task set for a scene (yours too: --scenes DIR): patterns of 3-5 sub-goals, the human's
     displacements, the expert; each task composed, replayed and checked. Then run `hitmem tasks probe` on them."""
     from .bench.draft import draft_scene
@@ -480,6 +481,8 @@ def explore(scene: SceneArg,
             noise: Annotated[str, typer.Option(help="perception noise: none or default")] = "default",
             out: Annotated[Path | None, typer.Option(help="folder for map.png")] = None,
             seed: Annotated[int, typer.Option(help="perception noise seed")] = 0,
+            budget: Annotated[int | None, typer.Option(help="exploration step cap (default: 200, x eta in a "
+                                                            "house: the house set's budget)")] = None,
             as_json: Annotated[bool, typer.Option("--json", help="print the report as JSON")] = False):
     """Pre-explore a scene, build HitMem's memory from the frames, report its quality against ground truth."""
     from .explore_cmd import explore as run_explore
@@ -487,7 +490,7 @@ def explore(scene: SceneArg,
 
     if out is not None:
         check_out_dir(out)
-    report = run_explore(scene, noise=noise, out=out, seed=seed)
+    report = run_explore(scene, noise=noise, out=out, seed=seed, budget=budget)
     if as_json:
         typer.echo(json.dumps(report))
         return

@@ -15,9 +15,13 @@ import numpy as np
 from .images import save_png
 
 
-def explore(scene: str, *, noise: str = "default", out: Path | None = None, seed: int = 0) -> dict:
-    """Run pre-exploration on ``scene`` with a memory built from its frames; returns the report."""
+def explore(scene: str, *, noise: str = "default", out: Path | None = None, seed: int = 0,
+            budget: int | None = None) -> dict:
+    """Run pre-exploration on ``scene`` with a memory built from its frames; returns the report. ``budget``: the
+    exploration's step cap; None: the house set's rule (``bench.protocol.scene_budgets``: 200 steps for a room,
+    200 eta for a house)."""
     from .bench.memory_quality import evaluate, seen_objects
+    from .bench.protocol import scene_budgets
     from .errors import HitmemError
     from .explore import FrontierExplorer
     from .memory import HierarchicalMemory, MemoryConfig
@@ -26,6 +30,8 @@ def explore(scene: str, *, noise: str = "default", out: Path | None = None, seed
 
     if noise not in ("default", "none"):
         raise HitmemError(f"--noise: '{noise}' must be none or default")
+    if budget is not None and budget < 1:
+        raise HitmemError(f"--budget: {budget} must be at least 1")
     encoder = get_encoder()
     observer = Observer(NoiseConfig.none() if noise == "none" else NoiseConfig.default(), encoder=encoder,
                         rng=np.random.default_rng(seed))
@@ -44,14 +50,16 @@ def explore(scene: str, *, noise: str = "default", out: Path | None = None, seed
             perceive_ms.append(1e3 * (time.perf_counter() - t))
             update_ms.append(memory.update(percept).ms)
 
-        result = FrontierExplorer().run(env, on_frame=on_frame)
+        if budget is None:
+            budget = scene_budgets(env.scene).explore_steps
+        result = FrontierExplorer(max_steps=budget).run(env, on_frame=on_frame)
         grid = env.scene.grid
         reachable = [grid.center(*c) for c in grid.reachable(spawn)]
         quality = evaluate(memory, env, seen)
         floor_m2 = len(reachable) * grid.step_m ** 2  # the floor the ego can stand on
         report = {
             "scene": env.scene.name, "noise": noise, "seed": seed,
-            "exploration_steps": result.steps, "floor_m2": round(floor_m2, 2),
+            "budget": budget, "exploration_steps": result.steps, "floor_m2": round(floor_m2, 2),
             "steps_per_m2": round(result.steps / floor_m2, 3) if floor_m2 else None,
             "returned": result.returned, "stop": result.stop_reason,
             "coverage": round(result.coverage(reachable), 4), **quality.to_json(),

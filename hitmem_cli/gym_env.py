@@ -2,7 +2,8 @@
 
 ``DynaGymEnv(tasks="smoke")`` cycles through the selected tasks (or ``reset(options={"task": id})`` picks one). An
 episode is a :class:`~hitmem_cli.bench.episode.Episode`: the external agent's script fires at its triggers, the
-ego has 500 steps, and the verdict is ground truth.
+ego has the task's step limit (500; scaled with the house from benchmark version 4 on, ``bench.protocol``;
+``max_steps`` overrides it), and the verdict is ground truth.
 
 - Observation (``spaces.Dict``): ``rgb`` (H, W, 3) uint8, ``depth`` (H, W) float32 metres (0 = no hit),
   ``semantic`` (H, W) int32 category index per pixel (into :data:`LABELS`, -1 background: a detector's output,
@@ -22,7 +23,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from .bench.episode import MAX_EGO_STEPS, Episode, goal_status
+from .bench.episode import Episode, goal_status
 from .sim.actions import Action
 from .vocabulary import CATEGORIES
 
@@ -38,7 +39,7 @@ class DynaGymEnv(gym.Env):
     metadata = {"render_modes": ["rgb_array"]}
 
     def __init__(self, tasks: str = "smoke", *, level: str = "clear", size: int = 400,
-                 max_steps: int = MAX_EGO_STEPS, render_mode: str | None = None):
+                 max_steps: int | None = None, render_mode: str | None = None):
         from .bench.runner import load_tasks
 
         self.tasks = load_tasks(tasks)

@@ -57,7 +57,7 @@ def check_task_file(path: Path, scenes: dict) -> None:
     task = load_task_file(path)
     if task.scene not in scenes:
         try:
-            scenes[task.scene] = DynaEnv(load_scene(task.scene), render_rgb=False)
+            scenes[task.scene] = DynaEnv(load_scene(task.scene), render_rgb=False, frames=False)  # reads no frame
         except HitmemError as e:
             raise TaskError(f"{path}: scene: {e}") from None
     env = scenes[task.scene]

@@ -127,6 +127,13 @@ def test_runner_resume_drops_torn_line_and_keeps_key_order(tmp_path, smoke):
     assert json.loads((out / "config.json").read_text())["seeds"] == 3
     with pytest.raises(HitmemError, match="exists"):
         run_all("expert", tasks, out, seeds=2, progress=lambda s: None)
+    # more tasks extend the run too (a suite's room part first, its houses later); fewer are refused
+    said = []
+    rows4, _ = run_all("expert", [*tasks, smoke["smoke_bedroom"]], out, seeds=3, resume=True, progress=said.append)
+    assert any("6 of 9" in s for s in said) and len(rows4) == 9
+    assert [_comparable(r) for r in rows4 if r["task"] != "smoke_bedroom"] == [_comparable(r) for r in rows3]
+    with pytest.raises(HitmemError, match="config.json: tasks"):
+        run_all("expert", tasks[:1], out, seeds=3, resume=True, progress=lambda s: None)
 
 
 def test_runner_two_workers_give_the_same_rows(tmp_path, smoke):

@@ -70,7 +70,7 @@ def test_demo_moves_an_object(capsys, tmp_path):
 
 
 def test_validate_all_shipped_scenes(capsys):
-    assert "all 26 files valid" in _ok(capsys, "validate", "scenes")  # 15 rooms, 3 houses, 8 generated rooms
+    assert "all 41 files valid" in _ok(capsys, "validate", "scenes")  # 15 rooms, 3 + 15 houses, 8 generated rooms
 
 
 def test_validate_opens_every_openable(capsys):

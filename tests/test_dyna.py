@@ -45,7 +45,7 @@ def test_displacement_kinds_and_triggers_are_mixed():
 def test_smoke_and_house_tasks():
     smoke = {load_task_file(p).category for p in task_files(TASK_ROOT / "smoke").values()}
     assert smoke == {"kitchen", "living_room", "bedroom", "bathroom"}
-    houses = [load_task_file(p) for p in task_files(TASK_ROOT / "houses").values()]
+    houses = [load_task_file(p) for p in task_files(TASK_ROOT / "houses_v1").values()]
     assert {t.scene for t in houses} == {"house_2", "house_3", "house_4"}
     assert all(any(d.kind == "other_room" for d in t.external_agent) for t in houses)
 
@@ -69,7 +69,7 @@ def test_other_room_displacements_change_room(envs):
     from hitmem_cli.bench.episode import Episode
     from hitmem_cli.sim.env import DynaEnv
 
-    for p in task_files(TASK_ROOT / "houses").values():
+    for p in task_files(TASK_ROOT / "houses_v1").values():
         t = load_task_file(p)
         d = next(d for d in t.external_agent if d.kind == "other_room" and d.trigger.before_start)
         env = envs.get(t.scene) or envs.setdefault(t.scene, DynaEnv(t.scene, render_rgb=False))
@@ -97,3 +97,22 @@ def test_tasks_list_json_shows_the_benchmark(capsys):
     rows = [json.loads(x) for x in capsys.readouterr().out.splitlines()]
     assert e.value.code == 0 and len(rows) == 72 and len({r["scene"] for r in rows}) == 15
     assert all(r["levels"] == ["clear", "medium", "vague"] and r["displacements"] for r in rows)
+
+
+@pytest.mark.parametrize("task_id", ["house_8r_0_v4_t1", "kitchen_2_v3_t3"])
+def test_a_blind_replay_is_the_replay_with_frames(task_id):
+    """``DynaEnv(frames=False)``, which ``hitmem validate`` and the replay test above use, renders only the
+    segmentation of the ego's object actions; the expert's run is the same as with every frame rendered."""
+    from hitmem_cli.bench.expert import replay_expert
+    from hitmem_cli.sim.env import DynaEnv
+
+    task = load_task_file(ALL[task_id])
+    runs = []
+    for frames in (True, False):
+        with DynaEnv(task.scene, render_rgb=False, frames=frames) as env:
+            r = replay_expert(env, task)
+            runs.append((r.success, r.steps, r.goal_met, [(b["object"], b["ok"], b["dest"]) for b in r.bursts],
+                         sorted(env.world.position(o).round(4).tolist() for o in task.targets.values())))
+            obs = env.last_observation
+            assert (obs.depth > 0).any() == frames and (obs.seg >= 0).any() == frames
+    assert runs[0] == runs[1] and runs[0][0]

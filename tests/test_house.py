@@ -3,6 +3,7 @@ deterministic, valid as ``hitmem validate`` checks (every room reachable through
 
 from __future__ import annotations
 
+import re
 from collections import Counter
 
 import pytest
@@ -14,7 +15,7 @@ from hitmem_cli.sim.generate import MIN_CARRIERS, scene_yaml
 from hitmem_cli.sim.house import HOUSE_PLAN, _keep_out, generate_house
 from hitmem_cli.sim.navigation import Rect
 from hitmem_cli.sim.scene import build_scene, footprint, room_at
-from hitmem_cli.sim.spec import load_scene_file, parse_scene
+from hitmem_cli.sim.spec import load_scene_file, parse_scene, scene_files
 from hitmem_cli.vocabulary import CATEGORIES
 
 
@@ -70,6 +71,14 @@ def test_the_command_writes_a_house_named_after_the_file(tmp_path, capsys):
     assert spec.name == "my_house" and spec.category == "house" and len(spec.rooms) == 2 and len(spec.doors) == 1
     assert "hitmem scenes generate house --rooms 2 --seed 3" in spec.description
     assert out.read_text() == scene_yaml(generate_house(2, 3, name="my_house"))
+
+
+@pytest.mark.parametrize("name", ["house_2r_1", "house_6r_0"])
+def test_the_committed_house_set_is_what_the_generator_writes(name):
+    """scenes/houses/house_<N>r_<seed>.yaml is ``hitmem scenes generate house --rooms N --seed S`` (same seed, same
+    file); two of the fifteen, the 6-room one because a larger house redraws more."""
+    n, seed = (int(x) for x in re.fullmatch(r"house_(\d+)r_(\d+)", name).groups())
+    assert scene_files()[name].read_text() == scene_yaml(generate_house(n, seed, name=name))
 
 
 @pytest.mark.parametrize("argv, match", [

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import mujoco
 import numpy as np
 import pytest
@@ -18,6 +20,9 @@ def test_benchmark_scene_set_is_complete():
         ks = (1, 2, 3, 4, 5, 6) if cat == "bathroom" else (1, 2, 3)
         assert [f"{cat}_{k}" for k in ks] == [s for s in ROOMS if s.rsplit("_", 1)[0] == cat]
     assert {"house_2", "house_3", "house_4"} <= set(SCENES)
+    # the generated house set (issue 20): 3 houses of each room count, as hitmem scenes generate house writes them
+    assert [s for s in SCENES if re.fullmatch(r"house_\d+r_\d+", s)] == sorted(
+        f"house_{n}r_{k}" for n in (2, 3, 4, 6, 8) for k in range(3))
 
 
 @pytest.fixture(scope="module", params=SCENES)
@@ -30,8 +35,9 @@ def scene(request):
 def test_scene_has_enough_carriers_and_objects(scene):
     carriers = scene.catalog.of_role("carrier")
     carried = scene.catalog.of_role("carried")
-    if scene.spec.category == "house":
-        assert len(scene.spec.rooms) == int(scene.name.split("_")[1])
+    if scene.spec.category == "house":  # house_N (hand-made), house_<N>r_<seed> (generated): N rooms and a corridor
+        rooms = [r for r in scene.spec.rooms if r.type != "corridor"]
+        assert len(rooms) == int(re.match(r"house_(\d+)", scene.name).group(1))
         assert len(scene.spec.doors) >= len(scene.spec.rooms) - 1
     else:
         assert len(carriers) >= 8 and len(carried) >= 12

@@ -45,8 +45,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..bench.episode import MAX_EGO_STEPS, Episode, EpisodeResult, Stopwatch
+from ..bench.episode import Episode, EpisodeResult, Stopwatch
 from ..bench.progress import phase
+from ..bench.protocol import budgets
 from ..bench.spec import TaskSpec
 from ..explore import EgoMap, FrontierExplorer, step_field
 from ..methods.base import MemoryMethod
@@ -81,7 +82,8 @@ class ControllerConfig:
     inside from close by, bathroom_4_v3_t2; a table top what is under it, from 1.3 m: living_room_2_v3_t5); a
     container the memory names that perception does not show from here is looked for from the first (a fridge
     right in front fills more than half the frame, and masks that large are dropped: kitchen_3_v3_t3).
-    explore_max_steps: the pre-exploration budget. tall_m: carriers taller than this get a second look at another
+    explore_max_steps: the pre-exploration budget; None: the task's (``bench.protocol.budgets``: 200 steps, scaled
+    with the house from benchmark version 4 on). tall_m: carriers taller than this get a second look at another
     camera tilt, as every remembered object's place does (a second frame for a small thing perception missed).
     open_to_search: open the containers that open at a visited place (any candidate kind). max_open: at most this
     many containers opened per visit (nearest first, the candidate itself first). step_back: when an opened
@@ -98,7 +100,7 @@ class ControllerConfig:
     verify_radius_m: float = 0.5
     max_view_tries: int = 4
     other_side_m: float = 0.75
-    explore_max_steps: int = 200
+    explore_max_steps: int | None = None
     tall_m: float = 0.9
     open_to_search: bool = True
     max_open: int = 2
@@ -119,7 +121,7 @@ class _Records:
 
 
 class StepLimit(Exception):
-    """The 500-step budget is spent."""
+    """The step limit (500, or the house's from benchmark version 4 on) is spent."""
 
 
 class Controller:
@@ -127,12 +129,14 @@ class Controller:
 
     def __init__(self, env, task: TaskSpec, method: MemoryMethod, planner, *, seed: int = 0, level: str = "clear",
                  noise: NoiseConfig | None = None, config: ControllerConfig = ControllerConfig(),  # noqa: B008
-                 cache: ExplorationCache | None = None, max_steps: int = MAX_EGO_STEPS, tracer=None):
+                 cache: ExplorationCache | None = None, max_steps: int | None = None, tracer=None):
         self.env, self.task, self.method, self.planner = env, task, method, planner
         self.seed, self.level, self.cfg = seed, level, config
         self.noise = noise if noise is not None else NoiseConfig.default()
         self.cache = cache
-        self.max_steps = max_steps
+        limits = budgets(task, env.scene)
+        self.max_steps = limits.max_steps if max_steps is None else max_steps
+        self.explore_budget = limits.explore_steps if config.explore_max_steps is None else config.explore_max_steps
         self.tracer = tracer
         self.encoder = get_encoder()
         self.rec = _Records()
@@ -191,7 +195,7 @@ class Controller:
         """Run (or replay from the cache) the pre-exploration; returns its ego steps."""
         key = None
         if self.cache is not None:
-            key = self.cache.key(self.env, self.task, self.seed, self.noise, self.cfg.explore_max_steps)
+            key = self.cache.key(self.env, self.task, self.seed, self.noise, self.explore_budget)
             hit = self.cache.get(key)
             if hit is not None:
                 steps, percepts, ego_map = hit
@@ -209,7 +213,7 @@ class Controller:
             self.method.observe(p, "explore")
             self._trace("on_frame", obs, p, "explore", None)
 
-        result = FrontierExplorer(max_steps=self.cfg.explore_max_steps).run(self.env, on_frame=on_frame)
+        result = FrontierExplorer(max_steps=self.explore_budget).run(self.env, on_frame=on_frame)
         self.ego_map = result.ego_map
         if self.cache is not None:  # the cache keeps its own copy: this map keeps growing in this episode
             self.cache.put(key, result.steps, percepts, result.ego_map, returned=result.returned)

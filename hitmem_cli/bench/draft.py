@@ -5,7 +5,7 @@ What it writes:
 * ``tasks/dyna/<scene>/<scene>_t1..t5.yaml`` for the 12 room scenes (60 long-term tasks), each pulling the shared
   fields (benchmark_version, scene, category) from ``tasks/dyna/<scene>/_common.yaml`` with ``include:``;
 * ``tasks/smoke/smoke_<category>.yaml``: four short tasks (two sub-goals, one before_start displacement) for CI;
-* ``tasks/houses/house_<n>_t1..t2.yaml``: two tasks per multi-room house with an ``other_room`` displacement.
+* ``tasks/houses_v1/house_<n>_t1..t2.yaml``: two tasks per multi-room house with an ``other_room`` displacement.
 
 How: for every task slot a (displacement kind, trigger) pair is planned so that kinds (other_carrier,
 near_original, closed_receptacle, moved_receptacle) and triggers (mostly before_start, about a third after_subgoal,
@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import time
 import zlib
@@ -50,7 +51,8 @@ from ..sim.env import DynaEnv
 from ..vocabulary import CATEGORIES, can_place
 from .episode import Episode
 from .expert import LOOKS, ExpertError, compose_expert, replay_expert
-from .spec import DYNA_V2, TASK_ROOT, TaskError, check_against_scene, load_task_file, parse_task
+from .protocol import scale_factor
+from .spec import DYNA_HOUSES, DYNA_V2, TASK_ROOT, TaskError, check_against_scene, load_task_file, parse_task
 
 SEED = 20240917
 TASKS = TASK_ROOT
@@ -235,11 +237,15 @@ def _fix_case(s: str) -> str:
 class SceneInfo:
     """Ground-truth facts the drafting needs: categories, rooms, initial parents and positions, names."""
 
-    def __init__(self, env: DynaEnv):
+    def __init__(self, env: DynaEnv, *, house_wide: bool = False):
         self.env = env
         sc = env.scene
         self.scene, self.cat, self.grid = sc, sc.catalog, sc.grid
         self.house = sc.spec.category == "house"
+        # a name must be unique in its room (v1-v3 houses: "the drawer in the bedroom") or, house_wide (the house
+        # set, version 4), in the house: no method here grounds a room phrase (the rule planner drops it), and a
+        # generated house has up to four bedrooms with the same furniture, so only a house-wide name is one object
+        self.room_scope = self.house and not house_wide
         env.reset()
         w = env.world
         self.ids = [e.id for e in self.cat.entries.values() if e.role in ("carrier", "carried")]
@@ -291,9 +297,10 @@ class SceneInfo:
         return bool(self.cat[oid].surfaces)
 
     def same_scope(self, oid: str) -> list[str]:
-        """Objects of the same category in the naming scope (the scene; the room in a house)."""
+        """Objects of the same category in the naming scope (the scene; the room in a v1-v3 house)."""
         c = self.category(oid)
-        return [o for o in self.ids if self.category(o) == c and (not self.house or self.room[o] == self.room[oid])]
+        return [o for o in self.ids
+                if self.category(o) == c and (not self.room_scope or self.room[o] == self.room[oid])]
 
     def unique(self, oid: str) -> bool:
         return len(self.same_scope(oid)) == 1
@@ -325,7 +332,7 @@ class SceneInfo:
     def _unique_any(self, oid: str) -> bool:
         c = self.category(oid)
         return sum(1 for a in self.anchors if self.category(a) == c
-                   and (not self.house or self.room[a] == self.room[oid])) == 1
+                   and (not self.room_scope or self.room[a] == self.room[oid])) == 1
 
     def nameable(self, oid: str) -> bool:
         if self.unique(oid):
@@ -1133,7 +1140,7 @@ def gen_house(house: str) -> list[Row]:
     info = SceneInfo(env)
     memory = {"objects": Counter(), "tasks": set()}
     drafters = [Drafter(info, rng, memory=memory), Drafter(info, rng, dupes=True, memory=memory)]
-    out_dir = TASKS / "houses"
+    out_dir = TASKS / "houses_v1"
     out_dir.mkdir(parents=True, exist_ok=True)
     rows = []
     # t1: the human carries a target to another room before the ego starts; t2: the same, and later it carries
@@ -1234,18 +1241,22 @@ def draft_scene(scene: str, out: Path, *, seed: int = 0, n: int = 5, version: in
     """``hitmem tasks draft``: ``n`` tasks for ``scene`` (a name on the scene path, or a scene file) written to
     OUT/<scene>/ (``_common.yaml`` and ``<scene>_v3_t1..tn.yaml``; version 1: ``<scene>_t1..``), drawn from
     ``seed`` (same seed, same files). ``version``: the benchmark_version written, DYNA_V2 (3: Dyna v2's
-    properties; 2 is the generalization set's) or 1 (drafted as v1 was).
+    properties; 2 is the generalization set's), DYNA_HOUSES (4: v2's properties with the step budgets scaled
+    with the floor, ``bench.protocol``, and the expert's path allowed to grow as much) or 1 (drafted as v1 was).
     Dyna v2 asks for 3-5 sub-goals, longer tasks, near_original to other furniture within 1.5 m, every picked
     target perceivable, and every other task's move out of sight of the old place; version 1 drafts as benchmark
     v1 did. Each task is composed, replayed and checked as ``hitmem validate`` checks it. Returns the files."""
     from ..errors import HitmemError
 
-    if version not in (1, DYNA_V2):
-        raise HitmemError(f"--version: {version} is not a Dyna version (1, or {DYNA_V2} for Dyna v2; 2 is the "
-                          "generalization set's)")
+    if version not in (1, DYNA_V2, DYNA_HOUSES):
+        raise HitmemError(f"--version: {version} is not a Dyna version (1, {DYNA_V2} for Dyna v2 or {DYNA_HOUSES} "
+                          "for the house set; 2 is the generalization set's)")
     env = DynaEnv(scene, render_rgb=False)
-    info = SceneInfo(env)
+    info = SceneInfo(env, house_wide=version >= DYNA_HOUSES)
     name = env.scene.name
+    steps_range = ROOM_STEPS if version < DYNA_V2 else V2_STEPS
+    if version >= DYNA_HOUSES:  # the step limit grows with the floor (bench.protocol): so may the expert's path
+        steps_range = (V2_STEPS[0], math.ceil(V2_STEPS[1] * scale_factor(env.scene)))
     rng = np.random.default_rng([seed, zlib.crc32(name.encode())])
     memory = {"objects": Counter(), "tasks": set()}
     drafters = [Drafter(info, rng, memory=memory, version=version),
@@ -1266,7 +1277,7 @@ def draft_scene(scene: str, out: Path, *, seed: int = 0, n: int = 5, version: in
             progress(f"... drafting {tid} ({kind} @ {trig})")
             try:
                 data, draft, tries = draw_slot(env, info, drafters, tid, kind, trig, common=True, accept=accept,
-                                               steps_range=V2_STEPS if version >= DYNA_V2 else ROOM_STEPS)
+                                               steps_range=steps_range)
             except RuntimeError as e:
                 raise HitmemError(f"{scene}: {e} (tried every kind and trigger; a scene with more carriers and "
                                   "objects, or another --seed, may do)") from None

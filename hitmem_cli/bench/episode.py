@@ -23,9 +23,10 @@ import numpy as np
 
 from ..sim.actions import Action
 from ..sim.env import DynaEnv, Observation
+from .protocol import STEP_LIMIT, budgets
 from .spec import GoalCondition, TaskSpec
 
-MAX_EGO_STEPS = 500
+MAX_EGO_STEPS = STEP_LIMIT  # the paper's limit; version 4 scales it with the house (protocol.budgets)
 SEEN_PX = 50
 
 
@@ -59,7 +60,7 @@ class EpisodeResult:
     method: str
     seed: int
     instruction_level: str
-    rooms: int = 1  # rooms in the scene (the scalability study groups by it)
+    rooms: int = 1  # rooms in the scene, a corridor not counted (the scalability study groups by it)
     success: bool = False
     goal_met: int = 0
     goal_total: int = 0
@@ -112,8 +113,10 @@ def spl(success: bool, expert_steps: int, steps: int) -> float:
 class Episode:
     """Runs one task in an environment; the ego's controller calls :meth:`step` and :meth:`subgoal_done`."""
 
-    def __init__(self, env: DynaEnv, task: TaskSpec, *, max_steps: int = MAX_EGO_STEPS, start: bool = True,
+    def __init__(self, env: DynaEnv, task: TaskSpec, *, max_steps: int | None = None, start: bool = True,
                  on_frame: Callable[[Observation], None] | None = None):
+        if max_steps is None:  # the task's limit: 500, or scaled with the house from version 4 on
+            max_steps = budgets(task, env.scene).max_steps
         self.env, self.task, self.max_steps, self.on_frame = env, task, max_steps, on_frame
         opts = {}
         for agent in ("ego", "human"):
@@ -215,7 +218,8 @@ class Episode:
         expert = self.task.expert_steps or 0
         return EpisodeResult(
             task=self.task.id, scene=self.task.scene, category=self.task.category, method=method, seed=seed,
-            instruction_level=level, rooms=len(self.env.scene.spec.rooms), success=success,
+            instruction_level=level, rooms=sum(r.type != "corridor" for r in self.env.scene.spec.rooms),
+            success=success,
             goal_met=int(sum(status)), goal_total=len(status),
             steps=steps, exploration_steps=exploration_steps, expert_steps=expert,
             spl=round(spl(success, expert, steps), 6),

@@ -168,8 +168,8 @@ def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels
     """Run every (task, seed, level) episode of ``method``; returns the rows written to ``out/episodes.jsonl``
     (in key order, whatever the number of workers) and the SR / SPL / GCR table written to ``out/table.md``.
     ``options`` go to the method's episode function (planner, params, noise). ``resume`` keeps the rows already
-    in ``out`` (the run's config must be the same, but for a larger ``seeds``, which extends the run) and runs
-    only the missing episodes. ``record``: a folder for
+    in ``out`` (the run's config must be the same, but for a larger ``seeds`` or more tasks, which extend the run)
+    and runs only the missing episodes. ``record``: a folder for
     each episode's video and trace (``hitmem_cli.inspect``; memory methods only); it is an episode option that is
     not part of the run's config, so a run resumes with or without it, and it changes no row field but wall times."""
     method_episode(method)
@@ -186,9 +186,9 @@ def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels
     done: dict[tuple, dict] = {}
     if path.exists() and resume:
         old = read_config(out)
-        # more seeds than the run there had extend it: a (task, seed, level) episode does not depend on the count
-        diff = [k for k in config if old.get(k) != config[k]
-                and not (k == "seeds" and isinstance(old.get(k), int) and config[k] > old[k])]
+        # more seeds or more tasks than the run there had extend it: a (task, seed, level) episode depends on
+        # neither the seed count nor the other tasks (their benchmark versions come with them)
+        diff = [k for k in config if old.get(k) != config[k] and not _extends(k, old.get(k), config[k])]
         if diff:
             raise HitmemError(f"{out}/config.json: {diff[0]}: the run there was made with "
                               f"{old.get(diff[0])!r}, this one asks for {config[diff[0]]!r}; "
@@ -206,6 +206,15 @@ def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels
                             "with --resume", where=path) from None
     _, _, table = write_summary(rows, out)
     return rows, table
+
+
+def _extends(key: str, old, new) -> bool:
+    """Whether a resumed run's ``key`` only adds to the old run's: more seeds, or tasks (and their versions)."""
+    if key == "seeds":
+        return isinstance(old, int) and new > old
+    if key in ("tasks", "benchmark_version"):
+        return isinstance(old, list) and set(old) <= set(new)
+    return False
 
 
 def read_config(out: Path) -> dict:

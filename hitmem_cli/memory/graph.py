@@ -89,6 +89,7 @@ class MemoryConfig:
     support: SupportParams = field(default_factory=SupportParams)  # weights 0.35/0.35/0.2/0.1 and constants
     lambda_base: float = 0.1  # paper: baseline decay rate per tick for carried objects (0 disables decay)
     eta_ref_area_m2: float = decay.ETA_REF_AREA_M2  # eta = max(1, area / this)
+    scale_decay: bool = True  # paper: lambda = lambda_base / eta(S); False: eta = 1 (Fig. 5's fixed rates)
     scene_area_m2: float | None = None  # fix the mapped area (ablations, tests); None = measure it
     sigma_fwd: float = 0.6  # paper: forward ICP score threshold (>=)
     sigma_bwd: float = 0.3  # paper: backward ICP score threshold (<=)
@@ -655,6 +656,8 @@ class HierarchicalMemory:
         return self._area_cache
 
     def eta(self) -> float:
+        if not self.config.scale_decay:
+            return 1.0
         return decay.eta(self.mapped_area_m2(), self.config.eta_ref_area_m2)
 
     def carried_rate(self) -> float:

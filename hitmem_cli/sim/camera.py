@@ -99,6 +99,7 @@ class Renderer:
         self._rgb = np.empty((height, width, 3), np.uint8)
         self._ids = np.empty((height, width, 3), np.uint8)
         self._zbuf = np.empty((height, width), np.float32)
+        self._blank: tuple[np.ndarray, np.ndarray] | None = None
         near = model.vis.map.znear * model.stat.extent
         far = model.vis.map.zfar * model.stat.extent
         # reversed-Z perspective coefficients, in float32 as OpenGL computes them
@@ -148,6 +149,17 @@ class Renderer:
                 out_ids = self._decode_ids(seg_map)
         rot = data.cam_xmat[self.cam_id].reshape(3, 3).copy()
         return CameraView(out_rgb, out_depth, out_ids, self.K, data.cam_xpos[self.cam_id].copy(), rot)
+
+    def blank(self, data: mujoco.MjData) -> CameraView:
+        """The camera's pose with an empty frame (depth 0, segment -1) and nothing rendered: for blind checks."""
+        if self._blank is None:  # shared by every blank view: read-only
+            self._blank = (np.zeros((self.height, self.width), np.float32),
+                           np.full((self.height, self.width), -1, np.int32))
+            for a in self._blank:
+                a.flags.writeable = False
+        depth, ids = self._blank
+        rot = data.cam_xmat[self.cam_id].reshape(3, 3).copy()
+        return CameraView(None, depth, ids, self.K, data.cam_xpos[self.cam_id].copy(), rot)
 
     def _decode_ids(self, seg_map: np.ndarray | None) -> np.ndarray:
         # the id colour is segid + 1 in 24 bits, low byte first: read only the bytes that can be non-zero

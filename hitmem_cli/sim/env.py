@@ -59,13 +59,17 @@ class DynaEnv:
     """Reset/step environment over one scene (by name, path or a built Scene)."""
 
     def __init__(self, scene: str | Scene, *, width: int = 400, height: int = 400, fov_deg: float = 90.0,
-                 render_rgb: bool = True, shadows: bool = False):
+                 render_rgb: bool = True, shadows: bool = False, frames: bool = True):
+        """``frames=False``: a blind environment for ground-truth checks that read no image (replaying an expert
+        to its goal and step count, ``hitmem validate``): every observation has the pose and an empty frame
+        (depth 0, no segment), and only the ego's object actions render the segmentation they need to decide
+        what it can act on (the same frame: nothing moves between a tick and the next action)."""
         self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
         self.world = World(self.scene)
         model = self.world.model
         model.cam_fovy[model.camera(EGO_CAMERA).id] = fov_deg
         self.rules = Rules(self.world)
-        self.render_rgb = render_rgb
+        self.render_rgb, self.frames = render_rgb, frames
         self._renderer = Renderer(model, width=width, height=height, camera=EGO_CAMERA, shadows=shadows)
         self._labels = tuple(e.category for e in (self.scene.catalog[i] for i in self.scene.catalog.ids))
         self.log = StepLog()
@@ -236,7 +240,9 @@ class DynaEnv:
         return pts[0] if pts else None
 
     def _interact(self, action: Action, privileged: bool) -> ActionResult:
-        seg = self._last.seg if (self._last is not None and action.agent == "ego") else None
+        seg = None
+        if self._last is not None and action.agent == "ego":  # what the ego sees decides what it can act on
+            seg = self._last.seg if self.frames else self.peek_seg()  # blind: render that frame's segments now
         target, why = self.rules.resolve(action, seg, receptacle=action.name == "PutObject", privileged=privileged)
         if target is None:
             return fail(why)
@@ -256,7 +262,10 @@ class DynaEnv:
         return self._observe(action.name, result)
 
     def _observe(self, name: str, result: ActionResult) -> Observation:
-        view = self._renderer.render(self.world.data, rgb=self.render_rgb, seg_map=self.scene.catalog.geom_object)
+        if self.frames:
+            view = self._renderer.render(self.world.data, rgb=self.render_rgb, seg_map=self.scene.catalog.geom_object)
+        else:
+            view = self._renderer.blank(self.world.data)
         seg = view.geom_ids  # object indices: seg_map folded them in
         st = self.world.agents["ego"]
         x, y = self.scene.grid.center(*st.cell)

@@ -591,16 +591,29 @@ def check_seed(seed, where: str) -> None:
         raise SceneError(f"{where}: --seed: must be a non-negative integer, got {seed!r}")
 
 
+def settles(scene) -> bool:
+    """Whether every carried object still rests where the scene puts it once physics has settled the world, upright
+    (tilted under 20 degrees): a spatula stood in a pot can tip out onto the stove under it (house_8r_1's first
+    draw did)."""
+    from .world import World
+
+    world = World(scene)
+    return all(world.support_of(o) == (p, scene.parent_surface[o]) and world._tilt_deg(o) < 20.0
+               for o, p in scene.parents.items())
+
+
 def first_valid(draw: Callable[[], dict | None], name: str, what: str) -> dict:
-    """The first of up to MAX_DRAWS draws (``draw()``: a scene mapping or None) that ``build_scene`` accepts: the
-    geometry and reachability checks ``hitmem validate`` runs."""
+    """The first of up to MAX_DRAWS draws (``draw()``: a scene mapping or None) that ``build_scene`` accepts (the
+    geometry and reachability checks ``hitmem validate`` runs) and that :func:`settles`."""
     for _ in range(MAX_DRAWS):
         data = draw()
         if data is None:
             continue
         try:
-            build_scene(parse_scene(data, f"<generated {name}>"))
+            scene = build_scene(parse_scene(data, f"<generated {name}>"))
         except SceneError:
+            continue
+        if not settles(scene):
             continue
         return data
     raise RuntimeError(f"no valid {what} in {MAX_DRAWS} draws")  # a generator bug

@@ -115,6 +115,11 @@ class Scene:
     def to_xml(self) -> str:
         return self.mjspec.to_xml()
 
+    def floor_m2(self) -> float:
+        """The floor the ego can stand on: grid points reachable from ego_spawn, 0.25 m x 0.25 m each."""
+        grid = self.grid
+        return len(grid.reachable(grid.cell_of(*self.spec.ego_spawn[:2]))) * grid.step_m ** 2
+
 
 # ---- geometry helpers -------------------------------------------------------------------------------------------
 

@@ -1,0 +1,106 @@
+name: house_3r_0
+category: house
+description: "Generated house of 3 rooms, 89 m2 (hitmem scenes generate house --rooms 3 --seed 0): living room 6.25 x 4.5 m, kitchen 4.75 x 5 m, bedroom 4.75 x 4.75 m; along a 9.5 x 1.5 m corridor, one door each."
+rooms:
+  - {name: living_room, type: living_room, min: [0.0, 0.0], max: [6.25, 4.5]}
+  - {name: kitchen, type: kitchen, min: [0.0, 6.0], max: [4.75, 11.0]}
+  - {name: bedroom, type: bedroom, min: [4.75, 6.0], max: [9.5, 10.75]}
+  - {name: corridor, type: corridor, min: [0.0, 4.5], max: [9.5, 6.0]}
+doors:
+  - {at: [2.0, 4.5], width_m: 1.0}
+  - {at: [1.25, 6.0], width_m: 1.0}
+  - {at: [8.25, 6.0], width_m: 1.0}
+furniture:
+  - {id: tvstand_1, category: TVStand, pos: [0.285, 1.01], yaw_deg: 90, size_m: [1.4, 0.45, 0.55]}
+  - {id: television_1, category: Television, pos: [0.185, 1.01], yaw_deg: 90, on: tvstand_1}
+  - {id: sofa_1, category: Sofa, pos: [3.4, 2.6], yaw_deg: 270, size_m: [2.0, 0.9, 0.85]}
+  - {id: coffeetable_1, category: CoffeeTable, pos: [1.9, 2.6], yaw_deg: 270}
+  - {id: sidetable_1, category: SideTable, pos: [3.6, 1.3], yaw_deg: 270}
+  - {id: armchair_1, category: ArmChair, pos: [5.765, 0.61], yaw_deg: 270}
+  - {id: shelf_1, category: Shelf, pos: [6.015, 1.51], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: cabinet_1, category: Cabinet, pos: [0.31, 2.11], yaw_deg: 90, size_m: [0.8, 0.5, 0.9]}
+  - {id: dresser_1, category: Dresser, pos: [5.56, 4.19], yaw_deg: 0, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_2, category: Shelf, pos: [0.46, 4.265], yaw_deg: 0, size_m: [0.8, 0.35, 1.6]}
+  - {id: sidetable_2, category: SideTable, pos: [0.31, 2.76], yaw_deg: 90}
+  - {id: ottoman_1, category: Ottoman, pos: [4.9, 2.3], yaw_deg: 90}
+  - {id: drawer_1, category: Drawer, pos: [2.21, 6.385], yaw_deg: 180, size_m: [0.5, 0.65, 0.92]}
+  - {id: countertop_1, category: CounterTop, pos: [3.06, 6.385], yaw_deg: 180, size_m: [1.2, 0.65, 0.92]}
+  - {id: microwave_1, category: Microwave, pos: [3.36, 6.315], yaw_deg: 180, on: countertop_1}
+  - {id: stove_1, category: StoveBurner, pos: [4.04, 6.385], yaw_deg: 180, size_m: [0.76, 0.65, 0.92]}
+  - {id: cabinet_2, category: Cabinet, pos: [4.365, 10.51], yaw_deg: 270, size_m: [0.8, 0.65, 0.92]}
+  - {id: fridge_1, category: Fridge, pos: [4.33, 9.735], yaw_deg: 270}
+  - {id: sink_1, category: Sink, pos: [4.365, 8.91], yaw_deg: 270, size_m: [0.9, 0.65, 0.92]}
+  - {id: countertop_2, category: CounterTop, pos: [1.06, 10.615], yaw_deg: 0, size_m: [1.0, 0.65, 0.92]}
+  - {id: coffeemachine_1, category: CoffeeMachine, pos: [1.36, 10.685], yaw_deg: 0, on: countertop_2}
+  - {id: diningtable_1, category: DiningTable, pos: [2.4, 8.7], yaw_deg: 0, size_m: [1.2, 0.8, 0.76]}
+  - {id: chair_1, category: Chair, pos: [2.1, 8.02], yaw_deg: 180}
+  - {id: chair_2, category: Chair, pos: [2.7, 8.02], yaw_deg: 180}
+  - {id: chair_3, category: Chair, pos: [2.1, 9.38], yaw_deg: 0}
+  - {id: chair_4, category: Chair, pos: [2.7, 9.38], yaw_deg: 0}
+  - {id: shelf_3, category: Shelf, pos: [4.515, 8.01], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: countertop_3, category: CounterTop, pos: [0.385, 7.41], yaw_deg: 90, size_m: [0.8, 0.65, 0.92]}
+  - {id: garbagecan_1, category: GarbageCan, pos: [0.22, 6.72], yaw_deg: 90}
+  - {id: bed_1, category: Bed, pos: [6.26, 9.665], yaw_deg: 0, size_m: [1.6, 2.05, 0.55]}
+  - {id: sidetable_3, category: SideTable, pos: [5.16, 10.44], yaw_deg: 0}
+  - {id: sidetable_4, category: SideTable, pos: [7.36, 10.44], yaw_deg: 0}
+  - {id: desk_1, category: Desk, pos: [5.46, 6.36], yaw_deg: 180, size_m: [1.3, 0.6, 0.75]}
+  - {id: chair_5, category: Chair, pos: [5.46, 6.93], yaw_deg: 0}
+  - {id: dresser_2, category: Dresser, pos: [6.71, 6.31], yaw_deg: 180, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_4, category: Shelf, pos: [9.265, 9.71], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_1, category: LaundryHamper, pos: [7.835, 10.49], yaw_deg: 0}
+  - {id: houseplant_1, category: HousePlant, pos: [8.26, 10.49], yaw_deg: 0}
+objects:
+  - {id: book_1, category: Book, on: sofa_1, at: [0.5, 0.0]}
+  - {id: vase_1, category: Vase, on: shelf_2, surface: shelf_1, at: [0.1, -0.05]}
+  - {id: keychain_1, category: KeyChain, on: tvstand_1, surface: shelf, at: [-0.15, -0.05]}
+  - {id: newspaper_1, category: Newspaper, on: shelf_1, surface: shelf_3, at: [-0.05, 0.0]}
+  - {id: candle_1, category: Candle, on: coffeetable_1, surface: shelf, at: [-0.25, -0.1]}
+  - {id: watch_1, category: Watch, on: dresser_1, at: [0.3, 0.05]}
+  - {id: cellphone_1, category: CellPhone, on: sidetable_2, surface: shelf, at: [0.1, -0.05]}
+  - {id: pillow_1, category: Pillow, on: armchair_1, at: [0.0, 0.0]}
+  - {id: statue_1, category: Statue, on: sidetable_1, surface: shelf, at: [-0.05, 0.0]}
+  - {id: cd_1, category: CD, in: cabinet_1, surface: shelf, at: [0.15, -0.1]}
+  - {id: laptop_1, category: Laptop, on: ottoman_1, at: [-0.05, 0.0]}
+  - {id: tissuebox_1, category: TissueBox, on: tvstand_1, surface: top, at: [-0.45, -0.05]}
+  - {id: remotecontrol_1, category: RemoteControl, on: shelf_2, surface: shelf_0, at: [0.2, 0.0]}
+  - {id: saltshaker_1, category: SaltShaker, on: diningtable_1, at: [-0.1, -0.25]}
+  - {id: bowl_1, category: Bowl, on: countertop_3, at: [-0.2, 0.1]}
+  - {id: spatula_1, category: Spatula, on: countertop_2, at: [-0.3, -0.1]}
+  - {id: butterknife_1, category: ButterKnife, in: cabinet_2, surface: shelf, at: [0.2, -0.25]}
+  - {id: apple_1, category: Apple, in: sink_1, at: [-0.15, 0.0]}
+  - {id: kettle_1, category: Kettle, on: shelf_3, surface: shelf_2, at: [-0.25, 0.05]}
+  - {id: potato_1, category: Potato, in: microwave_1}
+  - {id: cup_1, category: Cup, on: countertop_1, at: [-0.05, -0.05]}
+  - {id: fork_1, category: Fork, in: drawer_1, surface: drawer_2, at: [0.0, -0.05]}
+  - {id: peppershaker_1, category: PepperShaker, on: shelf_3, surface: shelf_2, at: [0.0, -0.1]}
+  - {id: pot_1, category: Pot, in: fridge_1, surface: shelf_1, at: [0.05, -0.1]}
+  - {id: tomato_1, category: Tomato, on: countertop_3, at: [-0.05, 0.2]}
+  - {id: pan_1, category: Pan, on: stove_1, at: [-0.1, -0.15]}
+  - {id: mug_1, category: Mug, on: coffeemachine_1}
+  - {id: lettuce_1, category: Lettuce, on: diningtable_1, at: [-0.4, 0.0]}
+  - {id: tomato_2, category: Tomato, in: pan_1}
+  - {id: cd_2, category: CD, on: dresser_2, at: [-0.1, 0.15]}
+  - {id: keychain_2, category: KeyChain, on: bed_1, at: [-0.25, 0.35]}
+  - {id: pillow_2, category: Pillow, on: chair_5, at: [0.0, 0.0]}
+  - {id: watch_2, category: Watch, on: sidetable_3, surface: shelf, at: [-0.05, 0.0]}
+  - {id: box_1, category: Box, on: desk_1, at: [0.15, 0.0]}
+  - {id: basketball_1, category: BasketBall, on: shelf_4, surface: shelf_2, at: [0.05, 0.0]}
+  - {id: teddybear_1, category: TeddyBear, on: sidetable_4, surface: top, at: [-0.05, 0.1]}
+  - {id: cloth_1, category: Cloth, in: laundryhamper_1, at: [-0.05, 0.0]}
+  - {id: pencil_1, category: Pencil, on: sidetable_4, surface: top, at: [0.1, -0.1]}
+  - {id: baseballbat_1, category: BaseballBat, on: bed_1, at: [0.25, -0.4]}
+  - {id: laptop_2, category: Laptop, on: dresser_2, at: [-0.35, 0.05]}
+  - {id: book_2, category: Book, on: desk_1, at: [0.5, 0.0]}
+  - {id: cellphone_2, category: CellPhone, in: box_1, at: [0.0, 0.0]}
+lights:
+  - {pos: [1.562, 2.25, 2.3]}
+  - {pos: [4.688, 2.25, 2.3]}
+  - {pos: [2.375, 7.25, 2.3]}
+  - {pos: [2.375, 9.75, 2.3]}
+  - {pos: [5.938, 8.375, 2.3]}
+  - {pos: [8.312, 8.375, 2.3]}
+  - {pos: [1.583, 5.25, 2.3]}
+  - {pos: [4.75, 5.25, 2.3]}
+  - {pos: [7.917, 5.25, 2.3]}
+ego_spawn: [1.75, 1.25, 0]
+human_spawn: [3.5, 10.25, 270]

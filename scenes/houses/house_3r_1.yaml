@@ -1,0 +1,103 @@
+name: house_3r_1
+category: house
+description: "Generated house of 3 rooms, 79 m2 (hitmem scenes generate house --rooms 3 --seed 1): living room 6.75 x 4.5 m, kitchen 4.25 x 3.75 m, bedroom 4.25 x 4.75 m; along a 8.5 x 1.5 m corridor, one door each."
+rooms:
+  - {name: living_room, type: living_room, min: [0.0, 0.0], max: [6.75, 4.5]}
+  - {name: kitchen, type: kitchen, min: [0.0, 6.0], max: [4.25, 9.75]}
+  - {name: bedroom, type: bedroom, min: [4.25, 6.0], max: [8.5, 10.75]}
+  - {name: corridor, type: corridor, min: [0.0, 4.5], max: [8.5, 6.0]}
+doors:
+  - {at: [5.0, 4.5], width_m: 1.0}
+  - {at: [0.75, 6.0], width_m: 1.0}
+  - {at: [6.25, 6.0], width_m: 1.0}
+furniture:
+  - {id: tvstand_1, category: TVStand, pos: [0.285, 0.86], yaw_deg: 90, size_m: [1.4, 0.45, 0.55]}
+  - {id: television_1, category: Television, pos: [0.185, 0.86], yaw_deg: 90, on: tvstand_1}
+  - {id: sofa_1, category: Sofa, pos: [6.24, 1.71], yaw_deg: 270, size_m: [2.2, 0.9, 0.85]}
+  - {id: coffeetable_1, category: CoffeeTable, pos: [4.74, 1.71], yaw_deg: 270}
+  - {id: sidetable_1, category: SideTable, pos: [6.44, 3.11], yaw_deg: 270}
+  - {id: sidetable_2, category: SideTable, pos: [6.44, 0.31], yaw_deg: 270}
+  - {id: armchair_1, category: ArmChair, pos: [6.265, 3.81], yaw_deg: 270}
+  - {id: shelf_1, category: Shelf, pos: [3.81, 4.265], yaw_deg: 0, size_m: [0.9, 0.35, 1.6]}
+  - {id: cabinet_1, category: Cabinet, pos: [2.96, 4.19], yaw_deg: 0, size_m: [0.8, 0.5, 0.9]}
+  - {id: dresser_1, category: Dresser, pos: [2.01, 0.31], yaw_deg: 180, size_m: [1.2, 0.5, 0.85]}
+  - {id: sidetable_3, category: SideTable, pos: [2.86, 0.31], yaw_deg: 180}
+  - {id: ottoman_1, category: Ottoman, pos: [3.0, 2.2], yaw_deg: 180}
+  - {id: cabinet_2, category: Cabinet, pos: [3.26, 9.365], yaw_deg: 0, size_m: [0.8, 0.65, 0.92]}
+  - {id: fridge_1, category: Fridge, pos: [2.485, 9.33], yaw_deg: 0}
+  - {id: countertop_1, category: CounterTop, pos: [1.61, 9.365], yaw_deg: 0, size_m: [1.0, 0.65, 0.92]}
+  - {id: coffeemachine_1, category: CoffeeMachine, pos: [1.31, 9.435], yaw_deg: 0, on: countertop_1}
+  - {id: sink_1, category: Sink, pos: [0.71, 9.365], yaw_deg: 0, size_m: [0.8, 0.65, 0.92]}
+  - {id: countertop_2, category: CounterTop, pos: [2.06, 6.385], yaw_deg: 180, size_m: [1.2, 0.65, 0.92]}
+  - {id: microwave_1, category: Microwave, pos: [2.36, 6.315], yaw_deg: 180, on: countertop_2}
+  - {id: stove_1, category: StoveBurner, pos: [3.04, 6.385], yaw_deg: 180, size_m: [0.76, 0.65, 0.92]}
+  - {id: drawer_1, category: Drawer, pos: [3.71, 6.385], yaw_deg: 180, size_m: [0.5, 0.65, 0.92]}
+  - {id: shelf_2, category: Shelf, pos: [4.015, 7.96], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: garbagecan_1, category: GarbageCan, pos: [4.02, 9.53], yaw_deg: 0}
+  - {id: bed_1, category: Bed, pos: [6.46, 9.64], yaw_deg: 0, size_m: [1.8, 2.1, 0.55]}
+  - {id: sidetable_4, category: SideTable, pos: [5.26, 10.44], yaw_deg: 0}
+  - {id: sidetable_5, category: SideTable, pos: [7.66, 10.44], yaw_deg: 0}
+  - {id: desk_1, category: Desk, pos: [7.51, 6.385], yaw_deg: 180, size_m: [1.1, 0.65, 0.75]}
+  - {id: chair_1, category: Chair, pos: [7.51, 6.98], yaw_deg: 0}
+  - {id: dresser_2, category: Dresser, pos: [4.91, 6.31], yaw_deg: 180, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_3, category: Shelf, pos: [4.485, 7.71], yaw_deg: 90, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_1, category: LaundryHamper, pos: [4.51, 8.385], yaw_deg: 90}
+  - {id: garbagecan_2, category: GarbageCan, pos: [8.27, 10.53], yaw_deg: 0}
+objects:
+  - {id: vase_1, category: Vase, on: dresser_1, at: [0.45, 0.1]}
+  - {id: statue_1, category: Statue, on: tvstand_1, surface: top, at: [-0.1, -0.05]}
+  - {id: watch_1, category: Watch, in: cabinet_1, surface: inside, at: [0.25, 0.0]}
+  - {id: cellphone_1, category: CellPhone, on: coffeetable_1, surface: shelf, at: [0.35, -0.05]}
+  - {id: book_1, category: Book, on: ottoman_1, at: [0.05, -0.05]}
+  - {id: laptop_1, category: Laptop, on: armchair_1, at: [-0.05, -0.05]}
+  - {id: cd_1, category: CD, on: sidetable_3, surface: shelf, at: [0.0, -0.05]}
+  - {id: pillow_1, category: Pillow, on: sofa_1, at: [0.25, 0.0]}
+  - {id: remotecontrol_1, category: RemoteControl, on: shelf_1, surface: shelf_2, at: [0.1, -0.05]}
+  - {id: box_1, category: Box, on: sidetable_1, surface: shelf, at: [0.0, 0.0]}
+  - {id: candle_1, category: Candle, on: sidetable_2, surface: top, at: [0.0, 0.0]}
+  - {id: creditcard_1, category: CreditCard, on: sidetable_2, surface: shelf, at: [0.05, 0.05]}
+  - {id: newspaper_1, category: Newspaper, on: dresser_1, at: [0.35, 0.05]}
+  - {id: tissuebox_1, category: TissueBox, on: shelf_1, surface: shelf_3, at: [0.2, 0.05]}
+  - {id: cellphone_2, category: CellPhone, in: box_1, at: [0.1, 0.05]}
+  - {id: peppershaker_1, category: PepperShaker, in: cabinet_2, surface: inside, at: [-0.15, 0.1]}
+  - {id: plate_1, category: Plate, in: fridge_1, surface: shelf_2, at: [0.0, -0.1]}
+  - {id: apple_1, category: Apple, on: shelf_2, surface: shelf_3, at: [0.25, 0.05]}
+  - {id: spoon_1, category: Spoon, in: drawer_1, surface: drawer_0, at: [0.0, -0.15]}
+  - {id: tomato_1, category: Tomato, in: sink_1, at: [-0.2, 0.05]}
+  - {id: mug_1, category: Mug, on: coffeemachine_1}
+  - {id: butterknife_1, category: ButterKnife, on: countertop_2, at: [-0.1, 0.0]}
+  - {id: saltshaker_1, category: SaltShaker, on: countertop_1, at: [0.3, 0.05]}
+  - {id: fork_1, category: Fork, on: countertop_2, at: [0.05, -0.2]}
+  - {id: lettuce_1, category: Lettuce, in: microwave_1}
+  - {id: kettle_1, category: Kettle, on: stove_1, at: [0.15, -0.05]}
+  - {id: bowl_1, category: Bowl, in: fridge_1, surface: shelf_3, at: [0.05, 0.15]}
+  - {id: spatula_1, category: Spatula, on: shelf_2, surface: shelf_0, at: [-0.2, 0.0]}
+  - {id: pot_1, category: Pot, on: countertop_1, at: [0.0, -0.15]}
+  - {id: dishsponge_1, category: DishSponge, in: drawer_1, surface: drawer_0, at: [0.05, 0.1]}
+  - {id: dishsponge_2, category: DishSponge, on: plate_1}
+  - {id: creditcard_2, category: CreditCard, on: chair_1, at: [-0.1, 0.05]}
+  - {id: alarmclock_1, category: AlarmClock, on: desk_1, at: [-0.1, -0.05]}
+  - {id: baseballbat_1, category: BaseballBat, on: sidetable_4, surface: shelf, at: [0.0, -0.1]}
+  - {id: basketball_1, category: BasketBall, on: bed_1, at: [-0.05, 0.1]}
+  - {id: cloth_1, category: Cloth, on: shelf_3, surface: shelf_2, at: [0.05, 0.0]}
+  - {id: teddybear_1, category: TeddyBear, on: dresser_2, at: [0.25, 0.0]}
+  - {id: pen_1, category: Pen, on: sidetable_5, surface: shelf, at: [0.05, 0.05]}
+  - {id: pillow_2, category: Pillow, on: bed_1, at: [0.1, -0.1]}
+  - {id: laptop_2, category: Laptop, on: dresser_2, at: [0.0, -0.1]}
+  - {id: keychain_1, category: KeyChain, on: sidetable_5, surface: top, at: [-0.15, 0.1]}
+  - {id: watch_2, category: Watch, on: shelf_3, surface: shelf_2, at: [-0.3, 0.0]}
+  - {id: box_2, category: Box, on: desk_1, at: [0.1, 0.0]}
+  - {id: pencil_1, category: Pencil, on: sidetable_4, surface: shelf, at: [0.05, 0.1]}
+  - {id: cellphone_3, category: CellPhone, on: chair_1, at: [0.1, -0.1]}
+  - {id: cellphone_4, category: CellPhone, in: box_2, at: [0.0, 0.05]}
+lights:
+  - {pos: [1.688, 2.25, 2.3]}
+  - {pos: [5.062, 2.25, 2.3]}
+  - {pos: [2.125, 7.875, 2.3]}
+  - {pos: [6.375, 7.188, 2.3]}
+  - {pos: [6.375, 9.562, 2.3]}
+  - {pos: [1.417, 5.25, 2.3]}
+  - {pos: [4.25, 5.25, 2.3]}
+  - {pos: [7.083, 5.25, 2.3]}
+ego_spawn: [2.0, 4.0, 0]
+human_spawn: [2.75, 7.25, 90]

@@ -1,0 +1,106 @@
+name: house_3r_2
+category: house
+description: "Generated house of 3 rooms, 89 m2 (hitmem scenes generate house --rooms 3 --seed 2): living room 5.25 x 5.5 m, kitchen 4.75 x 4 m, bedroom 5.25 x 5 m; along a 10 x 1.5 m corridor, one door each."
+rooms:
+  - {name: living_room, type: living_room, min: [0.0, 0.0], max: [5.25, 5.5]}
+  - {name: kitchen, type: kitchen, min: [0.0, 7.0], max: [4.75, 11.0]}
+  - {name: bedroom, type: bedroom, min: [4.75, 7.0], max: [10.0, 12.0]}
+  - {name: corridor, type: corridor, min: [0.0, 5.5], max: [10.0, 7.0]}
+doors:
+  - {at: [4.5, 5.5], width_m: 1.0}
+  - {at: [4.0, 7.0], width_m: 1.0}
+  - {at: [8.25, 7.0], width_m: 1.0}
+furniture:
+  - {id: tvstand_1, category: TVStand, pos: [0.285, 0.76], yaw_deg: 90, size_m: [1.4, 0.45, 0.55]}
+  - {id: television_1, category: Television, pos: [0.185, 0.76], yaw_deg: 90, on: tvstand_1}
+  - {id: sofa_1, category: Sofa, pos: [4.74, 1.86], yaw_deg: 270, size_m: [2.0, 0.9, 0.85]}
+  - {id: coffeetable_1, category: CoffeeTable, pos: [3.24, 1.86], yaw_deg: 270}
+  - {id: sidetable_1, category: SideTable, pos: [4.94, 3.16], yaw_deg: 270}
+  - {id: sidetable_2, category: SideTable, pos: [4.94, 0.56], yaw_deg: 270}
+  - {id: armchair_1, category: ArmChair, pos: [4.765, 3.86], yaw_deg: 270}
+  - {id: shelf_1, category: Shelf, pos: [0.235, 1.91], yaw_deg: 90, size_m: [0.9, 0.35, 1.6]}
+  - {id: cabinet_1, category: Cabinet, pos: [3.36, 5.19], yaw_deg: 0, size_m: [0.8, 0.5, 0.9]}
+  - {id: dresser_1, category: Dresser, pos: [2.36, 5.19], yaw_deg: 0, size_m: [1.2, 0.5, 0.85]}
+  - {id: sidetable_3, category: SideTable, pos: [0.31, 2.61], yaw_deg: 90}
+  - {id: ottoman_1, category: Ottoman, pos: [3.3, 3.4], yaw_deg: 270}
+  - {id: houseplant_1, category: HousePlant, pos: [0.26, 3.06], yaw_deg: 90}
+  - {id: countertop_1, category: CounterTop, pos: [4.365, 9.96], yaw_deg: 270, size_m: [1.4, 0.65, 0.92]}
+  - {id: microwave_1, category: Microwave, pos: [4.435, 9.56], yaw_deg: 270, on: countertop_1}
+  - {id: countertop_2, category: CounterTop, pos: [4.365, 8.66], yaw_deg: 270, size_m: [1.2, 0.65, 0.92]}
+  - {id: coffeemachine_1, category: CoffeeMachine, pos: [4.435, 9.06], yaw_deg: 270, on: countertop_2}
+  - {id: drawer_1, category: Drawer, pos: [0.46, 10.615], yaw_deg: 0, size_m: [0.6, 0.65, 0.92]}
+  - {id: fridge_1, category: Fridge, pos: [1.135, 10.58], yaw_deg: 0}
+  - {id: stove_1, category: StoveBurner, pos: [1.89, 10.615], yaw_deg: 0, size_m: [0.76, 0.65, 0.92]}
+  - {id: sink_1, category: Sink, pos: [2.71, 10.615], yaw_deg: 0, size_m: [0.8, 0.65, 0.92]}
+  - {id: cabinet_2, category: Cabinet, pos: [2.86, 7.385], yaw_deg: 180, size_m: [0.8, 0.65, 0.92]}
+  - {id: shelf_2, category: Shelf, pos: [2.01, 7.235], yaw_deg: 180, size_m: [0.9, 0.35, 1.6]}
+  - {id: garbagecan_1, category: GarbageCan, pos: [1.37, 7.22], yaw_deg: 180}
+  - {id: bed_1, category: Bed, pos: [5.86, 10.21], yaw_deg: 90, size_m: [1.8, 2.1, 0.55]}
+  - {id: sidetable_4, category: SideTable, pos: [5.06, 9.01], yaw_deg: 90}
+  - {id: sidetable_5, category: SideTable, pos: [5.06, 11.41], yaw_deg: 90}
+  - {id: desk_1, category: Desk, pos: [8.26, 11.615], yaw_deg: 0, size_m: [1.3, 0.65, 0.75]}
+  - {id: chair_1, category: Chair, pos: [8.26, 11.02], yaw_deg: 180}
+  - {id: dresser_2, category: Dresser, pos: [5.66, 7.31], yaw_deg: 180, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_3, category: Shelf, pos: [9.765, 10.81], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_1, category: LaundryHamper, pos: [9.74, 10.135], yaw_deg: 270}
+  - {id: drawer_2, category: Drawer, pos: [6.51, 7.285], yaw_deg: 180}
+  - {id: garbagecan_2, category: GarbageCan, pos: [9.78, 11.67], yaw_deg: 270}
+objects:
+  - {id: box_1, category: Box, on: ottoman_1, at: [-0.05, 0.05]}
+  - {id: keychain_1, category: KeyChain, on: coffeetable_1, surface: top, at: [-0.15, 0.15]}
+  - {id: cellphone_1, category: CellPhone, on: sidetable_2, surface: top, at: [-0.1, 0.05]}
+  - {id: laptop_1, category: Laptop, on: tvstand_1, surface: shelf, at: [0.0, 0.05]}
+  - {id: book_1, category: Book, on: shelf_1, surface: shelf_2, at: [0.15, 0.0]}
+  - {id: pillow_1, category: Pillow, on: sofa_1, at: [0.0, 0.0]}
+  - {id: cd_1, category: CD, on: sidetable_1, surface: shelf, at: [0.0, -0.1]}
+  - {id: candle_1, category: Candle, on: sidetable_3, surface: shelf, at: [0.0, -0.05]}
+  - {id: newspaper_1, category: Newspaper, on: armchair_1, at: [0.0, 0.1]}
+  - {id: remotecontrol_1, category: RemoteControl, in: cabinet_1, surface: inside, at: [-0.2, -0.05]}
+  - {id: watch_1, category: Watch, on: dresser_1, at: [-0.05, 0.0]}
+  - {id: creditcard_1, category: CreditCard, on: sidetable_3, surface: top, at: [-0.05, -0.1]}
+  - {id: statue_1, category: Statue, on: dresser_1, at: [0.2, 0.05]}
+  - {id: tissuebox_1, category: TissueBox, on: sidetable_1, surface: top, at: [0.0, -0.15]}
+  - {id: watch_2, category: Watch, in: box_1, at: [-0.05, 0.0]}
+  - {id: dishsponge_1, category: DishSponge, in: sink_1, at: [-0.15, 0.1]}
+  - {id: peppershaker_1, category: PepperShaker, in: drawer_1, surface: drawer_0, at: [-0.2, 0.2]}
+  - {id: apple_1, category: Apple, in: fridge_1, surface: shelf_1, at: [-0.05, -0.1]}
+  - {id: bread_1, category: Bread, on: countertop_1, at: [0.25, 0.1]}
+  - {id: tomato_1, category: Tomato, on: shelf_2, surface: shelf_0, at: [-0.1, 0.05]}
+  - {id: pot_1, category: Pot, in: cabinet_2, surface: shelf, at: [0.1, 0.05]}
+  - {id: kettle_1, category: Kettle, on: stove_1, at: [-0.2, 0.1]}
+  - {id: mug_1, category: Mug, in: microwave_1}
+  - {id: saltshaker_1, category: SaltShaker, on: countertop_2, at: [0.4, -0.15]}
+  - {id: potato_1, category: Potato, on: countertop_1, at: [-0.3, 0.15]}
+  - {id: fork_1, category: Fork, in: cabinet_2, surface: shelf, at: [0.0, 0.15]}
+  - {id: plate_1, category: Plate, on: shelf_2, surface: shelf_2, at: [-0.1, 0.0]}
+  - {id: knife_1, category: Knife, in: drawer_1, surface: drawer_2, at: [-0.05, 0.05]}
+  - {id: egg_1, category: Egg, on: countertop_2, at: [-0.3, 0.1]}
+  - {id: bread_2, category: Bread, in: pot_1}
+  - {id: book_2, category: Book, on: sidetable_4, surface: shelf, at: [0.05, 0.0]}
+  - {id: cloth_1, category: Cloth, in: laundryhamper_1, at: [0.0, 0.0]}
+  - {id: laptop_2, category: Laptop, on: sidetable_5, surface: top, at: [0.0, 0.05]}
+  - {id: keychain_2, category: KeyChain, on: shelf_3, surface: shelf_3, at: [0.1, 0.0]}
+  - {id: cd_2, category: CD, on: dresser_2, at: [0.2, 0.1]}
+  - {id: pencil_1, category: Pencil, on: chair_1, at: [-0.05, 0.1]}
+  - {id: watch_3, category: Watch, on: bed_1, at: [-0.55, -0.3]}
+  - {id: basketball_1, category: BasketBall, on: desk_1, at: [0.3, 0.1]}
+  - {id: alarmclock_1, category: AlarmClock, on: shelf_3, surface: shelf_3, at: [-0.1, 0.05]}
+  - {id: creditcard_2, category: CreditCard, in: drawer_2, surface: drawer_1, at: [-0.05, 0.05]}
+  - {id: box_2, category: Box, on: dresser_2, at: [0.3, 0.0]}
+  - {id: pen_1, category: Pen, in: drawer_2, surface: drawer_1, at: [-0.05, -0.15]}
+  - {id: pillow_2, category: Pillow, on: bed_1, at: [0.1, -0.15]}
+  - {id: teddybear_1, category: TeddyBear, on: desk_1, at: [0.15, 0.15]}
+  - {id: baseballbat_1, category: BaseballBat, on: sidetable_5, surface: top, at: [0.0, 0.1]}
+  - {id: cd_3, category: CD, in: box_2, at: [0.05, 0.0]}
+lights:
+  - {pos: [2.625, 1.375, 2.3]}
+  - {pos: [2.625, 4.125, 2.3]}
+  - {pos: [1.188, 9.0, 2.3]}
+  - {pos: [3.562, 9.0, 2.3]}
+  - {pos: [6.062, 9.5, 2.3]}
+  - {pos: [8.688, 9.5, 2.3]}
+  - {pos: [1.667, 6.25, 2.3]}
+  - {pos: [5.0, 6.25, 2.3]}
+  - {pos: [8.333, 6.25, 2.3]}
+ego_spawn: [1.0, 3.75, 0]
+human_spawn: [2.0, 8.25, 0]

@@ -1,0 +1,130 @@
+name: house_4r_0
+category: house
+description: "Generated house of 4 rooms, 113 m2 (hitmem scenes generate house --rooms 4 --seed 0): living room 6.25 x 5.5 m, kitchen 6.25 x 4.5 m, bedroom 4.25 x 5 m, bathroom 3.75 x 3.5 m; along a 10.5 x 1.5 m corridor, one door each."
+rooms:
+  - {name: living_room, type: living_room, min: [0.0, 0.0], max: [6.25, 5.5]}
+  - {name: kitchen, type: kitchen, min: [0.0, 7.0], max: [6.25, 11.5]}
+  - {name: bedroom, type: bedroom, min: [6.25, 0.5], max: [10.5, 5.5]}
+  - {name: bathroom, type: bathroom, min: [6.25, 7.0], max: [10.0, 10.5]}
+  - {name: corridor, type: corridor, min: [0.0, 5.5], max: [10.5, 7.0]}
+doors:
+  - {at: [3.75, 5.5], width_m: 1.0}
+  - {at: [7.0, 5.5], width_m: 1.0}
+  - {at: [3.0, 7.0], width_m: 1.0}
+  - {at: [7.0, 7.0], width_m: 1.0}
+furniture:
+  - {id: tvstand_1, category: TVStand, pos: [5.46, 0.285], yaw_deg: 180, size_m: [1.4, 0.45, 0.55]}
+  - {id: television_1, category: Television, pos: [5.46, 0.185], yaw_deg: 180, on: tvstand_1}
+  - {id: sofa_1, category: Sofa, pos: [2.8, 2.6], yaw_deg: 0, size_m: [2.2, 0.9, 0.85]}
+  - {id: coffeetable_1, category: CoffeeTable, pos: [2.8, 1.1], yaw_deg: 0}
+  - {id: sidetable_1, category: SideTable, pos: [1.4, 2.8], yaw_deg: 0}
+  - {id: armchair_1, category: ArmChair, pos: [5.71, 5.015], yaw_deg: 0}
+  - {id: shelf_1, category: Shelf, pos: [6.015, 1.86], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: cabinet_1, category: Cabinet, pos: [5.94, 2.71], yaw_deg: 270, size_m: [0.8, 0.5, 0.9]}
+  - {id: dresser_1, category: Dresser, pos: [2.41, 5.19], yaw_deg: 0, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_2, category: Shelf, pos: [0.235, 0.46], yaw_deg: 90, size_m: [0.8, 0.35, 1.6]}
+  - {id: sidetable_2, category: SideTable, pos: [5.01, 5.19], yaw_deg: 0}
+  - {id: countertop_1, category: CounterTop, pos: [0.385, 8.36], yaw_deg: 90, size_m: [1.6, 0.65, 0.92]}
+  - {id: microwave_1, category: Microwave, pos: [0.315, 7.86], yaw_deg: 90, on: countertop_1}
+  - {id: fridge_1, category: Fridge, pos: [0.42, 9.535], yaw_deg: 90}
+  - {id: countertop_2, category: CounterTop, pos: [5.56, 11.115], yaw_deg: 0, size_m: [1.2, 0.65, 0.92]}
+  - {id: coffeemachine_1, category: CoffeeMachine, pos: [5.16, 11.185], yaw_deg: 0, on: countertop_2}
+  - {id: cabinet_2, category: Cabinet, pos: [0.385, 10.31], yaw_deg: 90, size_m: [0.8, 0.65, 0.92]}
+  - {id: sink_1, category: Sink, pos: [4.56, 11.115], yaw_deg: 0, size_m: [0.8, 0.65, 0.92]}
+  - {id: stove_1, category: StoveBurner, pos: [3.74, 11.115], yaw_deg: 0, size_m: [0.76, 0.65, 0.92]}
+  - {id: drawer_1, category: Drawer, pos: [0.385, 11.01], yaw_deg: 90, size_m: [0.6, 0.65, 0.92]}
+  - {id: diningtable_1, category: DiningTable, pos: [2.8, 9.2], yaw_deg: 270, size_m: [1.2, 0.9, 0.76]}
+  - {id: chair_1, category: Chair, pos: [3.53, 9.5], yaw_deg: 270}
+  - {id: chair_2, category: Chair, pos: [3.53, 8.9], yaw_deg: 270}
+  - {id: countertop_3, category: CounterTop, pos: [2.86, 11.115], yaw_deg: 0, size_m: [1.0, 0.65, 0.92]}
+  - {id: bed_1, category: Bed, pos: [7.335, 3.11], yaw_deg: 90, size_m: [1.6, 2.05, 0.55]}
+  - {id: sidetable_3, category: SideTable, pos: [6.56, 2.01], yaw_deg: 90}
+  - {id: sidetable_4, category: SideTable, pos: [6.56, 4.21], yaw_deg: 90}
+  - {id: desk_1, category: Desk, pos: [10.14, 1.26], yaw_deg: 270, size_m: [1.2, 0.6, 0.75]}
+  - {id: chair_3, category: Chair, pos: [9.57, 1.26], yaw_deg: 90}
+  - {id: dresser_2, category: Dresser, pos: [10.19, 2.46], yaw_deg: 270, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_3, category: Shelf, pos: [9.96, 5.265], yaw_deg: 0, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_1, category: LaundryHamper, pos: [6.51, 1.535], yaw_deg: 90}
+  - {id: garbagecan_1, category: GarbageCan, pos: [10.28, 3.22], yaw_deg: 270}
+  - {id: armchair_2, category: ArmChair, pos: [9.06, 5.015], yaw_deg: 0}
+  - {id: bathtub_1, category: Bathtub, pos: [8.61, 10.065], yaw_deg: 0, size_m: [1.6, 0.75, 0.58]}
+  - {id: toilet_1, category: Toilet, pos: [9.71, 10.09], yaw_deg: 0}
+  - {id: sink_2, category: Sink, pos: [6.61, 9.96], yaw_deg: 90, size_m: [0.9, 0.6, 0.92]}
+  - {id: countertop_4, category: CounterTop, pos: [6.61, 9.16], yaw_deg: 90, size_m: [0.7, 0.6, 0.92]}
+  - {id: drawer_2, category: Drawer, pos: [6.535, 8.56], yaw_deg: 90}
+  - {id: shelf_4, category: Shelf, pos: [9.765, 7.46], yaw_deg: 270, size_m: [0.8, 0.35, 1.6]}
+  - {id: towelholder_1, category: TowelHolder, pos: [9.88, 8.16], yaw_deg: 270}
+  - {id: laundryhamper_2, category: LaundryHamper, pos: [7.935, 7.26], yaw_deg: 180}
+  - {id: garbagecan_2, category: GarbageCan, pos: [8.32, 7.22], yaw_deg: 180}
+objects:
+  - {id: newspaper_1, category: Newspaper, on: sidetable_2, surface: shelf, at: [0.0, 0.0]}
+  - {id: laptop_1, category: Laptop, on: sofa_1, at: [-0.1, 0.05]}
+  - {id: watch_1, category: Watch, on: sidetable_1, surface: top, at: [-0.15, -0.05]}
+  - {id: keychain_1, category: KeyChain, on: shelf_2, surface: shelf_0, at: [0.3, -0.1]}
+  - {id: tissuebox_1, category: TissueBox, on: shelf_1, surface: shelf_2, at: [0.0, 0.0]}
+  - {id: vase_1, category: Vase, on: coffeetable_1, surface: top, at: [0.1, -0.1]}
+  - {id: box_1, category: Box, on: tvstand_1, surface: shelf, at: [0.0, 0.0]}
+  - {id: cellphone_1, category: CellPhone, on: dresser_1, at: [0.0, -0.05]}
+  - {id: cd_1, category: CD, in: cabinet_1, surface: shelf, at: [-0.05, -0.05]}
+  - {id: pillow_1, category: Pillow, on: armchair_1, at: [0.05, 0.0]}
+  - {id: remotecontrol_1, category: RemoteControl, on: sofa_1, at: [-0.5, 0.15]}
+  - {id: candle_1, category: Candle, on: shelf_1, surface: shelf_1, at: [-0.05, -0.05]}
+  - {id: statue_1, category: Statue, on: tvstand_1, surface: top, at: [-0.4, 0.1]}
+  - {id: creditcard_1, category: CreditCard, in: cabinet_1, surface: inside, at: [0.05, 0.1]}
+  - {id: watch_2, category: Watch, in: box_1, at: [-0.15, 0.0]}
+  - {id: kettle_1, category: Kettle, on: countertop_3, at: [-0.3, 0.15]}
+  - {id: dishsponge_1, category: DishSponge, on: countertop_2, at: [0.2, 0.15]}
+  - {id: tomato_1, category: Tomato, on: diningtable_1, at: [0.4, -0.3]}
+  - {id: pot_1, category: Pot, on: countertop_1, at: [0.25, -0.05]}
+  - {id: butterknife_1, category: ButterKnife, in: sink_1, at: [0.0, 0.1]}
+  - {id: potato_1, category: Potato, in: microwave_1}
+  - {id: lettuce_1, category: Lettuce, in: fridge_1, surface: shelf_0, at: [0.15, -0.15]}
+  - {id: saltshaker_1, category: SaltShaker, in: drawer_1, surface: drawer_2, at: [0.1, 0.2]}
+  - {id: bowl_1, category: Bowl, in: cabinet_2, surface: inside, at: [0.15, 0.1]}
+  - {id: plate_1, category: Plate, on: countertop_1, at: [-0.2, 0.0]}
+  - {id: knife_1, category: Knife, on: countertop_2, at: [0.1, -0.05]}
+  - {id: peppershaker_1, category: PepperShaker, on: countertop_3, at: [0.35, -0.25]}
+  - {id: knife_2, category: Knife, on: plate_1}
+  - {id: basketball_1, category: BasketBall, on: dresser_2, at: [0.2, 0.05]}
+  - {id: baseballbat_1, category: BaseballBat, on: desk_1, at: [0.05, 0.2]}
+  - {id: watch_3, category: Watch, on: sidetable_3, surface: top, at: [-0.1, 0.0]}
+  - {id: cloth_1, category: Cloth, on: shelf_3, surface: shelf_0, at: [-0.05, 0.0]}
+  - {id: pillow_2, category: Pillow, on: bed_1, at: [-0.15, -0.2]}
+  - {id: alarmclock_1, category: AlarmClock, on: sidetable_4, surface: top, at: [0.05, 0.0]}
+  - {id: box_2, category: Box, on: armchair_2, at: [0.05, 0.0]}
+  - {id: laptop_2, category: Laptop, on: chair_3, at: [0.0, 0.05]}
+  - {id: cd_2, category: CD, on: desk_1, at: [0.4, 0.05]}
+  - {id: pen_1, category: Pen, on: dresser_2, at: [0.3, 0.05]}
+  - {id: pencil_1, category: Pencil, on: armchair_2, at: [0.1, -0.15]}
+  - {id: teddybear_1, category: TeddyBear, on: sidetable_3, surface: top, at: [-0.05, 0.0]}
+  - {id: keychain_2, category: KeyChain, on: bed_1, at: [-0.45, -0.5]}
+  - {id: cellphone_2, category: CellPhone, on: shelf_3, surface: shelf_0, at: [-0.2, 0.0]}
+  - {id: cellphone_3, category: CellPhone, in: box_2, at: [-0.1, 0.05]}
+  - {id: soapbar_1, category: SoapBar, on: toilet_1, surface: lid}
+  - {id: candle_2, category: Candle, on: shelf_4, surface: shelf_2, at: [-0.15, -0.05]}
+  - {id: spraybottle_1, category: SprayBottle, on: countertop_4, at: [-0.1, -0.2]}
+  - {id: soapbottle_1, category: SoapBottle, in: drawer_2, surface: drawer_1, at: [0.1, -0.1]}
+  - {id: towel_1, category: Towel, on: towelholder_1}
+  - {id: cloth_2, category: Cloth, in: bathtub_1, at: [-0.15, 0.0]}
+  - {id: toiletpaper_1, category: ToiletPaper, in: bathtub_1, at: [-0.1, 0.1]}
+  - {id: handtowel_1, category: HandTowel, in: laundryhamper_2, at: [0.0, 0.0]}
+  - {id: tissuebox_2, category: TissueBox, on: shelf_4, surface: shelf_3, at: [0.0, -0.05]}
+  - {id: soapbottle_2, category: SoapBottle, on: countertop_4, at: [-0.15, -0.15]}
+  - {id: handtowel_2, category: HandTowel, in: laundryhamper_2, at: [0.0, -0.1]}
+  - {id: tissuebox_3, category: TissueBox, on: toilet_1, surface: tank}
+  - {id: candle_3, category: Candle, on: countertop_4, at: [-0.25, 0.0]}
+  - {id: toiletpaper_2, category: ToiletPaper, in: drawer_2, surface: drawer_1, at: [0.05, -0.05]}
+lights:
+  - {pos: [1.562, 2.75, 2.3]}
+  - {pos: [4.688, 2.75, 2.3]}
+  - {pos: [1.562, 9.25, 2.3]}
+  - {pos: [4.688, 9.25, 2.3]}
+  - {pos: [8.375, 1.75, 2.3]}
+  - {pos: [8.375, 4.25, 2.3]}
+  - {pos: [8.125, 8.75, 2.3]}
+  - {pos: [1.312, 6.25, 2.3]}
+  - {pos: [3.938, 6.25, 2.3]}
+  - {pos: [6.562, 6.25, 2.3]}
+  - {pos: [9.188, 6.25, 2.3]}
+ego_spawn: [5.75, 4.0, 180]
+human_spawn: [2.5, 10.25, 0]

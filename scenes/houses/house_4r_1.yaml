@@ -1,0 +1,134 @@
+name: house_4r_1
+category: house
+description: "Generated house of 4 rooms, 97 m2 (hitmem scenes generate house --rooms 4 --seed 1): living room 5.75 x 4.25 m, kitchen 5.25 x 4.5 m, bedroom 5.25 x 4 m, bathroom 3.75 x 3.25 m; along a 10.5 x 1.5 m corridor, one door each."
+rooms:
+  - {name: living_room, type: living_room, min: [0.0, 0.0], max: [5.75, 4.25]}
+  - {name: kitchen, type: kitchen, min: [0.0, 5.75], max: [5.25, 10.25]}
+  - {name: bedroom, type: bedroom, min: [5.25, 5.75], max: [10.5, 9.75]}
+  - {name: bathroom, type: bathroom, min: [5.75, 1.0], max: [9.5, 4.25]}
+  - {name: corridor, type: corridor, min: [0.0, 4.25], max: [10.5, 5.75]}
+doors:
+  - {at: [2.5, 4.25], width_m: 1.0}
+  - {at: [8.75, 4.25], width_m: 1.0}
+  - {at: [4.25, 5.75], width_m: 1.0}
+  - {at: [9.5, 5.75], width_m: 1.0}
+furniture:
+  - {id: tvstand_1, category: TVStand, pos: [0.285, 3.46], yaw_deg: 90, size_m: [1.4, 0.45, 0.55]}
+  - {id: television_1, category: Television, pos: [0.185, 3.46], yaw_deg: 90, on: tvstand_1}
+  - {id: sofa_1, category: Sofa, pos: [3.3, 1.9], yaw_deg: 270, size_m: [2.0, 0.9, 0.85]}
+  - {id: coffeetable_1, category: CoffeeTable, pos: [1.8, 1.9], yaw_deg: 270}
+  - {id: sidetable_1, category: SideTable, pos: [3.5, 3.2], yaw_deg: 270}
+  - {id: armchair_1, category: ArmChair, pos: [5.21, 3.765], yaw_deg: 0}
+  - {id: shelf_1, category: Shelf, pos: [5.515, 0.51], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: cabinet_1, category: Cabinet, pos: [0.31, 2.36], yaw_deg: 90, size_m: [0.8, 0.5, 0.9]}
+  - {id: dresser_1, category: Dresser, pos: [5.44, 1.56], yaw_deg: 270, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_2, category: Shelf, pos: [0.235, 1.56], yaw_deg: 90, size_m: [0.8, 0.35, 1.6]}
+  - {id: sidetable_2, category: SideTable, pos: [0.31, 0.91], yaw_deg: 90}
+  - {id: cabinet_2, category: Cabinet, pos: [4.865, 9.26], yaw_deg: 270, size_m: [0.8, 0.65, 0.92]}
+  - {id: fridge_1, category: Fridge, pos: [3.135, 6.17], yaw_deg: 180}
+  - {id: stove_1, category: StoveBurner, pos: [2.34, 6.135], yaw_deg: 180, size_m: [0.76, 0.65, 0.92]}
+  - {id: drawer_1, category: Drawer, pos: [4.865, 8.56], yaw_deg: 270, size_m: [0.6, 0.65, 0.92]}
+  - {id: countertop_1, category: CounterTop, pos: [4.865, 7.56], yaw_deg: 270, size_m: [1.4, 0.65, 0.92]}
+  - {id: microwave_1, category: Microwave, pos: [4.935, 7.16], yaw_deg: 270, on: countertop_1}
+  - {id: countertop_2, category: CounterTop, pos: [1.46, 6.135], yaw_deg: 180, size_m: [1.0, 0.65, 0.92]}
+  - {id: coffeemachine_1, category: CoffeeMachine, pos: [1.76, 6.065], yaw_deg: 180, on: countertop_2}
+  - {id: sink_1, category: Sink, pos: [0.56, 6.135], yaw_deg: 180, size_m: [0.8, 0.65, 0.92]}
+  - {id: diningtable_1, category: DiningTable, pos: [2.7, 8.05], yaw_deg: 270, size_m: [1.2, 0.9, 0.76]}
+  - {id: chair_1, category: Chair, pos: [1.97, 8.35], yaw_deg: 90}
+  - {id: chair_2, category: Chair, pos: [1.97, 7.75], yaw_deg: 90}
+  - {id: chair_3, category: Chair, pos: [3.43, 8.35], yaw_deg: 270}
+  - {id: chair_4, category: Chair, pos: [3.43, 7.75], yaw_deg: 270}
+  - {id: shelf_3, category: Shelf, pos: [0.235, 7.71], yaw_deg: 90, size_m: [0.9, 0.35, 1.6]}
+  - {id: countertop_3, category: CounterTop, pos: [0.385, 8.66], yaw_deg: 90, size_m: [1.0, 0.65, 0.92]}
+  - {id: garbagecan_1, category: GarbageCan, pos: [5.03, 10.02], yaw_deg: 270}
+  - {id: bed_1, category: Bed, pos: [6.91, 6.835], yaw_deg: 180, size_m: [1.6, 2.05, 0.55]}
+  - {id: sidetable_3, category: SideTable, pos: [8.01, 6.06], yaw_deg: 180}
+  - {id: sidetable_4, category: SideTable, pos: [5.81, 6.06], yaw_deg: 180}
+  - {id: desk_1, category: Desk, pos: [10.14, 8.96], yaw_deg: 270, size_m: [1.2, 0.6, 0.75]}
+  - {id: chair_5, category: Chair, pos: [9.57, 8.96], yaw_deg: 90}
+  - {id: dresser_2, category: Dresser, pos: [10.19, 7.76], yaw_deg: 270, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_4, category: Shelf, pos: [8.16, 9.515], yaw_deg: 0, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_1, category: LaundryHamper, pos: [7.485, 9.49], yaw_deg: 0}
+  - {id: drawer_2, category: Drawer, pos: [8.51, 6.035], yaw_deg: 180}
+  - {id: garbagecan_2, category: GarbageCan, pos: [5.47, 9.52], yaw_deg: 90}
+  - {id: armchair_2, category: ArmChair, pos: [6.81, 9.265], yaw_deg: 0}
+  - {id: bathtub_1, category: Bathtub, pos: [6.76, 3.815], yaw_deg: 0, size_m: [1.7, 0.75, 0.58]}
+  - {id: toilet_1, category: Toilet, pos: [6.16, 2.51], yaw_deg: 90}
+  - {id: sink_2, category: Sink, pos: [8.71, 1.36], yaw_deg: 180, size_m: [0.9, 0.6, 0.92]}
+  - {id: countertop_4, category: CounterTop, pos: [7.91, 1.36], yaw_deg: 180, size_m: [0.7, 0.6, 0.92]}
+  - {id: drawer_3, category: Drawer, pos: [9.215, 2.61], yaw_deg: 270}
+  - {id: shelf_5, category: Shelf, pos: [7.16, 1.235], yaw_deg: 180, size_m: [0.8, 0.35, 1.6]}
+  - {id: towelholder_1, category: TowelHolder, pos: [6.46, 1.12], yaw_deg: 180}
+  - {id: laundryhamper_2, category: LaundryHamper, pos: [6.01, 2.085], yaw_deg: 90}
+  - {id: garbagecan_3, category: GarbageCan, pos: [5.97, 1.67], yaw_deg: 90}
+objects:
+  - {id: watch_1, category: Watch, on: dresser_1, at: [-0.45, 0.0]}
+  - {id: creditcard_1, category: CreditCard, on: shelf_1, surface: shelf_2, at: [0.2, 0.0]}
+  - {id: candle_1, category: Candle, on: sidetable_2, surface: top, at: [-0.1, -0.15]}
+  - {id: cd_1, category: CD, on: sofa_1, at: [0.1, -0.1]}
+  - {id: tissuebox_1, category: TissueBox, on: coffeetable_1, surface: top, at: [-0.1, -0.1]}
+  - {id: vase_1, category: Vase, on: shelf_2, surface: shelf_1, at: [-0.25, 0.05]}
+  - {id: pillow_1, category: Pillow, on: armchair_1, at: [0.0, 0.0]}
+  - {id: statue_1, category: Statue, on: sidetable_1, surface: shelf, at: [0.1, -0.05]}
+  - {id: book_1, category: Book, on: tvstand_1, surface: shelf, at: [-0.1, -0.05]}
+  - {id: laptop_1, category: Laptop, in: cabinet_1, surface: shelf, at: [0.0, 0.0]}
+  - {id: remotecontrol_1, category: RemoteControl, on: sofa_1, at: [0.1, -0.15]}
+  - {id: box_1, category: Box, on: sidetable_1, surface: top, at: [0.0, -0.05]}
+  - {id: keychain_1, category: KeyChain, on: shelf_1, surface: shelf_2, at: [0.25, -0.05]}
+  - {id: creditcard_2, category: CreditCard, in: box_1, at: [-0.1, -0.05]}
+  - {id: bread_1, category: Bread, in: sink_1, at: [-0.05, 0.0]}
+  - {id: pot_1, category: Pot, on: countertop_2, at: [-0.1, -0.05]}
+  - {id: egg_1, category: Egg, in: microwave_1}
+  - {id: mug_1, category: Mug, on: shelf_3, surface: shelf_0, at: [0.0, 0.05]}
+  - {id: cup_1, category: Cup, in: fridge_1, surface: shelf_1, at: [0.0, -0.2]}
+  - {id: spatula_1, category: Spatula, on: countertop_3, at: [0.0, 0.05]}
+  - {id: pan_1, category: Pan, on: diningtable_1, at: [0.1, 0.2]}
+  - {id: spoon_1, category: Spoon, on: countertop_1, at: [0.1, 0.25]}
+  - {id: kettle_1, category: Kettle, in: cabinet_2, surface: inside, at: [0.1, 0.05]}
+  - {id: lettuce_1, category: Lettuce, on: countertop_2, at: [-0.3, 0.1]}
+  - {id: dishsponge_1, category: DishSponge, in: drawer_1, surface: drawer_2, at: [-0.1, 0.0]}
+  - {id: apple_1, category: Apple, on: shelf_3, surface: shelf_1, at: [-0.15, 0.05]}
+  - {id: fork_1, category: Fork, in: cup_1}
+  - {id: cd_2, category: CD, on: chair_5, at: [0.1, -0.1]}
+  - {id: baseballbat_1, category: BaseballBat, on: shelf_4, surface: shelf_0, at: [0.0, -0.05]}
+  - {id: cloth_1, category: Cloth, on: dresser_2, at: [0.2, 0.05]}
+  - {id: book_2, category: Book, on: sidetable_4, surface: shelf, at: [-0.05, 0.05]}
+  - {id: cellphone_1, category: CellPhone, on: desk_1, at: [0.15, 0.0]}
+  - {id: creditcard_3, category: CreditCard, in: drawer_2, surface: drawer_1, at: [0.0, 0.0]}
+  - {id: alarmclock_1, category: AlarmClock, on: sidetable_3, surface: top, at: [-0.1, 0.0]}
+  - {id: keychain_2, category: KeyChain, on: bed_1, at: [-0.6, 0.55]}
+  - {id: box_2, category: Box, on: armchair_2, at: [0.0, 0.0]}
+  - {id: laptop_2, category: Laptop, on: dresser_2, at: [0.15, -0.05]}
+  - {id: teddybear_1, category: TeddyBear, on: bed_1, at: [0.25, -0.05]}
+  - {id: pencil_1, category: Pencil, on: armchair_2, at: [0.05, 0.05]}
+  - {id: basketball_1, category: BasketBall, on: sidetable_4, surface: top, at: [0.0, 0.0]}
+  - {id: pillow_2, category: Pillow, on: bed_1, at: [0.0, 0.05]}
+  - {id: pen_1, category: Pen, in: drawer_2, surface: drawer_0, at: [0.0, 0.0]}
+  - {id: watch_2, category: Watch, in: box_2, at: [-0.05, 0.0]}
+  - {id: soapbar_1, category: SoapBar, on: toilet_1, surface: lid}
+  - {id: tissuebox_2, category: TissueBox, on: shelf_5, surface: shelf_1, at: [0.15, 0.05]}
+  - {id: soapbottle_1, category: SoapBottle, in: bathtub_1, at: [-0.4, 0.15]}
+  - {id: towel_1, category: Towel, on: towelholder_1}
+  - {id: cloth_2, category: Cloth, in: laundryhamper_2, at: [0.0, 0.0]}
+  - {id: spraybottle_1, category: SprayBottle, on: countertop_4, at: [-0.25, -0.2]}
+  - {id: handtowel_1, category: HandTowel, in: bathtub_1, at: [0.5, 0.15]}
+  - {id: toiletpaper_1, category: ToiletPaper, in: drawer_3, surface: drawer_0, at: [0.05, -0.1]}
+  - {id: candle_2, category: Candle, on: countertop_4, at: [-0.1, 0.2]}
+  - {id: soapbar_2, category: SoapBar, in: sink_2, at: [0.05, 0.1]}
+  - {id: toiletpaper_2, category: ToiletPaper, in: drawer_3, surface: drawer_1, at: [-0.05, 0.0]}
+  - {id: soapbottle_2, category: SoapBottle, on: toilet_1, surface: lid}
+  - {id: towel_2, category: Towel, in: bathtub_1, at: [-0.2, -0.15]}
+lights:
+  - {pos: [1.438, 2.125, 2.3]}
+  - {pos: [4.312, 2.125, 2.3]}
+  - {pos: [1.312, 8.0, 2.3]}
+  - {pos: [3.938, 8.0, 2.3]}
+  - {pos: [6.562, 7.75, 2.3]}
+  - {pos: [9.188, 7.75, 2.3]}
+  - {pos: [7.625, 2.625, 2.3]}
+  - {pos: [1.312, 5.0, 2.3]}
+  - {pos: [3.938, 5.0, 2.3]}
+  - {pos: [6.562, 5.0, 2.3]}
+  - {pos: [9.188, 5.0, 2.3]}
+ego_spawn: [2.5, 3.25, 0]
+human_spawn: [1.25, 7.0, 0]

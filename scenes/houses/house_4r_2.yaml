@@ -1,0 +1,136 @@
+name: house_4r_2
+category: house
+description: "Generated house of 4 rooms, 99 m2 (hitmem scenes generate house --rooms 4 --seed 2): living room 6.25 x 4 m, kitchen 5.25 x 4.5 m, bedroom 5.25 x 4.25 m, bathroom 3.75 x 3.25 m; along a 10.5 x 1.5 m corridor, one door each."
+rooms:
+  - {name: living_room, type: living_room, min: [0.0, 0.0], max: [6.25, 4.0]}
+  - {name: kitchen, type: kitchen, min: [0.0, 5.5], max: [5.25, 10.0]}
+  - {name: bedroom, type: bedroom, min: [5.25, 5.5], max: [10.5, 9.75]}
+  - {name: bathroom, type: bathroom, min: [6.25, 0.75], max: [10.0, 4.0]}
+  - {name: corridor, type: corridor, min: [0.0, 4.0], max: [10.5, 5.5]}
+doors:
+  - {at: [5.25, 4.0], width_m: 1.0}
+  - {at: [8.75, 4.0], width_m: 1.0}
+  - {at: [3.5, 5.5], width_m: 1.0}
+  - {at: [8.0, 5.5], width_m: 1.0}
+furniture:
+  - {id: tvstand_1, category: TVStand, pos: [5.46, 0.285], yaw_deg: 180, size_m: [1.2, 0.45, 0.55]}
+  - {id: television_1, category: Television, pos: [5.46, 0.185], yaw_deg: 180, on: tvstand_1}
+  - {id: sofa_1, category: Sofa, pos: [2.86, 3.49], yaw_deg: 0, size_m: [2.2, 0.9, 0.85]}
+  - {id: coffeetable_1, category: CoffeeTable, pos: [2.86, 1.99], yaw_deg: 0}
+  - {id: sidetable_1, category: SideTable, pos: [1.46, 3.69], yaw_deg: 0}
+  - {id: sidetable_2, category: SideTable, pos: [4.26, 3.69], yaw_deg: 0}
+  - {id: armchair_1, category: ArmChair, pos: [0.76, 3.515], yaw_deg: 0}
+  - {id: shelf_1, category: Shelf, pos: [6.015, 2.51], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: cabinet_1, category: Cabinet, pos: [4.46, 0.31], yaw_deg: 180, size_m: [0.8, 0.5, 0.9]}
+  - {id: dresser_1, category: Dresser, pos: [0.31, 1.76], yaw_deg: 90, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_2, category: Shelf, pos: [0.235, 0.76], yaw_deg: 90, size_m: [0.8, 0.35, 1.6]}
+  - {id: sidetable_3, category: SideTable, pos: [3.81, 0.31], yaw_deg: 180}
+  - {id: sink_1, category: Sink, pos: [4.865, 6.21], yaw_deg: 270, size_m: [0.8, 0.65, 0.92]}
+  - {id: drawer_1, category: Drawer, pos: [4.865, 6.86], yaw_deg: 270, size_m: [0.5, 0.65, 0.92]}
+  - {id: cabinet_2, category: Cabinet, pos: [4.865, 7.51], yaw_deg: 270, size_m: [0.8, 0.65, 0.92]}
+  - {id: countertop_1, category: CounterTop, pos: [4.865, 8.71], yaw_deg: 270, size_m: [1.6, 0.65, 0.92]}
+  - {id: microwave_1, category: Microwave, pos: [4.935, 9.21], yaw_deg: 270, on: countertop_1}
+  - {id: countertop_2, category: CounterTop, pos: [0.385, 9.16], yaw_deg: 90, size_m: [1.0, 0.65, 0.92]}
+  - {id: coffeemachine_1, category: CoffeeMachine, pos: [0.315, 9.46], yaw_deg: 90, on: countertop_2}
+  - {id: stove_1, category: StoveBurner, pos: [0.385, 8.24], yaw_deg: 90, size_m: [0.76, 0.65, 0.92]}
+  - {id: fridge_1, category: Fridge, pos: [0.42, 7.485], yaw_deg: 90}
+  - {id: diningtable_1, category: DiningTable, pos: [2.9, 7.9], yaw_deg: 0, size_m: [1.6, 0.9, 0.76]}
+  - {id: chair_1, category: Chair, pos: [2.5, 7.17], yaw_deg: 180}
+  - {id: chair_2, category: Chair, pos: [3.3, 7.17], yaw_deg: 180}
+  - {id: chair_3, category: Chair, pos: [2.5, 8.63], yaw_deg: 0}
+  - {id: shelf_3, category: Shelf, pos: [0.61, 5.735], yaw_deg: 180, size_m: [0.9, 0.35, 1.6]}
+  - {id: countertop_3, category: CounterTop, pos: [1.56, 5.885], yaw_deg: 180, size_m: [1.0, 0.65, 0.92]}
+  - {id: garbagecan_1, category: GarbageCan, pos: [0.22, 6.92], yaw_deg: 90}
+  - {id: bed_1, category: Bed, pos: [6.31, 7.21], yaw_deg: 90, size_m: [1.4, 2.0, 0.55]}
+  - {id: sidetable_4, category: SideTable, pos: [5.56, 6.21], yaw_deg: 90}
+  - {id: sidetable_5, category: SideTable, pos: [5.56, 8.21], yaw_deg: 90}
+  - {id: desk_1, category: Desk, pos: [10.14, 6.41], yaw_deg: 270, size_m: [1.2, 0.6, 0.75]}
+  - {id: chair_4, category: Chair, pos: [9.57, 6.41], yaw_deg: 90}
+  - {id: dresser_2, category: Dresser, pos: [5.56, 9.06], yaw_deg: 90, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_4, category: Shelf, pos: [10.265, 7.46], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_1, category: LaundryHamper, pos: [6.735, 9.49], yaw_deg: 0}
+  - {id: garbagecan_2, category: GarbageCan, pos: [10.28, 8.07], yaw_deg: 270}
+  - {id: armchair_2, category: ArmChair, pos: [7.41, 9.265], yaw_deg: 0}
+  - {id: houseplant_1, category: HousePlant, pos: [5.51, 5.76], yaw_deg: 90}
+  - {id: bathtub_1, category: Bathtub, pos: [7.06, 3.565], yaw_deg: 0, size_m: [1.5, 0.75, 0.58]}
+  - {id: toilet_1, category: Toilet, pos: [9.66, 3.59], yaw_deg: 0}
+  - {id: sink_2, category: Sink, pos: [6.61, 2.01], yaw_deg: 90, size_m: [0.9, 0.6, 0.92]}
+  - {id: countertop_4, category: CounterTop, pos: [6.61, 1.21], yaw_deg: 90, size_m: [0.7, 0.6, 0.92]}
+  - {id: drawer_2, category: Drawer, pos: [9.56, 1.035], yaw_deg: 180}
+  - {id: shelf_5, category: Shelf, pos: [8.91, 0.985], yaw_deg: 180, size_m: [0.8, 0.35, 1.6]}
+  - {id: towelholder_1, category: TowelHolder, pos: [8.21, 0.87], yaw_deg: 180}
+  - {id: laundryhamper_2, category: LaundryHamper, pos: [9.74, 2.185], yaw_deg: 270}
+objects:
+  - {id: remotecontrol_1, category: RemoteControl, on: tvstand_1, surface: top, at: [-0.45, -0.1]}
+  - {id: newspaper_1, category: Newspaper, on: sidetable_1, surface: top, at: [0.0, 0.0]}
+  - {id: box_1, category: Box, on: shelf_1, surface: shelf_3, at: [0.2, 0.0]}
+  - {id: watch_1, category: Watch, on: sidetable_3, surface: shelf, at: [-0.1, -0.05]}
+  - {id: pillow_1, category: Pillow, on: armchair_1, at: [0.0, 0.0]}
+  - {id: vase_1, category: Vase, on: coffeetable_1, surface: top, at: [0.3, 0.15]}
+  - {id: cd_1, category: CD, in: cabinet_1, surface: shelf, at: [-0.2, 0.0]}
+  - {id: cellphone_1, category: CellPhone, on: sidetable_2, surface: top, at: [0.05, -0.05]}
+  - {id: laptop_1, category: Laptop, on: dresser_1, at: [0.15, -0.05]}
+  - {id: tissuebox_1, category: TissueBox, on: shelf_2, surface: shelf_3, at: [-0.05, -0.05]}
+  - {id: book_1, category: Book, on: sofa_1, at: [-0.65, -0.05]}
+  - {id: statue_1, category: Statue, on: coffeetable_1, surface: shelf, at: [-0.15, 0.1]}
+  - {id: creditcard_1, category: CreditCard, on: sofa_1, at: [0.05, 0.15]}
+  - {id: candle_1, category: Candle, on: shelf_2, surface: shelf_1, at: [0.25, 0.05]}
+  - {id: keychain_1, category: KeyChain, on: dresser_1, at: [-0.4, 0.05]}
+  - {id: cellphone_2, category: CellPhone, in: box_1, at: [-0.1, 0.0]}
+  - {id: bread_1, category: Bread, in: microwave_1}
+  - {id: kettle_1, category: Kettle, on: stove_1, at: [0.15, -0.1]}
+  - {id: saltshaker_1, category: SaltShaker, on: countertop_2, at: [0.2, -0.1]}
+  - {id: dishsponge_1, category: DishSponge, in: sink_1, at: [0.0, 0.1]}
+  - {id: potato_1, category: Potato, on: shelf_3, surface: shelf_3, at: [0.05, 0.05]}
+  - {id: lettuce_1, category: Lettuce, on: diningtable_1, at: [0.55, 0.1]}
+  - {id: butterknife_1, category: ButterKnife, in: drawer_1, surface: drawer_2, at: [-0.05, -0.25]}
+  - {id: cup_1, category: Cup, in: fridge_1, surface: shelf_0, at: [0.15, 0.1]}
+  - {id: peppershaker_1, category: PepperShaker, in: cabinet_2, surface: inside, at: [-0.2, 0.2]}
+  - {id: bowl_1, category: Bowl, on: countertop_3, at: [0.2, -0.2]}
+  - {id: apple_1, category: Apple, on: countertop_1, at: [0.55, 0.15]}
+  - {id: tomato_1, category: Tomato, on: countertop_3, at: [0.2, 0.0]}
+  - {id: pot_1, category: Pot, in: fridge_1, surface: shelf_1, at: [-0.1, -0.15]}
+  - {id: fork_1, category: Fork, in: drawer_1, surface: drawer_1, at: [-0.05, -0.05]}
+  - {id: fork_2, category: Fork, in: cup_1}
+  - {id: creditcard_2, category: CreditCard, on: dresser_2, at: [-0.25, 0.15]}
+  - {id: cloth_1, category: Cloth, on: shelf_4, surface: shelf_2, at: [0.2, 0.0]}
+  - {id: pencil_1, category: Pencil, on: chair_4, at: [0.0, 0.15]}
+  - {id: basketball_1, category: BasketBall, on: sidetable_4, surface: shelf, at: [0.0, 0.0]}
+  - {id: book_2, category: Book, on: desk_1, at: [-0.1, 0.05]}
+  - {id: teddybear_1, category: TeddyBear, on: armchair_2, at: [0.1, 0.1]}
+  - {id: pillow_2, category: Pillow, on: bed_1, at: [0.4, 0.3]}
+  - {id: keychain_2, category: KeyChain, on: sidetable_5, surface: top, at: [0.15, -0.15]}
+  - {id: watch_2, category: Watch, on: dresser_2, at: [0.15, 0.05]}
+  - {id: laptop_2, category: Laptop, on: sidetable_5, surface: top, at: [0.05, 0.05]}
+  - {id: pen_1, category: Pen, on: desk_1, at: [-0.1, 0.15]}
+  - {id: cd_2, category: CD, on: armchair_2, at: [0.2, -0.05]}
+  - {id: baseballbat_1, category: BaseballBat, on: bed_1, at: [0.0, 0.35]}
+  - {id: box_2, category: Box, on: shelf_4, surface: shelf_1, at: [-0.1, 0.0]}
+  - {id: keychain_3, category: KeyChain, in: box_2, at: [0.05, 0.0]}
+  - {id: handtowel_1, category: HandTowel, in: laundryhamper_2, at: [0.0, -0.05]}
+  - {id: candle_2, category: Candle, in: bathtub_1, at: [-0.15, -0.1]}
+  - {id: soapbar_1, category: SoapBar, on: countertop_4, at: [0.1, -0.2]}
+  - {id: towel_1, category: Towel, on: towelholder_1}
+  - {id: toiletpaper_1, category: ToiletPaper, on: toilet_1, surface: lid}
+  - {id: spraybottle_1, category: SprayBottle, on: shelf_5, surface: shelf_1, at: [0.2, 0.0]}
+  - {id: tissuebox_2, category: TissueBox, on: countertop_4, at: [0.15, -0.05]}
+  - {id: cloth_2, category: Cloth, in: drawer_2, surface: drawer_0, at: [-0.05, 0.0]}
+  - {id: soapbottle_1, category: SoapBottle, in: bathtub_1, at: [-0.45, 0.15]}
+  - {id: candle_3, category: Candle, on: shelf_5, surface: shelf_0, at: [-0.1, -0.1]}
+  - {id: soapbar_2, category: SoapBar, in: sink_2, at: [-0.15, 0.05]}
+  - {id: towel_2, category: Towel, in: bathtub_1, at: [0.1, 0.1]}
+  - {id: handtowel_2, category: HandTowel, in: laundryhamper_2, at: [0.0, 0.1]}
+lights:
+  - {pos: [1.562, 2.0, 2.3]}
+  - {pos: [4.688, 2.0, 2.3]}
+  - {pos: [1.312, 7.75, 2.3]}
+  - {pos: [3.938, 7.75, 2.3]}
+  - {pos: [6.562, 7.625, 2.3]}
+  - {pos: [9.188, 7.625, 2.3]}
+  - {pos: [8.125, 2.375, 2.3]}
+  - {pos: [1.312, 4.75, 2.3]}
+  - {pos: [3.938, 4.75, 2.3]}
+  - {pos: [6.562, 4.75, 2.3]}
+  - {pos: [9.188, 4.75, 2.3]}
+ego_spawn: [5.25, 3.25, 180]
+human_spawn: [3.0, 6.25, 90]

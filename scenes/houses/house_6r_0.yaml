@@ -1,0 +1,181 @@
+name: house_6r_0
+category: house
+description: "Generated house of 6 rooms, 138 m2 (hitmem scenes generate house --rooms 6 --seed 0): living room 5.25 x 4.5 m, kitchen 4.75 x 4 m, bedroom 1 5.75 x 5 m, bathroom 1 3.75 x 2.75 m, bedroom 2 5.75 x 3.75 m, bathroom 2 3.75 x 3.25 m; along a 14.75 x 1.5 m corridor, one door each."
+rooms:
+  - {name: living_room, type: living_room, min: [0.0, 0.0], max: [5.25, 4.5]}
+  - {name: kitchen, type: kitchen, min: [0.0, 6.0], max: [4.75, 10.0]}
+  - {name: bedroom_1, type: bedroom, min: [4.75, 6.0], max: [10.5, 11.0]}
+  - {name: bathroom_1, type: bathroom, min: [5.25, 1.75], max: [9.0, 4.5]}
+  - {name: bedroom_2, type: bedroom, min: [9.0, 0.75], max: [14.75, 4.5]}
+  - {name: bathroom_2, type: bathroom, min: [10.5, 6.0], max: [14.25, 9.25]}
+  - {name: corridor, type: corridor, min: [0.0, 4.5], max: [14.75, 6.0]}
+doors:
+  - {at: [3.25, 4.5], width_m: 1.0}
+  - {at: [6.0, 4.5], width_m: 1.0}
+  - {at: [10.75, 4.5], width_m: 1.0}
+  - {at: [2.0, 6.0], width_m: 1.0}
+  - {at: [5.5, 6.0], width_m: 1.0}
+  - {at: [11.5, 6.0], width_m: 1.0}
+furniture:
+  - {id: tvstand_1, category: TVStand, pos: [0.285, 3.61], yaw_deg: 90, size_m: [1.6, 0.45, 0.55]}
+  - {id: television_1, category: Television, pos: [0.185, 3.61], yaw_deg: 90, on: tvstand_1}
+  - {id: sofa_1, category: Sofa, pos: [4.74, 1.61], yaw_deg: 270, size_m: [2.0, 0.9, 0.85]}
+  - {id: coffeetable_1, category: CoffeeTable, pos: [3.24, 1.61], yaw_deg: 270}
+  - {id: sidetable_1, category: SideTable, pos: [4.94, 0.31], yaw_deg: 270}
+  - {id: armchair_1, category: ArmChair, pos: [0.485, 2.36], yaw_deg: 90}
+  - {id: shelf_1, category: Shelf, pos: [4.61, 4.265], yaw_deg: 0, size_m: [0.9, 0.35, 1.6]}
+  - {id: cabinet_1, category: Cabinet, pos: [0.31, 1.51], yaw_deg: 90, size_m: [0.8, 0.5, 0.9]}
+  - {id: dresser_1, category: Dresser, pos: [1.61, 0.31], yaw_deg: 180, size_m: [1.2, 0.5, 0.85]}
+  - {id: sidetable_2, category: SideTable, pos: [4.01, 0.31], yaw_deg: 180}
+  - {id: ottoman_1, category: Ottoman, pos: [3.0, 3.1], yaw_deg: 90}
+  - {id: houseplant_1, category: HousePlant, pos: [0.26, 0.91], yaw_deg: 90}
+  - {id: countertop_1, category: CounterTop, pos: [3.21, 6.385], yaw_deg: 180, size_m: [1.0, 0.65, 0.92]}
+  - {id: coffeemachine_1, category: CoffeeMachine, pos: [2.91, 6.315], yaw_deg: 180, on: countertop_1}
+  - {id: countertop_2, category: CounterTop, pos: [0.385, 8.71], yaw_deg: 90, size_m: [1.4, 0.65, 0.92]}
+  - {id: microwave_1, category: Microwave, pos: [0.315, 8.31], yaw_deg: 90, on: countertop_2}
+  - {id: fridge_1, category: Fridge, pos: [0.535, 6.42], yaw_deg: 180}
+  - {id: cabinet_2, category: Cabinet, pos: [4.11, 6.385], yaw_deg: 180, size_m: [0.8, 0.65, 0.92]}
+  - {id: stove_1, category: StoveBurner, pos: [4.29, 9.615], yaw_deg: 0, size_m: [0.76, 0.65, 0.92]}
+  - {id: sink_1, category: Sink, pos: [3.46, 9.615], yaw_deg: 0, size_m: [0.9, 0.65, 0.92]}
+  - {id: drawer_1, category: Drawer, pos: [2.71, 9.615], yaw_deg: 0, size_m: [0.6, 0.65, 0.92]}
+  - {id: shelf_2, category: Shelf, pos: [4.515, 8.01], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: garbagecan_1, category: GarbageCan, pos: [2.22, 9.78], yaw_deg: 0}
+  - {id: bed_1, category: Bed, pos: [6.16, 9.94], yaw_deg: 0, size_m: [1.4, 2.0, 0.55]}
+  - {id: sidetable_3, category: SideTable, pos: [5.16, 10.69], yaw_deg: 0}
+  - {id: sidetable_4, category: SideTable, pos: [7.16, 10.69], yaw_deg: 0}
+  - {id: desk_1, category: Desk, pos: [8.01, 10.615], yaw_deg: 0, size_m: [1.2, 0.65, 0.75]}
+  - {id: chair_1, category: Chair, pos: [8.01, 10.02], yaw_deg: 180}
+  - {id: dresser_2, category: Dresser, pos: [5.06, 7.61], yaw_deg: 90, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_3, category: Shelf, pos: [9.06, 10.765], yaw_deg: 0, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_1, category: LaundryHamper, pos: [10.24, 6.385], yaw_deg: 270}
+  - {id: drawer_2, category: Drawer, pos: [9.76, 10.715], yaw_deg: 0}
+  - {id: garbagecan_2, category: GarbageCan, pos: [10.17, 10.78], yaw_deg: 0}
+  - {id: bathtub_1, category: Bathtub, pos: [7.56, 4.065], yaw_deg: 0, size_m: [1.7, 0.75, 0.58]}
+  - {id: toilet_1, category: Toilet, pos: [8.61, 4.09], yaw_deg: 0}
+  - {id: sink_2, category: Sink, pos: [8.36, 2.11], yaw_deg: 180, size_m: [0.9, 0.6, 0.92]}
+  - {id: countertop_3, category: CounterTop, pos: [7.41, 2.11], yaw_deg: 180, size_m: [1.0, 0.6, 0.92]}
+  - {id: drawer_3, category: Drawer, pos: [5.535, 2.06], yaw_deg: 90}
+  - {id: shelf_4, category: Shelf, pos: [5.485, 2.71], yaw_deg: 90, size_m: [0.8, 0.35, 1.6]}
+  - {id: towelholder_1, category: TowelHolder, pos: [8.88, 3.36], yaw_deg: 270}
+  - {id: laundryhamper_2, category: LaundryHamper, pos: [6.685, 2.01], yaw_deg: 180}
+  - {id: garbagecan_3, category: GarbageCan, pos: [5.47, 3.27], yaw_deg: 90}
+  - {id: bed_2, category: Bed, pos: [12.81, 1.835], yaw_deg: 180, size_m: [1.6, 2.05, 0.55]}
+  - {id: sidetable_5, category: SideTable, pos: [13.91, 1.06], yaw_deg: 180}
+  - {id: sidetable_6, category: SideTable, pos: [11.71, 1.06], yaw_deg: 180}
+  - {id: desk_2, category: Desk, pos: [9.36, 1.41], yaw_deg: 90, size_m: [1.2, 0.6, 0.75]}
+  - {id: chair_2, category: Chair, pos: [9.93, 1.41], yaw_deg: 270}
+  - {id: dresser_3, category: Dresser, pos: [12.06, 4.19], yaw_deg: 0, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_5, category: Shelf, pos: [9.51, 4.265], yaw_deg: 0, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_3, category: LaundryHamper, pos: [12.885, 4.24], yaw_deg: 0}
+  - {id: garbagecan_4, category: GarbageCan, pos: [14.53, 4.02], yaw_deg: 270}
+  - {id: bathtub_2, category: Bathtub, pos: [11.31, 8.815], yaw_deg: 0, size_m: [1.5, 0.75, 0.58]}
+  - {id: toilet_2, category: Toilet, pos: [12.26, 8.84], yaw_deg: 0}
+  - {id: sink_3, category: Sink, pos: [12.91, 8.89], yaw_deg: 0, size_m: [0.9, 0.6, 0.92]}
+  - {id: countertop_4, category: CounterTop, pos: [13.89, 6.71], yaw_deg: 270, size_m: [0.8, 0.6, 0.92]}
+  - {id: drawer_4, category: Drawer, pos: [13.61, 8.965], yaw_deg: 0}
+  - {id: shelf_6, category: Shelf, pos: [14.015, 7.51], yaw_deg: 270, size_m: [0.8, 0.35, 1.6]}
+  - {id: towelholder_2, category: TowelHolder, pos: [14.13, 8.21], yaw_deg: 270}
+  - {id: laundryhamper_4, category: LaundryHamper, pos: [10.76, 7.485], yaw_deg: 90}
+  - {id: garbagecan_5, category: GarbageCan, pos: [12.37, 6.22], yaw_deg: 180}
+objects:
+  - {id: cd_1, category: CD, on: sidetable_2, surface: shelf, at: [0.0, 0.0]}
+  - {id: tissuebox_1, category: TissueBox, on: coffeetable_1, surface: shelf, at: [0.15, 0.1]}
+  - {id: pillow_1, category: Pillow, on: ottoman_1, at: [-0.05, 0.0]}
+  - {id: book_1, category: Book, on: sidetable_1, surface: shelf, at: [0.05, 0.0]}
+  - {id: cellphone_1, category: CellPhone, on: sofa_1, at: [0.1, -0.05]}
+  - {id: newspaper_1, category: Newspaper, on: tvstand_1, surface: shelf, at: [0.0, 0.0]}
+  - {id: laptop_1, category: Laptop, on: shelf_1, surface: shelf_1, at: [0.0, 0.0]}
+  - {id: creditcard_1, category: CreditCard, in: cabinet_1, surface: inside, at: [0.2, 0.1]}
+  - {id: vase_1, category: Vase, on: dresser_1, at: [-0.2, -0.05]}
+  - {id: watch_1, category: Watch, on: armchair_1, at: [-0.1, 0.05]}
+  - {id: remotecontrol_1, category: RemoteControl, on: shelf_1, surface: shelf_3, at: [-0.2, 0.05]}
+  - {id: keychain_1, category: KeyChain, on: armchair_1, at: [0.15, 0.1]}
+  - {id: statue_1, category: Statue, on: sidetable_2, surface: top, at: [-0.15, -0.15]}
+  - {id: box_1, category: Box, on: sofa_1, at: [-0.1, -0.05]}
+  - {id: cd_2, category: CD, in: box_1, at: [0.0, 0.0]}
+  - {id: apple_1, category: Apple, in: sink_1, at: [-0.15, 0.05]}
+  - {id: mug_1, category: Mug, in: fridge_1, surface: shelf_3, at: [0.25, -0.1]}
+  - {id: egg_1, category: Egg, on: countertop_2, at: [-0.65, 0.05]}
+  - {id: dishsponge_1, category: DishSponge, on: shelf_2, surface: shelf_2, at: [-0.05, -0.1]}
+  - {id: kettle_1, category: Kettle, on: stove_1, at: [0.1, 0.15]}
+  - {id: fork_1, category: Fork, in: cabinet_2, surface: shelf, at: [-0.2, -0.05]}
+  - {id: pot_1, category: Pot, on: countertop_1, at: [0.15, 0.05]}
+  - {id: lettuce_1, category: Lettuce, in: microwave_1}
+  - {id: saltshaker_1, category: SaltShaker, in: drawer_1, surface: drawer_0, at: [-0.1, 0.0]}
+  - {id: spatula_1, category: Spatula, on: countertop_2, at: [0.25, -0.25]}
+  - {id: potato_1, category: Potato, on: shelf_2, surface: shelf_3, at: [0.2, 0.05]}
+  - {id: spoon_1, category: Spoon, in: sink_1, at: [-0.05, 0.05]}
+  - {id: plate_1, category: Plate, in: fridge_1, surface: shelf_0, at: [0.1, -0.1]}
+  - {id: butterknife_1, category: ButterKnife, on: plate_1}
+  - {id: cellphone_2, category: CellPhone, on: sidetable_4, surface: top, at: [0.0, 0.0]}
+  - {id: teddybear_1, category: TeddyBear, on: dresser_2, at: [0.0, -0.1]}
+  - {id: pencil_1, category: Pencil, on: bed_1, at: [0.15, 0.25]}
+  - {id: pillow_2, category: Pillow, on: chair_1, at: [0.0, 0.0]}
+  - {id: book_2, category: Book, on: sidetable_3, surface: shelf, at: [-0.05, 0.0]}
+  - {id: creditcard_2, category: CreditCard, on: shelf_3, surface: shelf_3, at: [-0.3, 0.05]}
+  - {id: keychain_2, category: KeyChain, in: drawer_2, surface: drawer_1, at: [0.1, 0.05]}
+  - {id: alarmclock_1, category: AlarmClock, on: desk_1, at: [0.35, 0.1]}
+  - {id: box_2, category: Box, on: sidetable_3, surface: top, at: [0.0, 0.05]}
+  - {id: cloth_1, category: Cloth, in: laundryhamper_1, at: [0.0, 0.0]}
+  - {id: basketball_1, category: BasketBall, on: dresser_2, at: [-0.4, -0.1]}
+  - {id: cd_3, category: CD, in: drawer_2, surface: drawer_1, at: [-0.1, 0.0]}
+  - {id: laptop_2, category: Laptop, on: desk_1, at: [0.4, -0.15]}
+  - {id: pen_1, category: Pen, on: bed_1, at: [0.2, 0.3]}
+  - {id: pen_2, category: Pen, in: box_2, at: [0.0, -0.05]}
+  - {id: soapbar_1, category: SoapBar, on: countertop_3, at: [-0.4, -0.2]}
+  - {id: cloth_2, category: Cloth, in: laundryhamper_2, at: [-0.05, 0.0]}
+  - {id: toiletpaper_1, category: ToiletPaper, in: drawer_3, surface: drawer_1, at: [-0.1, 0.05]}
+  - {id: candle_1, category: Candle, on: shelf_4, surface: shelf_3, at: [-0.15, -0.1]}
+  - {id: handtowel_1, category: HandTowel, on: towelholder_1}
+  - {id: spraybottle_1, category: SprayBottle, on: toilet_1, surface: lid}
+  - {id: towel_1, category: Towel, in: bathtub_1, at: [0.3, -0.1]}
+  - {id: tissuebox_2, category: TissueBox, on: toilet_1, surface: tank}
+  - {id: soapbottle_1, category: SoapBottle, in: drawer_3, surface: drawer_1, at: [-0.05, 0.1]}
+  - {id: soapbar_2, category: SoapBar, in: sink_2, at: [0.1, 0.05]}
+  - {id: handtowel_2, category: HandTowel, in: bathtub_1, at: [-0.45, -0.15]}
+  - {id: tissuebox_3, category: TissueBox, on: shelf_4, surface: shelf_1, at: [0.15, 0.0]}
+  - {id: box_3, category: Box, on: sidetable_5, surface: top, at: [0.0, 0.0]}
+  - {id: cd_4, category: CD, on: dresser_3, at: [-0.1, 0.0]}
+  - {id: cloth_3, category: Cloth, on: shelf_5, surface: shelf_2, at: [-0.05, 0.0]}
+  - {id: pen_3, category: Pen, on: chair_2, at: [0.05, -0.1]}
+  - {id: alarmclock_2, category: AlarmClock, on: desk_2, at: [0.15, -0.2]}
+  - {id: pencil_2, category: Pencil, on: sidetable_6, surface: shelf, at: [0.05, -0.05]}
+  - {id: laptop_3, category: Laptop, on: bed_2, at: [0.05, -0.2]}
+  - {id: pillow_3, category: Pillow, on: bed_2, at: [0.3, 0.1]}
+  - {id: creditcard_3, category: CreditCard, on: chair_2, at: [-0.05, 0.05]}
+  - {id: teddybear_2, category: TeddyBear, on: sidetable_6, surface: top, at: [0.05, -0.1]}
+  - {id: baseballbat_1, category: BaseballBat, on: sidetable_5, surface: shelf, at: [0.0, 0.0]}
+  - {id: cellphone_3, category: CellPhone, on: desk_2, at: [0.35, -0.1]}
+  - {id: cellphone_4, category: CellPhone, in: box_3, at: [0.0, 0.05]}
+  - {id: cloth_4, category: Cloth, in: drawer_4, surface: drawer_0, at: [0.05, 0.0]}
+  - {id: candle_2, category: Candle, in: bathtub_2, at: [0.05, -0.15]}
+  - {id: towel_2, category: Towel, on: towelholder_2}
+  - {id: tissuebox_4, category: TissueBox, on: toilet_2, surface: tank}
+  - {id: spraybottle_2, category: SprayBottle, on: countertop_4, at: [0.25, -0.1]}
+  - {id: toiletpaper_2, category: ToiletPaper, on: shelf_6, surface: shelf_3, at: [-0.1, 0.05]}
+  - {id: handtowel_3, category: HandTowel, in: laundryhamper_4, at: [0.0, 0.0]}
+  - {id: soapbar_3, category: SoapBar, in: sink_3, at: [-0.25, 0.05]}
+  - {id: soapbottle_2, category: SoapBottle, on: countertop_4, at: [-0.2, -0.2]}
+  - {id: cloth_5, category: Cloth, on: toilet_2, surface: lid}
+  - {id: soapbar_4, category: SoapBar, on: shelf_6, surface: shelf_1, at: [0.2, 0.0]}
+  - {id: tissuebox_5, category: TissueBox, on: countertop_4, at: [-0.25, -0.1]}
+  - {id: handtowel_4, category: HandTowel, in: laundryhamper_4, at: [0.0, 0.05]}
+  - {id: candle_3, category: Candle, in: bathtub_2, at: [-0.4, 0.1]}
+lights:
+  - {pos: [1.312, 2.25, 2.3]}
+  - {pos: [3.938, 2.25, 2.3]}
+  - {pos: [1.188, 8.0, 2.3]}
+  - {pos: [3.562, 8.0, 2.3]}
+  - {pos: [6.188, 8.5, 2.3]}
+  - {pos: [9.062, 8.5, 2.3]}
+  - {pos: [7.125, 3.125, 2.3]}
+  - {pos: [10.438, 2.625, 2.3]}
+  - {pos: [13.312, 2.625, 2.3]}
+  - {pos: [12.375, 7.625, 2.3]}
+  - {pos: [1.475, 5.25, 2.3]}
+  - {pos: [4.425, 5.25, 2.3]}
+  - {pos: [7.375, 5.25, 2.3]}
+  - {pos: [10.325, 5.25, 2.3]}
+  - {pos: [13.275, 5.25, 2.3]}
+ego_spawn: [2.25, 2.25, 180]
+human_spawn: [3.0, 8.75, 90]

@@ -1,0 +1,183 @@
+name: house_6r_1
+category: house
+description: "Generated house of 6 rooms, 129 m2 (hitmem scenes generate house --rooms 6 --seed 1): living room 6.25 x 4 m, kitchen 4.25 x 4.25 m, bedroom 1 4.75 x 5 m, bathroom 1 3.75 x 3.5 m, bedroom 2 4.25 x 4 m, bathroom 2 3.75 x 3 m; along a 13.75 x 1.5 m corridor, one door each."
+rooms:
+  - {name: living_room, type: living_room, min: [0.0, 0.0], max: [6.25, 4.0]}
+  - {name: kitchen, type: kitchen, min: [0.0, 5.5], max: [4.25, 9.75]}
+  - {name: bedroom_1, type: bedroom, min: [4.25, 5.5], max: [9.0, 10.5]}
+  - {name: bathroom_1, type: bathroom, min: [6.25, 0.5], max: [10.0, 4.0]}
+  - {name: bedroom_2, type: bedroom, min: [9.0, 5.5], max: [13.25, 9.5]}
+  - {name: bathroom_2, type: bathroom, min: [10.0, 1.0], max: [13.75, 4.0]}
+  - {name: corridor, type: corridor, min: [0.0, 4.0], max: [13.75, 5.5]}
+doors:
+  - {at: [1.0, 4.0], width_m: 1.0}
+  - {at: [8.5, 4.0], width_m: 1.0}
+  - {at: [12.0, 4.0], width_m: 1.0}
+  - {at: [1.0, 5.5], width_m: 1.0}
+  - {at: [8.0, 5.5], width_m: 1.0}
+  - {at: [11.75, 5.5], width_m: 1.0}
+furniture:
+  - {id: tvstand_1, category: TVStand, pos: [5.965, 0.76], yaw_deg: 270, size_m: [1.4, 0.45, 0.55]}
+  - {id: television_1, category: Television, pos: [6.065, 0.76], yaw_deg: 270, on: tvstand_1}
+  - {id: sofa_1, category: Sofa, pos: [2.8, 2.3], yaw_deg: 90, size_m: [1.8, 0.9, 0.85]}
+  - {id: coffeetable_1, category: CoffeeTable, pos: [4.3, 2.3], yaw_deg: 90}
+  - {id: sidetable_1, category: SideTable, pos: [2.6, 1.1], yaw_deg: 90}
+  - {id: armchair_1, category: ArmChair, pos: [0.485, 1.01], yaw_deg: 90}
+  - {id: shelf_1, category: Shelf, pos: [0.235, 1.91], yaw_deg: 90, size_m: [0.9, 0.35, 1.6]}
+  - {id: cabinet_1, category: Cabinet, pos: [5.94, 1.86], yaw_deg: 270, size_m: [0.8, 0.5, 0.9]}
+  - {id: dresser_1, category: Dresser, pos: [5.94, 2.86], yaw_deg: 270, size_m: [1.2, 0.5, 0.85]}
+  - {id: countertop_1, category: CounterTop, pos: [1.36, 9.365], yaw_deg: 0, size_m: [1.6, 0.65, 0.92]}
+  - {id: microwave_1, category: Microwave, pos: [1.86, 9.435], yaw_deg: 0, on: countertop_1}
+  - {id: drawer_1, category: Drawer, pos: [0.385, 7.91], yaw_deg: 90, size_m: [0.6, 0.65, 0.92]}
+  - {id: fridge_1, category: Fridge, pos: [0.42, 7.235], yaw_deg: 90}
+  - {id: countertop_2, category: CounterTop, pos: [3.66, 5.885], yaw_deg: 180, size_m: [1.0, 0.65, 0.92]}
+  - {id: coffeemachine_1, category: CoffeeMachine, pos: [3.96, 5.815], yaw_deg: 180, on: countertop_2}
+  - {id: cabinet_2, category: Cabinet, pos: [2.76, 5.885], yaw_deg: 180, size_m: [0.8, 0.65, 0.92]}
+  - {id: sink_1, category: Sink, pos: [2.56, 9.365], yaw_deg: 0, size_m: [0.8, 0.65, 0.92]}
+  - {id: stove_1, category: StoveBurner, pos: [3.34, 9.365], yaw_deg: 0, size_m: [0.76, 0.65, 0.92]}
+  - {id: shelf_2, category: Shelf, pos: [4.015, 7.46], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: garbagecan_1, category: GarbageCan, pos: [3.92, 9.53], yaw_deg: 0}
+  - {id: bed_1, category: Bed, pos: [5.66, 6.585], yaw_deg: 180, size_m: [1.6, 2.05, 0.55]}
+  - {id: sidetable_2, category: SideTable, pos: [6.76, 5.81], yaw_deg: 180}
+  - {id: sidetable_3, category: SideTable, pos: [4.56, 5.81], yaw_deg: 180}
+  - {id: desk_1, category: Desk, pos: [8.615, 9.86], yaw_deg: 270, size_m: [1.1, 0.65, 0.75]}
+  - {id: chair_1, category: Chair, pos: [8.02, 9.86], yaw_deg: 90}
+  - {id: dresser_2, category: Dresser, pos: [4.91, 10.19], yaw_deg: 0, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_3, category: Shelf, pos: [5.96, 10.265], yaw_deg: 0, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_1, category: LaundryHamper, pos: [4.51, 8.535], yaw_deg: 90}
+  - {id: drawer_2, category: Drawer, pos: [6.66, 10.215], yaw_deg: 0}
+  - {id: garbagecan_2, category: GarbageCan, pos: [8.78, 9.12], yaw_deg: 270}
+  - {id: armchair_2, category: ArmChair, pos: [8.515, 8.51], yaw_deg: 270}
+  - {id: bathtub_1, category: Bathtub, pos: [9.16, 0.935], yaw_deg: 180, size_m: [1.5, 0.75, 0.58]}
+  - {id: toilet_1, category: Toilet, pos: [6.66, 0.86], yaw_deg: 90}
+  - {id: sink_2, category: Sink, pos: [6.61, 1.51], yaw_deg: 90, size_m: [0.9, 0.6, 0.92]}
+  - {id: countertop_3, category: CounterTop, pos: [9.64, 3.41], yaw_deg: 270, size_m: [0.8, 0.6, 0.92]}
+  - {id: drawer_3, category: Drawer, pos: [7.51, 3.715], yaw_deg: 0}
+  - {id: shelf_4, category: Shelf, pos: [9.765, 2.61], yaw_deg: 270, size_m: [0.8, 0.35, 1.6]}
+  - {id: towelholder_1, category: TowelHolder, pos: [6.37, 2.26], yaw_deg: 90}
+  - {id: laundryhamper_2, category: LaundryHamper, pos: [7.035, 3.74], yaw_deg: 0}
+  - {id: bed_2, category: Bed, pos: [10.06, 8.06], yaw_deg: 90, size_m: [1.4, 2.0, 0.55]}
+  - {id: sidetable_4, category: SideTable, pos: [9.31, 7.06], yaw_deg: 90}
+  - {id: sidetable_5, category: SideTable, pos: [9.31, 9.06], yaw_deg: 90}
+  - {id: desk_2, category: Desk, pos: [12.865, 8.51], yaw_deg: 270, size_m: [1.3, 0.65, 0.75]}
+  - {id: chair_2, category: Chair, pos: [12.27, 8.51], yaw_deg: 90}
+  - {id: dresser_3, category: Dresser, pos: [10.41, 5.81], yaw_deg: 180, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_5, category: Shelf, pos: [13.015, 7.41], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_3, category: LaundryHamper, pos: [9.585, 5.76], yaw_deg: 180}
+  - {id: drawer_4, category: Drawer, pos: [12.965, 6.71], yaw_deg: 270}
+  - {id: garbagecan_3, category: GarbageCan, pos: [13.02, 5.72], yaw_deg: 180}
+  - {id: houseplant_1, category: HousePlant, pos: [12.66, 5.76], yaw_deg: 180}
+  - {id: bathtub_2, category: Bathtub, pos: [13.315, 1.81], yaw_deg: 270, size_m: [1.5, 0.75, 0.58]}
+  - {id: toilet_2, category: Toilet, pos: [10.41, 1.51], yaw_deg: 90}
+  - {id: sink_3, category: Sink, pos: [13.16, 3.64], yaw_deg: 0, size_m: [0.9, 0.6, 0.92]}
+  - {id: countertop_4, category: CounterTop, pos: [10.36, 2.06], yaw_deg: 90, size_m: [0.7, 0.6, 0.92]}
+  - {id: drawer_5, category: Drawer, pos: [10.285, 2.66], yaw_deg: 90}
+  - {id: shelf_6, category: Shelf, pos: [11.81, 1.235], yaw_deg: 180, size_m: [0.8, 0.35, 1.6]}
+  - {id: towelholder_2, category: TowelHolder, pos: [11.11, 1.12], yaw_deg: 180}
+  - {id: laundryhamper_4, category: LaundryHamper, pos: [10.385, 3.74], yaw_deg: 0}
+  - {id: garbagecan_4, category: GarbageCan, pos: [10.77, 3.78], yaw_deg: 0}
+objects:
+  - {id: statue_1, category: Statue, on: dresser_1, at: [-0.15, 0.1]}
+  - {id: creditcard_1, category: CreditCard, in: cabinet_1, surface: inside, at: [0.1, 0.0]}
+  - {id: vase_1, category: Vase, on: shelf_1, surface: shelf_0, at: [-0.2, -0.05]}
+  - {id: tissuebox_1, category: TissueBox, on: sidetable_1, surface: top, at: [0.0, -0.05]}
+  - {id: cd_1, category: CD, on: armchair_1, at: [0.05, 0.1]}
+  - {id: pillow_1, category: Pillow, on: sofa_1, at: [-0.3, 0.0]}
+  - {id: laptop_1, category: Laptop, on: tvstand_1, surface: shelf, at: [0.0, 0.0]}
+  - {id: box_1, category: Box, on: coffeetable_1, surface: shelf, at: [-0.1, -0.05]}
+  - {id: candle_1, category: Candle, on: coffeetable_1, surface: top, at: [0.15, 0.0]}
+  - {id: newspaper_1, category: Newspaper, on: sidetable_1, surface: shelf, at: [0.0, 0.0]}
+  - {id: remotecontrol_1, category: RemoteControl, on: shelf_1, surface: shelf_1, at: [0.05, 0.0]}
+  - {id: book_1, category: Book, on: sofa_1, at: [-0.15, 0.0]}
+  - {id: watch_1, category: Watch, in: cabinet_1, surface: shelf, at: [0.3, 0.05]}
+  - {id: keychain_1, category: KeyChain, on: dresser_1, at: [0.35, 0.2]}
+  - {id: creditcard_2, category: CreditCard, in: box_1, at: [-0.1, 0.0]}
+  - {id: bread_1, category: Bread, on: countertop_2, at: [-0.25, 0.0]}
+  - {id: kettle_1, category: Kettle, on: countertop_1, at: [-0.05, -0.15]}
+  - {id: pan_1, category: Pan, on: shelf_2, surface: shelf_3, at: [-0.1, 0.0]}
+  - {id: spatula_1, category: Spatula, in: cabinet_2, surface: shelf, at: [-0.05, -0.05]}
+  - {id: mug_1, category: Mug, in: sink_1, at: [0.15, 0.05]}
+  - {id: fork_1, category: Fork, in: drawer_1, surface: drawer_1, at: [-0.05, -0.15]}
+  - {id: butterknife_1, category: ButterKnife, on: shelf_2, surface: shelf_3, at: [0.2, 0.0]}
+  - {id: pot_1, category: Pot, in: fridge_1, surface: shelf_3, at: [0.15, 0.1]}
+  - {id: potato_1, category: Potato, in: microwave_1}
+  - {id: bowl_1, category: Bowl, on: countertop_1, at: [0.1, -0.1]}
+  - {id: spoon_1, category: Spoon, on: countertop_2, at: [-0.25, 0.25]}
+  - {id: egg_1, category: Egg, in: microwave_1}
+  - {id: plate_1, category: Plate, in: cabinet_2, surface: inside, at: [-0.1, 0.0]}
+  - {id: fork_2, category: Fork, in: pan_1}
+  - {id: baseballbat_1, category: BaseballBat, on: bed_1, at: [-0.15, 0.0]}
+  - {id: pen_1, category: Pen, in: drawer_2, surface: drawer_0, at: [-0.05, 0.1]}
+  - {id: watch_2, category: Watch, on: chair_1, at: [0.0, -0.05]}
+  - {id: teddybear_1, category: TeddyBear, on: dresser_2, at: [-0.25, 0.1]}
+  - {id: book_2, category: Book, on: desk_1, at: [-0.3, -0.1]}
+  - {id: cloth_1, category: Cloth, in: laundryhamper_1, at: [0.0, 0.0]}
+  - {id: pillow_2, category: Pillow, on: armchair_2, at: [0.0, 0.0]}
+  - {id: laptop_2, category: Laptop, on: sidetable_2, surface: shelf, at: [0.0, 0.0]}
+  - {id: pencil_1, category: Pencil, on: sidetable_3, surface: top, at: [0.0, 0.0]}
+  - {id: box_2, category: Box, on: shelf_3, surface: shelf_2, at: [-0.2, 0.0]}
+  - {id: keychain_2, category: KeyChain, on: sidetable_3, surface: top, at: [-0.05, -0.15]}
+  - {id: cd_2, category: CD, on: bed_1, at: [-0.05, 0.1]}
+  - {id: creditcard_3, category: CreditCard, on: dresser_2, at: [-0.3, 0.0]}
+  - {id: alarmclock_1, category: AlarmClock, on: sidetable_2, surface: top, at: [0.0, -0.1]}
+  - {id: cellphone_1, category: CellPhone, on: chair_1, at: [0.0, 0.0]}
+  - {id: pen_2, category: Pen, in: box_2, at: [0.0, 0.1]}
+  - {id: soapbottle_1, category: SoapBottle, on: toilet_1, surface: tank}
+  - {id: handtowel_1, category: HandTowel, on: towelholder_1}
+  - {id: toiletpaper_1, category: ToiletPaper, in: bathtub_1, at: [-0.35, 0.05]}
+  - {id: tissuebox_2, category: TissueBox, on: shelf_4, surface: shelf_0, at: [-0.05, -0.05]}
+  - {id: spraybottle_1, category: SprayBottle, on: countertop_3, at: [-0.2, 0.0]}
+  - {id: towel_1, category: Towel, in: bathtub_1, at: [-0.05, 0.05]}
+  - {id: soapbar_1, category: SoapBar, in: sink_2, at: [0.1, 0.05]}
+  - {id: candle_2, category: Candle, on: countertop_3, at: [0.1, 0.1]}
+  - {id: cloth_2, category: Cloth, in: drawer_3, surface: drawer_0, at: [-0.05, -0.05]}
+  - {id: soapbar_2, category: SoapBar, in: sink_2, at: [-0.15, -0.1]}
+  - {id: cloth_3, category: Cloth, in: laundryhamper_2, at: [0.0, 0.0]}
+  - {id: soapbottle_2, category: SoapBottle, on: toilet_1, surface: lid}
+  - {id: spraybottle_2, category: SprayBottle, on: shelf_4, surface: shelf_0, at: [0.0, 0.05]}
+  - {id: towel_2, category: Towel, in: bathtub_1, at: [-0.2, 0.1]}
+  - {id: cd_3, category: CD, on: chair_2, at: [0.0, 0.1]}
+  - {id: creditcard_4, category: CreditCard, on: desk_2, at: [0.2, 0.25]}
+  - {id: pencil_2, category: Pencil, on: dresser_3, at: [0.25, 0.15]}
+  - {id: box_3, category: Box, on: sidetable_5, surface: shelf, at: [0.0, 0.0]}
+  - {id: cloth_4, category: Cloth, in: drawer_4, surface: drawer_1, at: [0.0, 0.0]}
+  - {id: baseballbat_2, category: BaseballBat, on: sidetable_4, surface: shelf, at: [0.0, 0.1]}
+  - {id: laptop_3, category: Laptop, on: bed_2, at: [-0.3, -0.05]}
+  - {id: pen_3, category: Pen, on: shelf_5, surface: shelf_1, at: [0.2, -0.1]}
+  - {id: cellphone_2, category: CellPhone, in: drawer_4, surface: drawer_0, at: [0.1, -0.05]}
+  - {id: basketball_1, category: BasketBall, on: bed_2, at: [-0.4, -0.3]}
+  - {id: pillow_3, category: Pillow, on: bed_2, at: [-0.15, 0.1]}
+  - {id: teddybear_2, category: TeddyBear, on: sidetable_5, surface: top, at: [0.05, -0.05]}
+  - {id: watch_3, category: Watch, on: desk_2, at: [-0.3, -0.1]}
+  - {id: keychain_3, category: KeyChain, on: shelf_5, surface: shelf_0, at: [-0.1, -0.05]}
+  - {id: keychain_4, category: KeyChain, in: box_3, at: [0.05, 0.05]}
+  - {id: toiletpaper_2, category: ToiletPaper, in: drawer_5, surface: drawer_1, at: [-0.05, -0.05]}
+  - {id: towel_3, category: Towel, on: towelholder_2}
+  - {id: tissuebox_3, category: TissueBox, on: countertop_4, at: [0.15, 0.0]}
+  - {id: candle_3, category: Candle, in: bathtub_2, at: [0.3, -0.05]}
+  - {id: spraybottle_3, category: SprayBottle, on: shelf_6, surface: shelf_2, at: [-0.05, 0.0]}
+  - {id: soapbar_3, category: SoapBar, on: toilet_2, surface: tank}
+  - {id: cloth_5, category: Cloth, in: laundryhamper_4, at: [0.0, 0.0]}
+  - {id: soapbottle_3, category: SoapBottle, in: bathtub_2, at: [0.4, 0.0]}
+  - {id: handtowel_2, category: HandTowel, in: bathtub_2, at: [-0.3, -0.1]}
+  - {id: candle_4, category: Candle, on: toilet_2, surface: lid}
+  - {id: soapbar_4, category: SoapBar, in: sink_3, at: [-0.1, 0.05]}
+  - {id: cloth_6, category: Cloth, in: sink_3, at: [0.15, 0.0]}
+  - {id: spraybottle_4, category: SprayBottle, on: countertop_4, at: [0.0, 0.25]}
+  - {id: soapbottle_4, category: SoapBottle, on: shelf_6, surface: shelf_2, at: [0.15, -0.05]}
+lights:
+  - {pos: [1.562, 2.0, 2.3]}
+  - {pos: [4.688, 2.0, 2.3]}
+  - {pos: [2.125, 7.625, 2.3]}
+  - {pos: [6.625, 6.75, 2.3]}
+  - {pos: [6.625, 9.25, 2.3]}
+  - {pos: [8.125, 2.25, 2.3]}
+  - {pos: [11.125, 7.5, 2.3]}
+  - {pos: [11.875, 2.5, 2.3]}
+  - {pos: [1.375, 4.75, 2.3]}
+  - {pos: [4.125, 4.75, 2.3]}
+  - {pos: [6.875, 4.75, 2.3]}
+  - {pos: [9.625, 4.75, 2.3]}
+  - {pos: [12.375, 4.75, 2.3]}
+ego_spawn: [5.0, 1.0, 180]
+human_spawn: [1.75, 8.25, 0]

@@ -1,0 +1,187 @@
+name: house_6r_2
+category: house
+description: "Generated house of 6 rooms, 142 m2 (hitmem scenes generate house --rooms 6 --seed 2): living room 6.75 x 5.25 m, kitchen 5.75 x 4.25 m, bedroom 1 4.25 x 5 m, bathroom 1 3.75 x 2.75 m, bedroom 2 4.25 x 4.25 m, bathroom 2 3.75 x 3 m; along a 14.25 x 1.5 m corridor, one door each."
+rooms:
+  - {name: living_room, type: living_room, min: [0.0, 0.0], max: [6.75, 5.25]}
+  - {name: kitchen, type: kitchen, min: [0.0, 6.75], max: [5.75, 11.0]}
+  - {name: bedroom_1, type: bedroom, min: [5.75, 6.75], max: [10.0, 11.75]}
+  - {name: bathroom_1, type: bathroom, min: [6.75, 2.5], max: [10.5, 5.25]}
+  - {name: bedroom_2, type: bedroom, min: [10.0, 6.75], max: [14.25, 11.0]}
+  - {name: bathroom_2, type: bathroom, min: [10.5, 2.25], max: [14.25, 5.25]}
+  - {name: corridor, type: corridor, min: [0.0, 5.25], max: [14.25, 6.75]}
+doors:
+  - {at: [1.0, 5.25], width_m: 1.0}
+  - {at: [7.5, 5.25], width_m: 1.0}
+  - {at: [13.0, 5.25], width_m: 1.0}
+  - {at: [4.25, 6.75], width_m: 1.0}
+  - {at: [6.75, 6.75], width_m: 1.0}
+  - {at: [12.75, 6.75], width_m: 1.0}
+furniture:
+  - {id: tvstand_1, category: TVStand, pos: [0.96, 0.285], yaw_deg: 180, size_m: [1.6, 0.45, 0.55]}
+  - {id: television_1, category: Television, pos: [0.96, 0.185], yaw_deg: 180, on: tvstand_1}
+  - {id: sofa_1, category: Sofa, pos: [3.5, 3.1], yaw_deg: 0, size_m: [2.0, 0.9, 0.85]}
+  - {id: coffeetable_1, category: CoffeeTable, pos: [3.5, 1.6], yaw_deg: 0}
+  - {id: sidetable_1, category: SideTable, pos: [2.2, 3.3], yaw_deg: 0}
+  - {id: armchair_1, category: ArmChair, pos: [6.11, 4.765], yaw_deg: 0}
+  - {id: shelf_1, category: Shelf, pos: [5.21, 5.015], yaw_deg: 0, size_m: [0.9, 0.35, 1.6]}
+  - {id: cabinet_1, category: Cabinet, pos: [0.31, 1.81], yaw_deg: 90, size_m: [0.8, 0.5, 0.9]}
+  - {id: dresser_1, category: Dresser, pos: [0.31, 2.81], yaw_deg: 90, size_m: [1.2, 0.5, 0.85]}
+  - {id: ottoman_1, category: Ottoman, pos: [5.5, 2.4], yaw_deg: 0}
+  - {id: sink_1, category: Sink, pos: [5.01, 10.615], yaw_deg: 0, size_m: [0.8, 0.65, 0.92]}
+  - {id: fridge_1, category: Fridge, pos: [4.235, 10.58], yaw_deg: 0}
+  - {id: countertop_1, category: CounterTop, pos: [3.06, 10.615], yaw_deg: 0, size_m: [1.6, 0.65, 0.92]}
+  - {id: microwave_1, category: Microwave, pos: [2.56, 10.685], yaw_deg: 0, on: countertop_1}
+  - {id: cabinet_2, category: Cabinet, pos: [1.86, 10.615], yaw_deg: 0, size_m: [0.8, 0.65, 0.92]}
+  - {id: stove_1, category: StoveBurner, pos: [1.04, 10.615], yaw_deg: 0, size_m: [0.76, 0.65, 0.92]}
+  - {id: countertop_2, category: CounterTop, pos: [0.385, 8.86], yaw_deg: 90, size_m: [1.2, 0.65, 0.92]}
+  - {id: coffeemachine_1, category: CoffeeMachine, pos: [0.315, 8.46], yaw_deg: 90, on: countertop_2}
+  - {id: drawer_1, category: Drawer, pos: [0.385, 7.96], yaw_deg: 90, size_m: [0.6, 0.65, 0.92]}
+  - {id: diningtable_1, category: DiningTable, pos: [3.1, 8.55], yaw_deg: 0, size_m: [1.6, 0.8, 0.76]}
+  - {id: chair_1, category: Chair, pos: [2.7, 7.87], yaw_deg: 180}
+  - {id: chair_2, category: Chair, pos: [3.5, 9.23], yaw_deg: 0}
+  - {id: shelf_2, category: Shelf, pos: [5.515, 7.26], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: garbagecan_1, category: GarbageCan, pos: [5.53, 7.87], yaw_deg: 270}
+  - {id: bed_1, category: Bed, pos: [8.46, 10.64], yaw_deg: 0, size_m: [1.8, 2.1, 0.55]}
+  - {id: sidetable_2, category: SideTable, pos: [7.26, 11.44], yaw_deg: 0}
+  - {id: sidetable_3, category: SideTable, pos: [9.66, 11.44], yaw_deg: 0}
+  - {id: desk_1, category: Desk, pos: [6.11, 8.41], yaw_deg: 90, size_m: [1.3, 0.6, 0.75]}
+  - {id: chair_3, category: Chair, pos: [6.68, 8.41], yaw_deg: 270}
+  - {id: dresser_2, category: Dresser, pos: [8.81, 7.06], yaw_deg: 180, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_3, category: Shelf, pos: [5.985, 9.51], yaw_deg: 90, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_1, category: LaundryHamper, pos: [9.685, 7.01], yaw_deg: 180}
+  - {id: garbagecan_2, category: GarbageCan, pos: [8.02, 6.97], yaw_deg: 180}
+  - {id: armchair_2, category: ArmChair, pos: [6.56, 11.265], yaw_deg: 0}
+  - {id: houseplant_1, category: HousePlant, pos: [9.74, 8.66], yaw_deg: 270}
+  - {id: bathtub_1, category: Bathtub, pos: [10.065, 3.56], yaw_deg: 270, size_m: [1.5, 0.75, 0.58]}
+  - {id: toilet_1, category: Toilet, pos: [10.09, 4.51], yaw_deg: 270}
+  - {id: sink_2, category: Sink, pos: [8.51, 2.86], yaw_deg: 180, size_m: [0.9, 0.6, 0.92]}
+  - {id: countertop_3, category: CounterTop, pos: [7.11, 3.86], yaw_deg: 90, size_m: [0.7, 0.6, 0.92]}
+  - {id: drawer_2, category: Drawer, pos: [7.81, 2.785], yaw_deg: 180}
+  - {id: shelf_4, category: Shelf, pos: [8.61, 5.015], yaw_deg: 0, size_m: [0.8, 0.35, 1.6]}
+  - {id: towelholder_1, category: TowelHolder, pos: [6.87, 3.21], yaw_deg: 90}
+  - {id: laundryhamper_2, category: LaundryHamper, pos: [10.24, 4.935], yaw_deg: 270}
+  - {id: bed_2, category: Bed, pos: [13.165, 8.56], yaw_deg: 270, size_m: [1.6, 2.05, 0.55]}
+  - {id: sidetable_4, category: SideTable, pos: [13.94, 9.66], yaw_deg: 270}
+  - {id: sidetable_5, category: SideTable, pos: [13.94, 7.46], yaw_deg: 270}
+  - {id: desk_2, category: Desk, pos: [10.76, 10.64], yaw_deg: 0, size_m: [1.2, 0.6, 0.75]}
+  - {id: chair_4, category: Chair, pos: [10.76, 10.07], yaw_deg: 180}
+  - {id: dresser_3, category: Dresser, pos: [11.96, 10.69], yaw_deg: 0, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_5, category: Shelf, pos: [13.01, 10.765], yaw_deg: 0, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_3, category: LaundryHamper, pos: [11.785, 7.01], yaw_deg: 180}
+  - {id: garbagecan_3, category: GarbageCan, pos: [14.03, 6.97], yaw_deg: 270}
+  - {id: bathtub_2, category: Bathtub, pos: [11.41, 2.685], yaw_deg: 180, size_m: [1.7, 0.75, 0.58]}
+  - {id: toilet_2, category: Toilet, pos: [12.06, 4.84], yaw_deg: 0}
+  - {id: sink_3, category: Sink, pos: [13.89, 3.01], yaw_deg: 270, size_m: [0.9, 0.6, 0.92]}
+  - {id: countertop_4, category: CounterTop, pos: [10.86, 4.66], yaw_deg: 90, size_m: [1.0, 0.6, 0.92]}
+  - {id: drawer_3, category: Drawer, pos: [12.51, 2.535], yaw_deg: 180}
+  - {id: shelf_6, category: Shelf, pos: [14.015, 3.86], yaw_deg: 270, size_m: [0.8, 0.35, 1.6]}
+  - {id: towelholder_2, category: TowelHolder, pos: [13.06, 2.37], yaw_deg: 180}
+  - {id: laundryhamper_4, category: LaundryHamper, pos: [13.99, 4.485], yaw_deg: 270}
+  - {id: garbagecan_4, category: GarbageCan, pos: [14.03, 4.87], yaw_deg: 270}
+objects:
+  - {id: book_1, category: Book, on: dresser_1, at: [-0.45, 0.0]}
+  - {id: statue_1, category: Statue, on: sidetable_1, surface: top, at: [0.05, -0.05]}
+  - {id: cellphone_1, category: CellPhone, on: coffeetable_1, surface: top, at: [0.0, -0.05]}
+  - {id: pillow_1, category: Pillow, on: ottoman_1, at: [0.0, 0.0]}
+  - {id: keychain_1, category: KeyChain, in: cabinet_1, surface: inside, at: [-0.2, 0.15]}
+  - {id: vase_1, category: Vase, on: shelf_1, surface: shelf_1, at: [-0.25, 0.05]}
+  - {id: box_1, category: Box, on: sofa_1, at: [-0.45, -0.05]}
+  - {id: candle_1, category: Candle, on: tvstand_1, surface: shelf, at: [0.15, 0.1]}
+  - {id: laptop_1, category: Laptop, on: armchair_1, at: [0.0, -0.05]}
+  - {id: remotecontrol_1, category: RemoteControl, on: sofa_1, at: [0.5, -0.05]}
+  - {id: watch_1, category: Watch, on: tvstand_1, surface: top, at: [0.7, 0.0]}
+  - {id: creditcard_1, category: CreditCard, in: cabinet_1, surface: shelf, at: [-0.15, -0.05]}
+  - {id: newspaper_1, category: Newspaper, on: sidetable_1, surface: shelf, at: [0.0, -0.05]}
+  - {id: tissuebox_1, category: TissueBox, on: dresser_1, at: [0.35, 0.15]}
+  - {id: cd_1, category: CD, on: shelf_1, surface: shelf_1, at: [0.25, 0.0]}
+  - {id: watch_2, category: Watch, in: box_1, at: [0.1, 0.0]}
+  - {id: apple_1, category: Apple, on: shelf_2, surface: shelf_2, at: [-0.1, -0.05]}
+  - {id: kettle_1, category: Kettle, on: countertop_2, at: [0.2, 0.05]}
+  - {id: tomato_1, category: Tomato, on: diningtable_1, at: [0.4, 0.15]}
+  - {id: cup_1, category: Cup, on: coffeemachine_1}
+  - {id: pan_1, category: Pan, on: stove_1, at: [-0.1, 0.0]}
+  - {id: plate_1, category: Plate, in: sink_1, at: [-0.1, 0.0]}
+  - {id: bowl_1, category: Bowl, in: fridge_1, surface: shelf_3, at: [-0.2, 0.05]}
+  - {id: mug_1, category: Mug, in: cabinet_2, surface: inside, at: [-0.05, 0.1]}
+  - {id: potato_1, category: Potato, in: microwave_1}
+  - {id: lettuce_1, category: Lettuce, on: countertop_1, at: [0.35, -0.05]}
+  - {id: fork_1, category: Fork, in: drawer_1, surface: drawer_0, at: [-0.05, 0.2]}
+  - {id: peppershaker_1, category: PepperShaker, on: countertop_1, at: [0.45, 0.0]}
+  - {id: spatula_1, category: Spatula, on: diningtable_1, at: [0.2, -0.25]}
+  - {id: bread_1, category: Bread, on: shelf_2, surface: shelf_2, at: [0.1, 0.0]}
+  - {id: spatula_2, category: Spatula, in: cup_1}
+  - {id: pillow_2, category: Pillow, on: bed_1, at: [-0.45, 0.1]}
+  - {id: keychain_2, category: KeyChain, on: sidetable_2, surface: shelf, at: [0.0, -0.1]}
+  - {id: baseballbat_1, category: BaseballBat, on: shelf_3, surface: shelf_2, at: [0.0, -0.05]}
+  - {id: pencil_1, category: Pencil, on: desk_1, at: [0.3, -0.15]}
+  - {id: laptop_2, category: Laptop, on: sidetable_3, surface: top, at: [0.0, -0.05]}
+  - {id: creditcard_2, category: CreditCard, on: dresser_2, at: [0.2, -0.1]}
+  - {id: cd_2, category: CD, on: armchair_2, at: [-0.15, -0.15]}
+  - {id: box_2, category: Box, on: dresser_2, at: [0.35, 0.0]}
+  - {id: cellphone_2, category: CellPhone, on: chair_3, at: [0.1, 0.05]}
+  - {id: book_2, category: Book, on: shelf_3, surface: shelf_1, at: [0.3, 0.0]}
+  - {id: teddybear_1, category: TeddyBear, on: desk_1, at: [-0.45, -0.15]}
+  - {id: watch_3, category: Watch, on: sidetable_2, surface: shelf, at: [0.1, 0.0]}
+  - {id: alarmclock_1, category: AlarmClock, on: sidetable_3, surface: shelf, at: [0.05, 0.0]}
+  - {id: cloth_1, category: Cloth, in: laundryhamper_1, at: [0.0, 0.0]}
+  - {id: pen_1, category: Pen, on: chair_3, at: [0.05, 0.0]}
+  - {id: watch_4, category: Watch, in: box_2, at: [0.05, 0.0]}
+  - {id: soapbar_1, category: SoapBar, on: countertop_3, at: [0.1, -0.2]}
+  - {id: toiletpaper_1, category: ToiletPaper, on: toilet_1, surface: lid}
+  - {id: cloth_2, category: Cloth, in: bathtub_1, at: [0.35, 0.05]}
+  - {id: candle_2, category: Candle, on: shelf_4, surface: shelf_2, at: [-0.05, -0.1]}
+  - {id: spraybottle_1, category: SprayBottle, in: bathtub_1, at: [0.5, 0.1]}
+  - {id: soapbottle_1, category: SoapBottle, in: drawer_2, surface: drawer_1, at: [-0.05, -0.1]}
+  - {id: handtowel_1, category: HandTowel, in: laundryhamper_2, at: [0.0, -0.1]}
+  - {id: tissuebox_2, category: TissueBox, on: countertop_3, at: [0.0, -0.05]}
+  - {id: towel_1, category: Towel, on: towelholder_1}
+  - {id: tissuebox_3, category: TissueBox, on: shelf_4, surface: shelf_2, at: [-0.15, 0.05]}
+  - {id: soapbar_2, category: SoapBar, in: sink_2, at: [-0.05, 0.1]}
+  - {id: towel_2, category: Towel, in: bathtub_1, at: [0.15, 0.1]}
+  - {id: cloth_3, category: Cloth, on: toilet_1, surface: tank}
+  - {id: soapbottle_2, category: SoapBottle, in: drawer_2, surface: drawer_1, at: [-0.15, -0.05]}
+  - {id: pen_2, category: Pen, on: sidetable_4, surface: top, at: [0.05, 0.1]}
+  - {id: baseballbat_2, category: BaseballBat, on: dresser_3, at: [0.0, 0.05]}
+  - {id: cloth_4, category: Cloth, in: laundryhamper_3, at: [0.05, 0.0]}
+  - {id: keychain_3, category: KeyChain, on: bed_2, at: [-0.7, 0.05]}
+  - {id: book_3, category: Book, on: desk_2, at: [0.4, -0.1]}
+  - {id: alarmclock_2, category: AlarmClock, on: shelf_5, surface: shelf_2, at: [-0.25, 0.0]}
+  - {id: pillow_3, category: Pillow, on: chair_4, at: [0.0, 0.0]}
+  - {id: box_3, category: Box, on: sidetable_5, surface: shelf, at: [0.0, 0.0]}
+  - {id: pencil_2, category: Pencil, on: bed_2, at: [0.15, -0.55]}
+  - {id: watch_5, category: Watch, on: shelf_5, surface: shelf_1, at: [-0.35, 0.0]}
+  - {id: teddybear_2, category: TeddyBear, on: desk_2, at: [-0.2, 0.0]}
+  - {id: cd_3, category: CD, on: sidetable_4, surface: shelf, at: [0.05, 0.0]}
+  - {id: cellphone_3, category: CellPhone, on: sidetable_5, surface: top, at: [-0.1, 0.15]}
+  - {id: basketball_1, category: BasketBall, on: shelf_5, surface: shelf_3, at: [0.15, 0.0]}
+  - {id: laptop_3, category: Laptop, on: bed_2, at: [-0.35, -0.15]}
+  - {id: creditcard_3, category: CreditCard, in: box_3, at: [0.1, -0.05]}
+  - {id: candle_3, category: Candle, on: countertop_4, at: [0.05, 0.0]}
+  - {id: handtowel_2, category: HandTowel, in: bathtub_2, at: [-0.2, -0.15]}
+  - {id: soapbar_3, category: SoapBar, on: shelf_6, surface: shelf_3, at: [-0.25, -0.1]}
+  - {id: toiletpaper_2, category: ToiletPaper, in: drawer_3, surface: drawer_1, at: [-0.1, 0.1]}
+  - {id: spraybottle_2, category: SprayBottle, on: toilet_2, surface: tank}
+  - {id: soapbottle_3, category: SoapBottle, on: shelf_6, surface: shelf_1, at: [-0.15, -0.05]}
+  - {id: cloth_5, category: Cloth, in: sink_3, at: [0.0, 0.0]}
+  - {id: towel_3, category: Towel, on: towelholder_2}
+  - {id: tissuebox_4, category: TissueBox, on: toilet_2, surface: lid}
+  - {id: soapbottle_4, category: SoapBottle, on: countertop_4, at: [-0.3, -0.1]}
+  - {id: towel_4, category: Towel, in: bathtub_2, at: [0.05, -0.15]}
+  - {id: handtowel_3, category: HandTowel, in: laundryhamper_4, at: [0.0, -0.05]}
+lights:
+  - {pos: [1.688, 2.625, 2.3]}
+  - {pos: [5.062, 2.625, 2.3]}
+  - {pos: [1.438, 8.875, 2.3]}
+  - {pos: [4.312, 8.875, 2.3]}
+  - {pos: [7.875, 8.0, 2.3]}
+  - {pos: [7.875, 10.5, 2.3]}
+  - {pos: [8.625, 3.875, 2.3]}
+  - {pos: [12.125, 8.875, 2.3]}
+  - {pos: [12.375, 3.75, 2.3]}
+  - {pos: [1.425, 6.0, 2.3]}
+  - {pos: [4.275, 6.0, 2.3]}
+  - {pos: [7.125, 6.0, 2.3]}
+  - {pos: [9.975, 6.0, 2.3]}
+  - {pos: [12.825, 6.0, 2.3]}
+ego_spawn: [6.0, 0.5, 180]
+human_spawn: [4.25, 7.75, 90]

@@ -1,0 +1,237 @@
+name: house_8r_0
+category: house
+description: "Generated house of 8 rooms, 190 m2 (hitmem scenes generate house --rooms 8 --seed 0): living room 6.25 x 4.75 m, kitchen 5.75 x 4 m, bedroom 1 4.75 x 4.5 m, bathroom 1 3.75 x 3 m, bedroom 2 5.25 x 3.75 m, bathroom 2 3.75 x 3.5 m, bedroom 3 5.25 x 3.75 m, bedroom 4 4.75 x 4.75 m; along a 20 x 1.5 m corridor, one door each."
+rooms:
+  - {name: living_room, type: living_room, min: [0.0, 0.0], max: [6.25, 4.75]}
+  - {name: kitchen, type: kitchen, min: [0.0, 6.25], max: [5.75, 10.25]}
+  - {name: bedroom_1, type: bedroom, min: [5.75, 6.25], max: [10.5, 10.75]}
+  - {name: bathroom_1, type: bathroom, min: [6.25, 1.75], max: [10.0, 4.75]}
+  - {name: bedroom_2, type: bedroom, min: [10.0, 1.0], max: [15.25, 4.75]}
+  - {name: bathroom_2, type: bathroom, min: [10.5, 6.25], max: [14.25, 9.75]}
+  - {name: bedroom_3, type: bedroom, min: [14.25, 6.25], max: [19.5, 10.0]}
+  - {name: bedroom_4, type: bedroom, min: [15.25, 0.0], max: [20.0, 4.75]}
+  - {name: corridor, type: corridor, min: [0.0, 4.75], max: [20.0, 6.25]}
+doors:
+  - {at: [2.5, 4.75], width_m: 1.0}
+  - {at: [8.0, 4.75], width_m: 1.0}
+  - {at: [14.5, 4.75], width_m: 1.0}
+  - {at: [19.0, 4.75], width_m: 1.0}
+  - {at: [2.0, 6.25], width_m: 1.0}
+  - {at: [8.5, 6.25], width_m: 1.0}
+  - {at: [12.25, 6.25], width_m: 1.0}
+  - {at: [17.5, 6.25], width_m: 1.0}
+furniture:
+  - {id: tvstand_1, category: TVStand, pos: [0.285, 3.86], yaw_deg: 90, size_m: [1.4, 0.45, 0.55]}
+  - {id: television_1, category: Television, pos: [0.185, 3.86], yaw_deg: 90, on: tvstand_1}
+  - {id: sofa_1, category: Sofa, pos: [5.74, 3.01], yaw_deg: 270, size_m: [2.2, 0.9, 0.85]}
+  - {id: coffeetable_1, category: CoffeeTable, pos: [4.24, 3.01], yaw_deg: 270}
+  - {id: sidetable_1, category: SideTable, pos: [5.94, 4.41], yaw_deg: 270}
+  - {id: sidetable_2, category: SideTable, pos: [5.94, 1.61], yaw_deg: 270}
+  - {id: armchair_1, category: ArmChair, pos: [5.765, 0.91], yaw_deg: 270}
+  - {id: shelf_1, category: Shelf, pos: [0.51, 0.235], yaw_deg: 180, size_m: [0.9, 0.35, 1.6]}
+  - {id: cabinet_1, category: Cabinet, pos: [1.36, 0.31], yaw_deg: 180, size_m: [0.8, 0.5, 0.9]}
+  - {id: dresser_1, category: Dresser, pos: [0.31, 2.56], yaw_deg: 90, size_m: [1.2, 0.5, 0.85]}
+  - {id: houseplant_1, category: HousePlant, pos: [1.96, 0.26], yaw_deg: 180}
+  - {id: sink_1, category: Sink, pos: [1.01, 9.865], yaw_deg: 0, size_m: [0.9, 0.65, 0.92]}
+  - {id: stove_1, category: StoveBurner, pos: [1.84, 9.865], yaw_deg: 0, size_m: [0.76, 0.65, 0.92]}
+  - {id: drawer_1, category: Drawer, pos: [2.56, 9.865], yaw_deg: 0, size_m: [0.6, 0.65, 0.92]}
+  - {id: countertop_1, category: CounterTop, pos: [3.56, 9.865], yaw_deg: 0, size_m: [1.4, 0.65, 0.92]}
+  - {id: microwave_1, category: Microwave, pos: [3.96, 9.935], yaw_deg: 0, on: countertop_1}
+  - {id: fridge_1, category: Fridge, pos: [4.635, 9.83], yaw_deg: 0}
+  - {id: cabinet_2, category: Cabinet, pos: [5.365, 6.96], yaw_deg: 270, size_m: [0.8, 0.65, 0.92]}
+  - {id: countertop_2, category: CounterTop, pos: [5.365, 7.96], yaw_deg: 270, size_m: [1.2, 0.65, 0.92]}
+  - {id: coffeemachine_1, category: CoffeeMachine, pos: [5.435, 7.56], yaw_deg: 270, on: countertop_2}
+  - {id: countertop_3, category: CounterTop, pos: [0.385, 7.31], yaw_deg: 90, size_m: [1.0, 0.65, 0.92]}
+  - {id: bed_1, category: Bed, pos: [7.51, 9.64], yaw_deg: 0, size_m: [1.8, 2.1, 0.55]}
+  - {id: sidetable_3, category: SideTable, pos: [6.31, 10.44], yaw_deg: 0}
+  - {id: sidetable_4, category: SideTable, pos: [8.71, 10.44], yaw_deg: 0}
+  - {id: desk_1, category: Desk, pos: [6.11, 7.26], yaw_deg: 90, size_m: [1.2, 0.6, 0.75]}
+  - {id: chair_1, category: Chair, pos: [6.68, 7.26], yaw_deg: 270}
+  - {id: dresser_2, category: Dresser, pos: [9.81, 6.56], yaw_deg: 180, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_2, category: Shelf, pos: [10.265, 10.21], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_1, category: LaundryHamper, pos: [10.24, 9.535], yaw_deg: 270}
+  - {id: garbagecan_1, category: GarbageCan, pos: [7.62, 6.47], yaw_deg: 180}
+  - {id: houseplant_2, category: HousePlant, pos: [10.24, 9.11], yaw_deg: 270}
+  - {id: bathtub_1, category: Bathtub, pos: [6.685, 2.56], yaw_deg: 90, size_m: [1.5, 0.75, 0.58]}
+  - {id: toilet_1, category: Toilet, pos: [7.96, 2.16], yaw_deg: 180}
+  - {id: sink_2, category: Sink, pos: [6.61, 3.76], yaw_deg: 90, size_m: [0.9, 0.6, 0.92]}
+  - {id: countertop_4, category: CounterTop, pos: [9.64, 4.01], yaw_deg: 270, size_m: [0.8, 0.6, 0.92]}
+  - {id: drawer_2, category: Drawer, pos: [8.41, 2.035], yaw_deg: 180}
+  - {id: shelf_3, category: Shelf, pos: [9.06, 1.985], yaw_deg: 180, size_m: [0.8, 0.35, 1.6]}
+  - {id: towelholder_1, category: TowelHolder, pos: [9.01, 4.63], yaw_deg: 0}
+  - {id: laundryhamper_2, category: LaundryHamper, pos: [9.74, 3.385], yaw_deg: 270}
+  - {id: bed_2, category: Bed, pos: [12.51, 3.69], yaw_deg: 0, size_m: [1.4, 2.0, 0.55]}
+  - {id: sidetable_5, category: SideTable, pos: [11.51, 4.44], yaw_deg: 0}
+  - {id: sidetable_6, category: SideTable, pos: [13.51, 4.44], yaw_deg: 0}
+  - {id: desk_2, category: Desk, pos: [10.86, 1.36], yaw_deg: 180, size_m: [1.1, 0.6, 0.75]}
+  - {id: chair_2, category: Chair, pos: [10.86, 1.93], yaw_deg: 0}
+  - {id: dresser_3, category: Dresser, pos: [12.01, 1.31], yaw_deg: 180, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_4, category: Shelf, pos: [10.81, 4.515], yaw_deg: 0, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_3, category: LaundryHamper, pos: [14.99, 1.285], yaw_deg: 270}
+  - {id: drawer_3, category: Drawer, pos: [14.965, 1.76], yaw_deg: 270}
+  - {id: garbagecan_2, category: GarbageCan, pos: [10.22, 3.07], yaw_deg: 90}
+  - {id: armchair_2, category: ArmChair, pos: [13.06, 1.485], yaw_deg: 180}
+  - {id: houseplant_3, category: HousePlant, pos: [13.71, 1.26], yaw_deg: 180}
+  - {id: bathtub_2, category: Bathtub, pos: [10.935, 8.91], yaw_deg: 90, size_m: [1.5, 0.75, 0.58]}
+  - {id: toilet_2, category: Toilet, pos: [13.84, 6.76], yaw_deg: 270}
+  - {id: sink_3, category: Sink, pos: [11.01, 6.61], yaw_deg: 180, size_m: [0.9, 0.6, 0.92]}
+  - {id: countertop_5, category: CounterTop, pos: [13.71, 9.39], yaw_deg: 0, size_m: [0.7, 0.6, 0.92]}
+  - {id: drawer_4, category: Drawer, pos: [13.11, 9.465], yaw_deg: 0}
+  - {id: shelf_5, category: Shelf, pos: [12.46, 9.515], yaw_deg: 0, size_m: [0.8, 0.35, 1.6]}
+  - {id: towelholder_2, category: TowelHolder, pos: [14.13, 7.26], yaw_deg: 270}
+  - {id: laundryhamper_4, category: LaundryHamper, pos: [13.99, 7.785], yaw_deg: 270}
+  - {id: bed_3, category: Bed, pos: [18.415, 8.46], yaw_deg: 270, size_m: [1.6, 2.05, 0.55]}
+  - {id: sidetable_7, category: SideTable, pos: [19.19, 9.56], yaw_deg: 270}
+  - {id: sidetable_8, category: SideTable, pos: [19.19, 7.36], yaw_deg: 270}
+  - {id: desk_3, category: Desk, pos: [14.635, 9.31], yaw_deg: 90, size_m: [1.2, 0.65, 0.75]}
+  - {id: chair_3, category: Chair, pos: [15.23, 9.31], yaw_deg: 270}
+  - {id: dresser_4, category: Dresser, pos: [14.56, 8.11], yaw_deg: 90, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_6, category: Shelf, pos: [14.485, 7.06], yaw_deg: 90, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_5, category: LaundryHamper, pos: [15.585, 6.51], yaw_deg: 180}
+  - {id: drawer_5, category: Drawer, pos: [19.215, 6.86], yaw_deg: 270}
+  - {id: garbagecan_3, category: GarbageCan, pos: [15.97, 6.47], yaw_deg: 180}
+  - {id: houseplant_4, category: HousePlant, pos: [16.36, 6.51], yaw_deg: 180}
+  - {id: bed_4, category: Bed, pos: [18.915, 2.36], yaw_deg: 270, size_m: [1.6, 2.05, 0.55]}
+  - {id: sidetable_9, category: SideTable, pos: [19.69, 3.46], yaw_deg: 270}
+  - {id: sidetable_10, category: SideTable, pos: [19.69, 1.26], yaw_deg: 270}
+  - {id: desk_4, category: Desk, pos: [15.91, 0.36], yaw_deg: 180, size_m: [1.2, 0.6, 0.75]}
+  - {id: chair_4, category: Chair, pos: [15.91, 0.93], yaw_deg: 0}
+  - {id: dresser_5, category: Dresser, pos: [15.56, 3.81], yaw_deg: 90, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_7, category: Shelf, pos: [19.765, 0.56], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_6, category: LaundryHamper, pos: [18.035, 4.49], yaw_deg: 0}
+  - {id: drawer_6, category: Drawer, pos: [15.535, 2.96], yaw_deg: 90}
+  - {id: garbagecan_4, category: GarbageCan, pos: [15.47, 2.52], yaw_deg: 90}
+  - {id: armchair_3, category: ArmChair, pos: [16.96, 0.485], yaw_deg: 180}
+  - {id: houseplant_5, category: HousePlant, pos: [17.61, 4.49], yaw_deg: 0}
+objects:
+  - {id: tissuebox_1, category: TissueBox, on: shelf_1, surface: shelf_3, at: [-0.1, 0.0]}
+  - {id: box_1, category: Box, on: coffeetable_1, surface: top, at: [-0.25, -0.05]}
+  - {id: statue_1, category: Statue, on: tvstand_1, surface: top, at: [-0.1, 0.1]}
+  - {id: cd_1, category: CD, in: cabinet_1, surface: inside, at: [-0.05, -0.1]}
+  - {id: pillow_1, category: Pillow, on: sofa_1, at: [-0.1, 0.0]}
+  - {id: newspaper_1, category: Newspaper, on: sidetable_2, surface: top, at: [0.0, 0.05]}
+  - {id: cellphone_1, category: CellPhone, on: sidetable_1, surface: shelf, at: [-0.05, 0.05]}
+  - {id: keychain_1, category: KeyChain, on: armchair_1, at: [0.2, 0.05]}
+  - {id: candle_1, category: Candle, on: dresser_1, at: [-0.4, 0.05]}
+  - {id: watch_1, category: Watch, on: sidetable_2, surface: shelf, at: [-0.1, 0.05]}
+  - {id: vase_1, category: Vase, on: sidetable_1, surface: shelf, at: [0.05, 0.05]}
+  - {id: remotecontrol_1, category: RemoteControl, on: dresser_1, at: [0.1, 0.0]}
+  - {id: creditcard_1, category: CreditCard, in: box_1, at: [-0.05, -0.05]}
+  - {id: bowl_1, category: Bowl, in: microwave_1}
+  - {id: pot_1, category: Pot, on: stove_1, at: [-0.15, -0.05]}
+  - {id: fork_1, category: Fork, on: countertop_3, at: [-0.25, 0.1]}
+  - {id: lettuce_1, category: Lettuce, in: sink_1, at: [-0.1, 0.05]}
+  - {id: mug_1, category: Mug, on: countertop_1, at: [-0.3, 0.15]}
+  - {id: knife_1, category: Knife, in: drawer_1, surface: drawer_0, at: [0.05, 0.0]}
+  - {id: cup_1, category: Cup, in: cabinet_2, surface: inside, at: [0.3, 0.15]}
+  - {id: pan_1, category: Pan, on: countertop_2, at: [0.05, 0.0]}
+  - {id: kettle_1, category: Kettle, in: fridge_1, surface: shelf_1, at: [-0.15, 0.2]}
+  - {id: spoon_1, category: Spoon, on: countertop_2, at: [0.35, 0.2]}
+  - {id: egg_1, category: Egg, on: countertop_3, at: [0.15, 0.0]}
+  - {id: apple_1, category: Apple, in: fridge_1, surface: shelf_2, at: [0.1, -0.1]}
+  - {id: saltshaker_1, category: SaltShaker, on: countertop_1, at: [-0.6, 0.25]}
+  - {id: plate_1, category: Plate, in: cabinet_2, surface: inside, at: [0.1, -0.1]}
+  - {id: tomato_1, category: Tomato, in: sink_1, at: [-0.05, -0.05]}
+  - {id: knife_2, category: Knife, in: pan_1}
+  - {id: alarmclock_1, category: AlarmClock, on: sidetable_3, surface: shelf, at: [-0.1, 0.1]}
+  - {id: basketball_1, category: BasketBall, on: bed_1, at: [0.4, 0.4]}
+  - {id: book_1, category: Book, on: chair_1, at: [0.0, 0.0]}
+  - {id: teddybear_1, category: TeddyBear, on: shelf_2, surface: shelf_2, at: [-0.2, 0.0]}
+  - {id: pillow_2, category: Pillow, on: bed_1, at: [0.15, 0.0]}
+  - {id: cd_2, category: CD, on: sidetable_4, surface: top, at: [0.05, 0.05]}
+  - {id: cloth_1, category: Cloth, in: laundryhamper_1, at: [0.0, 0.0]}
+  - {id: pen_1, category: Pen, on: desk_1, at: [0.35, 0.15]}
+  - {id: creditcard_2, category: CreditCard, on: dresser_2, at: [0.3, 0.15]}
+  - {id: baseballbat_1, category: BaseballBat, on: sidetable_3, surface: shelf, at: [0.0, 0.05]}
+  - {id: box_2, category: Box, on: dresser_2, at: [0.0, 0.05]}
+  - {id: keychain_2, category: KeyChain, on: sidetable_4, surface: top, at: [-0.05, -0.1]}
+  - {id: laptop_1, category: Laptop, on: shelf_2, surface: shelf_3, at: [-0.2, 0.0]}
+  - {id: cd_3, category: CD, in: box_2, at: [-0.05, -0.05]}
+  - {id: spraybottle_1, category: SprayBottle, on: toilet_1, surface: lid}
+  - {id: towel_1, category: Towel, on: towelholder_1}
+  - {id: tissuebox_2, category: TissueBox, on: countertop_4, at: [-0.2, 0.2]}
+  - {id: soapbar_1, category: SoapBar, in: sink_2, at: [0.1, 0.0]}
+  - {id: handtowel_1, category: HandTowel, in: laundryhamper_2, at: [0.0, -0.1]}
+  - {id: toiletpaper_1, category: ToiletPaper, in: drawer_2, surface: drawer_0, at: [0.1, 0.05]}
+  - {id: soapbottle_1, category: SoapBottle, on: shelf_3, surface: shelf_2, at: [0.1, 0.0]}
+  - {id: candle_2, category: Candle, in: bathtub_1, at: [0.2, -0.05]}
+  - {id: cloth_2, category: Cloth, on: shelf_3, surface: shelf_2, at: [0.0, 0.0]}
+  - {id: tissuebox_3, category: TissueBox, on: toilet_1, surface: tank}
+  - {id: candle_3, category: Candle, in: bathtub_1, at: [-0.1, -0.1]}
+  - {id: toiletpaper_2, category: ToiletPaper, on: countertop_4, at: [-0.25, -0.05]}
+  - {id: towel_2, category: Towel, in: bathtub_1, at: [-0.2, -0.15]}
+  - {id: spraybottle_2, category: SprayBottle, on: toilet_1, surface: lid}
+  - {id: cellphone_2, category: CellPhone, on: sidetable_5, surface: shelf, at: [0.1, 0.0]}
+  - {id: alarmclock_2, category: AlarmClock, on: desk_2, at: [0.3, 0.1]}
+  - {id: cloth_3, category: Cloth, on: dresser_3, at: [0.0, 0.0]}
+  - {id: keychain_3, category: KeyChain, on: sidetable_6, surface: shelf, at: [0.05, 0.15]}
+  - {id: box_3, category: Box, on: armchair_2, at: [0.0, 0.0]}
+  - {id: pencil_1, category: Pencil, in: drawer_3, surface: drawer_1, at: [-0.05, -0.1]}
+  - {id: creditcard_3, category: CreditCard, on: shelf_4, surface: shelf_3, at: [0.0, 0.05]}
+  - {id: laptop_2, category: Laptop, on: chair_2, at: [0.0, 0.0]}
+  - {id: watch_2, category: Watch, on: bed_2, at: [0.35, 0.3]}
+  - {id: pen_2, category: Pen, on: sidetable_5, surface: shelf, at: [0.0, 0.0]}
+  - {id: cd_4, category: CD, on: shelf_4, surface: shelf_2, at: [-0.25, -0.05]}
+  - {id: teddybear_2, category: TeddyBear, on: bed_2, at: [-0.4, -0.4]}
+  - {id: creditcard_4, category: CreditCard, in: box_3, at: [-0.05, -0.1]}
+  - {id: cloth_4, category: Cloth, in: sink_3, at: [0.0, 0.0]}
+  - {id: soapbar_2, category: SoapBar, in: drawer_4, surface: drawer_0, at: [0.0, -0.1]}
+  - {id: toiletpaper_3, category: ToiletPaper, on: countertop_5, at: [-0.05, -0.05]}
+  - {id: soapbottle_2, category: SoapBottle, on: toilet_2, surface: tank}
+  - {id: towel_3, category: Towel, on: towelholder_2}
+  - {id: tissuebox_4, category: TissueBox, on: shelf_5, surface: shelf_1, at: [-0.15, 0.05]}
+  - {id: spraybottle_3, category: SprayBottle, in: bathtub_2, at: [-0.35, 0.05]}
+  - {id: candle_4, category: Candle, on: toilet_2, surface: lid}
+  - {id: handtowel_2, category: HandTowel, in: laundryhamper_4, at: [0.0, 0.0]}
+  - {id: candle_5, category: Candle, on: countertop_5, at: [-0.2, -0.2]}
+  - {id: tissuebox_5, category: TissueBox, on: shelf_5, surface: shelf_2, at: [0.0, 0.0]}
+  - {id: cloth_5, category: Cloth, in: drawer_4, surface: drawer_1, at: [0.0, 0.05]}
+  - {id: pencil_2, category: Pencil, on: sidetable_8, surface: top, at: [0.05, 0.1]}
+  - {id: cd_5, category: CD, on: sidetable_7, surface: top, at: [0.05, -0.05]}
+  - {id: keychain_4, category: KeyChain, on: desk_3, at: [-0.2, -0.2]}
+  - {id: laptop_3, category: Laptop, on: bed_3, at: [-0.4, 0.05]}
+  - {id: cloth_6, category: Cloth, in: laundryhamper_5, at: [0.05, 0.0]}
+  - {id: baseballbat_2, category: BaseballBat, on: shelf_6, surface: shelf_0, at: [0.0, 0.05]}
+  - {id: creditcard_5, category: CreditCard, on: dresser_4, at: [0.1, -0.15]}
+  - {id: pillow_3, category: Pillow, on: chair_3, at: [0.0, 0.0]}
+  - {id: basketball_2, category: BasketBall, on: sidetable_7, surface: shelf, at: [0.0, 0.0]}
+  - {id: alarmclock_3, category: AlarmClock, on: dresser_4, at: [0.05, 0.0]}
+  - {id: book_2, category: Book, on: desk_3, at: [0.35, 0.05]}
+  - {id: watch_3, category: Watch, in: drawer_5, surface: drawer_0, at: [-0.1, 0.0]}
+  - {id: cloth_7, category: Cloth, in: laundryhamper_6, at: [0.0, 0.0]}
+  - {id: laptop_4, category: Laptop, on: desk_4, at: [0.2, 0.05]}
+  - {id: box_4, category: Box, on: bed_4, at: [0.35, -0.15]}
+  - {id: cd_6, category: CD, in: drawer_6, surface: drawer_1, at: [0.1, -0.05]}
+  - {id: pillow_4, category: Pillow, on: armchair_3, at: [0.05, 0.0]}
+  - {id: pen_3, category: Pen, on: dresser_5, at: [0.2, 0.15]}
+  - {id: creditcard_6, category: CreditCard, on: chair_4, at: [-0.05, -0.05]}
+  - {id: watch_4, category: Watch, on: shelf_7, surface: shelf_2, at: [0.25, 0.0]}
+  - {id: book_3, category: Book, on: sidetable_9, surface: shelf, at: [0.0, 0.0]}
+  - {id: cellphone_3, category: CellPhone, on: sidetable_10, surface: shelf, at: [0.1, 0.05]}
+  - {id: basketball_3, category: BasketBall, on: shelf_7, surface: shelf_3, at: [0.0, 0.0]}
+  - {id: teddybear_3, category: TeddyBear, on: sidetable_10, surface: top, at: [0.1, -0.1]}
+  - {id: pencil_3, category: Pencil, in: box_4, at: [-0.05, -0.05]}
+lights:
+  - {pos: [1.562, 2.375, 2.3]}
+  - {pos: [4.688, 2.375, 2.3]}
+  - {pos: [1.438, 8.25, 2.3]}
+  - {pos: [4.312, 8.25, 2.3]}
+  - {pos: [6.938, 8.5, 2.3]}
+  - {pos: [9.312, 8.5, 2.3]}
+  - {pos: [8.125, 3.25, 2.3]}
+  - {pos: [11.312, 2.875, 2.3]}
+  - {pos: [13.938, 2.875, 2.3]}
+  - {pos: [12.375, 8.0, 2.3]}
+  - {pos: [15.562, 8.125, 2.3]}
+  - {pos: [18.188, 8.125, 2.3]}
+  - {pos: [16.438, 2.375, 2.3]}
+  - {pos: [18.812, 2.375, 2.3]}
+  - {pos: [1.429, 5.5, 2.3]}
+  - {pos: [4.286, 5.5, 2.3]}
+  - {pos: [7.143, 5.5, 2.3]}
+  - {pos: [10.0, 5.5, 2.3]}
+  - {pos: [12.857, 5.5, 2.3]}
+  - {pos: [15.714, 5.5, 2.3]}
+  - {pos: [18.571, 5.5, 2.3]}
+ego_spawn: [1.25, 2.0, 0]
+human_spawn: [4.0, 7.0, 90]

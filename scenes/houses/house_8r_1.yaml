@@ -1,0 +1,241 @@
+name: house_8r_1
+category: house
+description: "Generated house of 8 rooms, 179 m2 (hitmem scenes generate house --rooms 8 --seed 1): living room 6.75 x 4.5 m, kitchen 4.75 x 4.25 m, bedroom 1 4.75 x 4.25 m, bathroom 1 3.75 x 3.5 m, bedroom 2 4.25 x 3.75 m, bathroom 2 3.75 x 2.75 m, bedroom 3 4.25 x 4.5 m, bedroom 4 4.75 x 4.5 m; along a 19 x 1.5 m corridor, one door each."
+rooms:
+  - {name: living_room, type: living_room, min: [0.0, 0.0], max: [6.75, 4.5]}
+  - {name: kitchen, type: kitchen, min: [0.0, 6.0], max: [4.75, 10.25]}
+  - {name: bedroom_1, type: bedroom, min: [4.75, 6.0], max: [9.5, 10.25]}
+  - {name: bathroom_1, type: bathroom, min: [6.75, 1.0], max: [10.5, 4.5]}
+  - {name: bedroom_2, type: bedroom, min: [9.5, 6.0], max: [13.75, 9.75]}
+  - {name: bathroom_2, type: bathroom, min: [10.5, 1.75], max: [14.25, 4.5]}
+  - {name: bedroom_3, type: bedroom, min: [13.75, 6.0], max: [18.0, 10.5]}
+  - {name: bedroom_4, type: bedroom, min: [14.25, 0.0], max: [19.0, 4.5]}
+  - {name: corridor, type: corridor, min: [0.0, 4.5], max: [19.0, 6.0]}
+doors:
+  - {at: [2.5, 4.5], width_m: 1.0}
+  - {at: [8.5, 4.5], width_m: 1.0}
+  - {at: [12.0, 4.5], width_m: 1.0}
+  - {at: [16.0, 4.5], width_m: 1.0}
+  - {at: [2.5, 6.0], width_m: 1.0}
+  - {at: [7.5, 6.0], width_m: 1.0}
+  - {at: [11.0, 6.0], width_m: 1.0}
+  - {at: [15.5, 6.0], width_m: 1.0}
+furniture:
+  - {id: tvstand_1, category: TVStand, pos: [0.285, 3.51], yaw_deg: 90, size_m: [1.6, 0.45, 0.55]}
+  - {id: television_1, category: Television, pos: [0.185, 3.51], yaw_deg: 90, on: tvstand_1}
+  - {id: sofa_1, category: Sofa, pos: [3.2, 2.0], yaw_deg: 270, size_m: [1.8, 0.9, 0.85]}
+  - {id: coffeetable_1, category: CoffeeTable, pos: [1.7, 2.0], yaw_deg: 270}
+  - {id: sidetable_1, category: SideTable, pos: [3.4, 3.2], yaw_deg: 270}
+  - {id: armchair_1, category: ArmChair, pos: [5.71, 0.485], yaw_deg: 180}
+  - {id: shelf_1, category: Shelf, pos: [4.81, 0.235], yaw_deg: 180, size_m: [0.9, 0.35, 1.6]}
+  - {id: cabinet_1, category: Cabinet, pos: [0.31, 2.31], yaw_deg: 90, size_m: [0.8, 0.5, 0.9]}
+  - {id: dresser_1, category: Dresser, pos: [6.44, 3.81], yaw_deg: 270, size_m: [1.2, 0.5, 0.85]}
+  - {id: houseplant_1, category: HousePlant, pos: [4.56, 4.24], yaw_deg: 0}
+  - {id: countertop_1, category: CounterTop, pos: [0.385, 6.91], yaw_deg: 90, size_m: [1.2, 0.65, 0.92]}
+  - {id: microwave_1, category: Microwave, pos: [0.315, 6.61], yaw_deg: 90, on: countertop_1}
+  - {id: countertop_2, category: CounterTop, pos: [0.385, 8.11], yaw_deg: 90, size_m: [1.2, 0.65, 0.92]}
+  - {id: coffeemachine_1, category: CoffeeMachine, pos: [0.315, 8.51], yaw_deg: 90, on: countertop_2}
+  - {id: fridge_1, category: Fridge, pos: [0.42, 9.085], yaw_deg: 90}
+  - {id: stove_1, category: StoveBurner, pos: [4.04, 6.385], yaw_deg: 180, size_m: [0.76, 0.65, 0.92]}
+  - {id: drawer_1, category: Drawer, pos: [0.385, 9.71], yaw_deg: 90, size_m: [0.5, 0.65, 0.92]}
+  - {id: cabinet_2, category: Cabinet, pos: [1.91, 9.865], yaw_deg: 0, size_m: [0.8, 0.65, 0.92]}
+  - {id: sink_1, category: Sink, pos: [2.71, 9.865], yaw_deg: 0, size_m: [0.8, 0.65, 0.92]}
+  - {id: diningtable_1, category: DiningTable, pos: [2.5, 8.1], yaw_deg: 90, size_m: [1.2, 0.9, 0.76]}
+  - {id: chair_1, category: Chair, pos: [3.23, 7.8], yaw_deg: 270}
+  - {id: chair_2, category: Chair, pos: [1.77, 8.4], yaw_deg: 90}
+  - {id: shelf_2, category: Shelf, pos: [4.515, 9.71], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: garbagecan_1, category: GarbageCan, pos: [4.53, 9.07], yaw_deg: 270}
+  - {id: bed_1, category: Bed, pos: [8.415, 8.56], yaw_deg: 270, size_m: [1.6, 2.05, 0.55]}
+  - {id: sidetable_2, category: SideTable, pos: [9.19, 9.66], yaw_deg: 270}
+  - {id: sidetable_3, category: SideTable, pos: [9.19, 7.46], yaw_deg: 270}
+  - {id: desk_1, category: Desk, pos: [5.36, 9.89], yaw_deg: 0, size_m: [1.1, 0.6, 0.75]}
+  - {id: chair_3, category: Chair, pos: [5.36, 9.32], yaw_deg: 180}
+  - {id: dresser_2, category: Dresser, pos: [5.06, 7.16], yaw_deg: 90, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_3, category: Shelf, pos: [9.265, 6.76], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_1, category: LaundryHamper, pos: [5.01, 7.985], yaw_deg: 90}
+  - {id: drawer_2, category: Drawer, pos: [5.035, 6.31], yaw_deg: 90}
+  - {id: bathtub_1, category: Bathtub, pos: [7.56, 1.435], yaw_deg: 180, size_m: [1.5, 0.75, 0.58]}
+  - {id: toilet_1, category: Toilet, pos: [7.16, 3.96], yaw_deg: 90}
+  - {id: sink_2, category: Sink, pos: [9.66, 4.14], yaw_deg: 0, size_m: [0.9, 0.6, 0.92]}
+  - {id: countertop_3, category: CounterTop, pos: [8.66, 1.36], yaw_deg: 180, size_m: [0.7, 0.6, 0.92]}
+  - {id: drawer_3, category: Drawer, pos: [10.215, 1.81], yaw_deg: 270}
+  - {id: shelf_4, category: Shelf, pos: [10.265, 2.46], yaw_deg: 270, size_m: [0.8, 0.35, 1.6]}
+  - {id: towelholder_1, category: TowelHolder, pos: [10.38, 3.16], yaw_deg: 270}
+  - {id: laundryhamper_2, category: LaundryHamper, pos: [9.235, 1.26], yaw_deg: 180}
+  - {id: cabinet_3, category: Cabinet, pos: [7.035, 3.46], yaw_deg: 90, size_m: [0.6, 0.45, 0.8]}
+  - {id: bed_2, category: Bed, pos: [10.81, 8.69], yaw_deg: 0, size_m: [1.4, 2.0, 0.55]}
+  - {id: sidetable_4, category: SideTable, pos: [9.81, 9.44], yaw_deg: 0}
+  - {id: sidetable_5, category: SideTable, pos: [11.81, 9.44], yaw_deg: 0}
+  - {id: desk_2, category: Desk, pos: [12.31, 6.385], yaw_deg: 180, size_m: [1.1, 0.65, 0.75]}
+  - {id: chair_4, category: Chair, pos: [12.31, 6.98], yaw_deg: 0}
+  - {id: dresser_3, category: Dresser, pos: [13.44, 9.06], yaw_deg: 270, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_5, category: Shelf, pos: [13.515, 8.01], yaw_deg: 270, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_3, category: LaundryHamper, pos: [9.76, 6.735], yaw_deg: 90}
+  - {id: drawer_4, category: Drawer, pos: [13.11, 6.285], yaw_deg: 180}
+  - {id: garbagecan_2, category: GarbageCan, pos: [13.53, 7.37], yaw_deg: 270}
+  - {id: houseplant_2, category: HousePlant, pos: [9.76, 6.31], yaw_deg: 90}
+  - {id: bathtub_2, category: Bathtub, pos: [13.815, 3.11], yaw_deg: 270, size_m: [1.6, 0.75, 0.58]}
+  - {id: toilet_2, category: Toilet, pos: [13.84, 4.11], yaw_deg: 270}
+  - {id: sink_3, category: Sink, pos: [11.01, 2.11], yaw_deg: 180, size_m: [0.9, 0.6, 0.92]}
+  - {id: countertop_4, category: CounterTop, pos: [10.86, 4.06], yaw_deg: 90, size_m: [0.7, 0.6, 0.92]}
+  - {id: drawer_5, category: Drawer, pos: [11.71, 2.035], yaw_deg: 180}
+  - {id: shelf_6, category: Shelf, pos: [12.36, 1.985], yaw_deg: 180, size_m: [0.8, 0.35, 1.6]}
+  - {id: towelholder_2, category: TowelHolder, pos: [13.06, 1.87], yaw_deg: 180}
+  - {id: laundryhamper_4, category: LaundryHamper, pos: [10.76, 3.485], yaw_deg: 90}
+  - {id: garbagecan_3, category: GarbageCan, pos: [14.03, 2.12], yaw_deg: 270}
+  - {id: bed_3, category: Bed, pos: [14.81, 7.81], yaw_deg: 90, size_m: [1.4, 2.0, 0.55]}
+  - {id: sidetable_6, category: SideTable, pos: [14.06, 6.81], yaw_deg: 90}
+  - {id: sidetable_7, category: SideTable, pos: [14.06, 8.81], yaw_deg: 90}
+  - {id: desk_3, category: Desk, pos: [17.01, 10.115], yaw_deg: 0, size_m: [1.3, 0.65, 0.75]}
+  - {id: chair_5, category: Chair, pos: [17.01, 9.52], yaw_deg: 180}
+  - {id: dresser_4, category: Dresser, pos: [17.69, 7.96], yaw_deg: 270, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_7, category: Shelf, pos: [13.985, 9.51], yaw_deg: 90, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_5, category: LaundryHamper, pos: [16.135, 10.24], yaw_deg: 0}
+  - {id: drawer_6, category: Drawer, pos: [14.035, 6.31], yaw_deg: 90}
+  - {id: bed_4, category: Bed, pos: [17.94, 1.56], yaw_deg: 270, size_m: [1.4, 2.0, 0.55]}
+  - {id: sidetable_8, category: SideTable, pos: [18.69, 2.56], yaw_deg: 270}
+  - {id: sidetable_9, category: SideTable, pos: [18.69, 0.56], yaw_deg: 270}
+  - {id: desk_4, category: Desk, pos: [14.635, 0.71], yaw_deg: 90, size_m: [1.1, 0.65, 0.75]}
+  - {id: chair_6, category: Chair, pos: [15.23, 0.71], yaw_deg: 270}
+  - {id: dresser_5, category: Dresser, pos: [18.69, 3.41], yaw_deg: 270, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_8, category: Shelf, pos: [14.485, 1.71], yaw_deg: 90, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_6, category: LaundryHamper, pos: [14.51, 2.385], yaw_deg: 90}
+  - {id: drawer_7, category: Drawer, pos: [14.66, 4.215], yaw_deg: 0}
+  - {id: armchair_2, category: ArmChair, pos: [17.16, 4.015], yaw_deg: 0}
+objects:
+  - {id: tissuebox_1, category: TissueBox, on: dresser_1, at: [0.2, 0.1]}
+  - {id: keychain_1, category: KeyChain, on: armchair_1, at: [0.0, -0.05]}
+  - {id: cellphone_1, category: CellPhone, on: shelf_1, surface: shelf_1, at: [0.05, 0.05]}
+  - {id: vase_1, category: Vase, on: coffeetable_1, surface: top, at: [0.45, 0.05]}
+  - {id: watch_1, category: Watch, in: cabinet_1, surface: inside, at: [-0.3, 0.05]}
+  - {id: cd_1, category: CD, on: tvstand_1, surface: shelf, at: [0.0, -0.05]}
+  - {id: laptop_1, category: Laptop, on: sofa_1, at: [0.15, 0.05]}
+  - {id: remotecontrol_1, category: RemoteControl, on: sidetable_1, surface: shelf, at: [0.05, 0.1]}
+  - {id: candle_1, category: Candle, on: tvstand_1, surface: shelf, at: [-0.05, -0.05]}
+  - {id: statue_1, category: Statue, on: dresser_1, at: [-0.4, 0.0]}
+  - {id: pillow_1, category: Pillow, on: sofa_1, at: [-0.25, 0.0]}
+  - {id: creditcard_1, category: CreditCard, on: sidetable_1, surface: top, at: [0.0, -0.05]}
+  - {id: box_1, category: Box, on: coffeetable_1, surface: shelf, at: [-0.15, 0.05]}
+  - {id: cellphone_2, category: CellPhone, in: box_1, at: [0.1, -0.05]}
+  - {id: egg_1, category: Egg, on: diningtable_1, at: [-0.25, 0.2]}
+  - {id: tomato_1, category: Tomato, on: countertop_2, at: [0.35, -0.1]}
+  - {id: peppershaker_1, category: PepperShaker, in: sink_1, at: [-0.1, -0.15]}
+  - {id: mug_1, category: Mug, on: countertop_1, at: [-0.1, 0.2]}
+  - {id: lettuce_1, category: Lettuce, in: fridge_1, surface: shelf_0, at: [-0.15, 0.15]}
+  - {id: plate_1, category: Plate, on: shelf_2, surface: shelf_0, at: [0.2, 0.0]}
+  - {id: spoon_1, category: Spoon, in: drawer_1, surface: drawer_1, at: [-0.05, 0.15]}
+  - {id: saltshaker_1, category: SaltShaker, in: cabinet_2, surface: shelf, at: [0.2, -0.2]}
+  - {id: apple_1, category: Apple, in: microwave_1}
+  - {id: knife_1, category: Knife, on: diningtable_1, at: [0.35, -0.15]}
+  - {id: bowl_1, category: Bowl, in: cabinet_2, surface: inside, at: [0.1, 0.05]}
+  - {id: kettle_1, category: Kettle, on: stove_1, at: [0.05, -0.15]}
+  - {id: pot_1, category: Pot, on: countertop_1, at: [-0.25, 0.0]}
+  - {id: bread_1, category: Bread, on: countertop_2, at: [0.35, -0.05]}
+  - {id: spatula_1, category: Spatula, in: mug_1}
+  - {id: basketball_1, category: BasketBall, on: sidetable_3, surface: top, at: [0.0, 0.0]}
+  - {id: cellphone_3, category: CellPhone, on: dresser_2, at: [0.0, 0.1]}
+  - {id: baseballbat_1, category: BaseballBat, on: desk_1, at: [0.05, 0.15]}
+  - {id: alarmclock_1, category: AlarmClock, on: shelf_3, surface: shelf_2, at: [-0.25, 0.05]}
+  - {id: book_1, category: Book, on: sidetable_2, surface: top, at: [-0.1, 0.05]}
+  - {id: pillow_2, category: Pillow, on: bed_1, at: [-0.15, 0.2]}
+  - {id: pen_1, category: Pen, on: chair_3, at: [-0.05, 0.15]}
+  - {id: keychain_2, category: KeyChain, in: drawer_2, surface: drawer_1, at: [0.1, 0.15]}
+  - {id: box_2, category: Box, on: bed_1, at: [-0.4, 0.35]}
+  - {id: cd_2, category: CD, on: sidetable_3, surface: shelf, at: [-0.05, 0.05]}
+  - {id: laptop_2, category: Laptop, on: shelf_3, surface: shelf_0, at: [0.1, 0.0]}
+  - {id: watch_2, category: Watch, in: drawer_2, surface: drawer_1, at: [-0.05, 0.0]}
+  - {id: creditcard_2, category: CreditCard, on: desk_1, at: [0.35, 0.1]}
+  - {id: teddybear_1, category: TeddyBear, on: dresser_2, at: [-0.25, -0.05]}
+  - {id: cd_3, category: CD, in: box_2, at: [0.05, 0.0]}
+  - {id: towel_1, category: Towel, on: towelholder_1}
+  - {id: soapbottle_1, category: SoapBottle, on: shelf_4, surface: shelf_0, at: [-0.1, 0.05]}
+  - {id: soapbar_1, category: SoapBar, on: countertop_3, at: [-0.1, 0.1]}
+  - {id: toiletpaper_1, category: ToiletPaper, in: drawer_3, surface: drawer_0, at: [-0.05, 0.05]}
+  - {id: cloth_1, category: Cloth, on: toilet_1, surface: tank}
+  - {id: tissuebox_2, category: TissueBox, on: toilet_1, surface: lid}
+  - {id: spraybottle_1, category: SprayBottle, in: cabinet_3, surface: shelf, at: [0.1, -0.05]}
+  - {id: handtowel_1, category: HandTowel, in: laundryhamper_2, at: [0.0, 0.0]}
+  - {id: candle_2, category: Candle, in: bathtub_1, at: [0.3, 0.0]}
+  - {id: towel_2, category: Towel, in: bathtub_1, at: [0.1, 0.05]}
+  - {id: toiletpaper_2, category: ToiletPaper, in: drawer_3, surface: drawer_1, at: [0.0, -0.05]}
+  - {id: tissuebox_3, category: TissueBox, on: countertop_3, at: [-0.1, 0.2]}
+  - {id: handtowel_2, category: HandTowel, in: laundryhamper_2, at: [0.0, 0.05]}
+  - {id: spraybottle_2, category: SprayBottle, on: shelf_4, surface: shelf_3, at: [-0.1, -0.05]}
+  - {id: soapbar_2, category: SoapBar, in: sink_2, at: [-0.2, 0.0]}
+  - {id: keychain_3, category: KeyChain, on: shelf_5, surface: shelf_2, at: [0.3, -0.1]}
+  - {id: pillow_3, category: Pillow, on: bed_2, at: [-0.05, 0.05]}
+  - {id: book_2, category: Book, on: desk_2, at: [0.35, 0.1]}
+  - {id: cloth_2, category: Cloth, in: drawer_4, surface: drawer_0, at: [0.0, 0.0]}
+  - {id: cd_4, category: CD, on: sidetable_5, surface: top, at: [-0.1, -0.15]}
+  - {id: basketball_2, category: BasketBall, on: sidetable_4, surface: top, at: [0.05, -0.05]}
+  - {id: cellphone_4, category: CellPhone, on: dresser_3, at: [-0.45, -0.1]}
+  - {id: box_3, category: Box, on: shelf_5, surface: shelf_3, at: [0.1, 0.0]}
+  - {id: laptop_3, category: Laptop, on: chair_4, at: [0.0, 0.05]}
+  - {id: watch_3, category: Watch, on: desk_2, at: [0.4, -0.15]}
+  - {id: alarmclock_2, category: AlarmClock, on: sidetable_5, surface: top, at: [-0.05, 0.0]}
+  - {id: pen_2, category: Pen, on: sidetable_4, surface: top, at: [-0.05, 0.05]}
+  - {id: creditcard_3, category: CreditCard, on: chair_4, at: [-0.15, 0.0]}
+  - {id: teddybear_2, category: TeddyBear, on: dresser_3, at: [0.0, 0.1]}
+  - {id: baseballbat_2, category: BaseballBat, on: bed_2, at: [0.0, 0.05]}
+  - {id: cellphone_5, category: CellPhone, in: box_3, at: [0.05, 0.0]}
+  - {id: candle_3, category: Candle, on: countertop_4, at: [-0.1, -0.15]}
+  - {id: spraybottle_3, category: SprayBottle, in: bathtub_2, at: [0.3, 0.1]}
+  - {id: toiletpaper_3, category: ToiletPaper, on: toilet_2, surface: tank}
+  - {id: tissuebox_4, category: TissueBox, on: shelf_6, surface: shelf_0, at: [0.0, -0.05]}
+  - {id: soapbar_3, category: SoapBar, in: sink_3, at: [-0.05, 0.0]}
+  - {id: towel_3, category: Towel, on: towelholder_2}
+  - {id: soapbottle_2, category: SoapBottle, in: drawer_5, surface: drawer_1, at: [0.05, 0.1]}
+  - {id: handtowel_3, category: HandTowel, in: laundryhamper_4, at: [0.0, 0.05]}
+  - {id: cloth_3, category: Cloth, on: toilet_2, surface: lid}
+  - {id: soapbar_4, category: SoapBar, on: shelf_6, surface: shelf_1, at: [0.05, 0.0]}
+  - {id: cloth_4, category: Cloth, on: countertop_4, at: [0.0, -0.1]}
+  - {id: candle_4, category: Candle, in: bathtub_2, at: [0.25, -0.1]}
+  - {id: pillow_4, category: Pillow, on: bed_3, at: [0.3, 0.2]}
+  - {id: laptop_4, category: Laptop, on: sidetable_7, surface: top, at: [0.05, 0.0]}
+  - {id: baseballbat_3, category: BaseballBat, on: sidetable_6, surface: top, at: [0.0, 0.1]}
+  - {id: alarmclock_3, category: AlarmClock, on: desk_3, at: [-0.1, 0.1]}
+  - {id: pen_3, category: Pen, in: drawer_6, surface: drawer_0, at: [-0.1, -0.05]}
+  - {id: keychain_4, category: KeyChain, on: dresser_4, at: [-0.5, -0.15]}
+  - {id: cellphone_6, category: CellPhone, on: shelf_7, surface: shelf_1, at: [0.1, -0.05]}
+  - {id: cloth_5, category: Cloth, in: laundryhamper_5, at: [-0.05, 0.0]}
+  - {id: watch_4, category: Watch, on: chair_5, at: [0.05, 0.05]}
+  - {id: teddybear_3, category: TeddyBear, on: shelf_7, surface: shelf_3, at: [0.15, 0.0]}
+  - {id: basketball_3, category: BasketBall, on: sidetable_7, surface: shelf, at: [0.0, 0.0]}
+  - {id: pencil_1, category: Pencil, on: desk_3, at: [-0.35, 0.1]}
+  - {id: laptop_5, category: Laptop, on: shelf_8, surface: shelf_2, at: [0.2, 0.0]}
+  - {id: pillow_5, category: Pillow, on: chair_6, at: [0.0, 0.0]}
+  - {id: cellphone_7, category: CellPhone, on: desk_4, at: [0.45, 0.15]}
+  - {id: alarmclock_4, category: AlarmClock, on: dresser_5, at: [-0.25, 0.0]}
+  - {id: cd_5, category: CD, on: bed_4, at: [0.2, 0.4]}
+  - {id: box_4, category: Box, on: sidetable_9, surface: shelf, at: [0.0, 0.0]}
+  - {id: pen_4, category: Pen, on: sidetable_8, surface: top, at: [0.05, 0.1]}
+  - {id: creditcard_4, category: CreditCard, in: drawer_7, surface: drawer_0, at: [0.05, -0.05]}
+  - {id: basketball_4, category: BasketBall, on: armchair_2, at: [-0.05, 0.05]}
+  - {id: teddybear_4, category: TeddyBear, on: desk_4, at: [0.05, -0.1]}
+  - {id: pencil_2, category: Pencil, on: sidetable_9, surface: top, at: [0.0, 0.15]}
+  - {id: watch_5, category: Watch, on: armchair_2, at: [0.0, -0.05]}
+  - {id: cloth_6, category: Cloth, in: laundryhamper_6, at: [0.0, 0.0]}
+  - {id: book_3, category: Book, on: sidetable_8, surface: shelf, at: [0.0, 0.0]}
+  - {id: pencil_3, category: Pencil, in: box_4, at: [0.05, 0.05]}
+lights:
+  - {pos: [1.688, 2.25, 2.3]}
+  - {pos: [5.062, 2.25, 2.3]}
+  - {pos: [1.188, 8.125, 2.3]}
+  - {pos: [3.562, 8.125, 2.3]}
+  - {pos: [5.938, 8.125, 2.3]}
+  - {pos: [8.312, 8.125, 2.3]}
+  - {pos: [8.625, 2.75, 2.3]}
+  - {pos: [11.625, 7.875, 2.3]}
+  - {pos: [12.375, 3.125, 2.3]}
+  - {pos: [15.875, 7.125, 2.3]}
+  - {pos: [15.875, 9.375, 2.3]}
+  - {pos: [15.438, 2.25, 2.3]}
+  - {pos: [17.812, 2.25, 2.3]}
+  - {pos: [1.583, 5.25, 2.3]}
+  - {pos: [4.75, 5.25, 2.3]}
+  - {pos: [7.917, 5.25, 2.3]}
+  - {pos: [11.083, 5.25, 2.3]}
+  - {pos: [14.25, 5.25, 2.3]}
+  - {pos: [17.417, 5.25, 2.3]}
+ego_spawn: [4.25, 2.25, 180]
+human_spawn: [2.25, 6.5, 90]

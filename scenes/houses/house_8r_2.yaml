@@ -1,0 +1,241 @@
+name: house_8r_2
+category: house
+description: "Generated house of 8 rooms, 186 m2 (hitmem scenes generate house --rooms 8 --seed 2): living room 6.75 x 4 m, kitchen 5.75 x 3.75 m, bedroom 1 4.75 x 3.75 m, bathroom 1 3.75 x 3.25 m, bedroom 2 4.75 x 3.75 m, bathroom 2 3.75 x 3.25 m, bedroom 3 5.75 x 3.75 m, bedroom 4 5.75 x 4.25 m; along a 21 x 1.5 m corridor, one door each."
+rooms:
+  - {name: living_room, type: living_room, min: [0.0, 0.25], max: [6.75, 4.25]}
+  - {name: kitchen, type: kitchen, min: [0.0, 5.75], max: [5.75, 9.5]}
+  - {name: bedroom_1, type: bedroom, min: [5.75, 5.75], max: [10.5, 9.5]}
+  - {name: bathroom_1, type: bathroom, min: [6.75, 1.0], max: [10.5, 4.25]}
+  - {name: bedroom_2, type: bedroom, min: [10.5, 0.5], max: [15.25, 4.25]}
+  - {name: bathroom_2, type: bathroom, min: [10.5, 5.75], max: [14.25, 9.0]}
+  - {name: bedroom_3, type: bedroom, min: [14.25, 5.75], max: [20.0, 9.5]}
+  - {name: bedroom_4, type: bedroom, min: [15.25, 0.0], max: [21.0, 4.25]}
+  - {name: corridor, type: corridor, min: [0.0, 4.25], max: [21.0, 5.75]}
+doors:
+  - {at: [2.5, 4.25], width_m: 1.0}
+  - {at: [9.5, 4.25], width_m: 1.0}
+  - {at: [13.5, 4.25], width_m: 1.0}
+  - {at: [17.25, 4.25], width_m: 1.0}
+  - {at: [1.5, 5.75], width_m: 1.0}
+  - {at: [9.25, 5.75], width_m: 1.0}
+  - {at: [11.5, 5.75], width_m: 1.0}
+  - {at: [17.0, 5.75], width_m: 1.0}
+furniture:
+  - {id: tvstand_1, category: TVStand, pos: [0.285, 1.01], yaw_deg: 90, size_m: [1.4, 0.45, 0.55]}
+  - {id: television_1, category: Television, pos: [0.185, 1.01], yaw_deg: 90, on: tvstand_1}
+  - {id: sofa_1, category: Sofa, pos: [6.24, 3.06], yaw_deg: 270, size_m: [2.2, 0.9, 0.85]}
+  - {id: coffeetable_1, category: CoffeeTable, pos: [4.74, 3.06], yaw_deg: 270}
+  - {id: sidetable_1, category: SideTable, pos: [6.44, 1.66], yaw_deg: 270}
+  - {id: armchair_1, category: ArmChair, pos: [0.485, 2.16], yaw_deg: 90}
+  - {id: shelf_1, category: Shelf, pos: [0.235, 3.06], yaw_deg: 90, size_m: [0.9, 0.35, 1.6]}
+  - {id: cabinet_1, category: Cabinet, pos: [6.44, 1.01], yaw_deg: 270, size_m: [0.8, 0.5, 0.9]}
+  - {id: dresser_1, category: Dresser, pos: [4.76, 0.56], yaw_deg: 180, size_m: [1.2, 0.5, 0.85]}
+  - {id: sidetable_2, category: SideTable, pos: [0.66, 3.94], yaw_deg: 0}
+  - {id: ottoman_1, category: Ottoman, pos: [3.4, 1.95], yaw_deg: 90}
+  - {id: houseplant_1, category: HousePlant, pos: [1.11, 3.99], yaw_deg: 0}
+  - {id: sink_1, category: Sink, pos: [5.11, 6.135], yaw_deg: 180, size_m: [0.9, 0.65, 0.92]}
+  - {id: countertop_1, category: CounterTop, pos: [5.365, 8.61], yaw_deg: 270, size_m: [1.6, 0.65, 0.92]}
+  - {id: microwave_1, category: Microwave, pos: [5.435, 9.11], yaw_deg: 270, on: countertop_1}
+  - {id: cabinet_2, category: Cabinet, pos: [4.26, 6.135], yaw_deg: 180, size_m: [0.8, 0.65, 0.92]}
+  - {id: stove_1, category: StoveBurner, pos: [3.44, 6.135], yaw_deg: 180, size_m: [0.76, 0.65, 0.92]}
+  - {id: drawer_1, category: Drawer, pos: [5.365, 7.56], yaw_deg: 270, size_m: [0.5, 0.65, 0.92]}
+  - {id: countertop_2, category: CounterTop, pos: [3.61, 9.115], yaw_deg: 0, size_m: [1.2, 0.65, 0.92]}
+  - {id: coffeemachine_1, category: CoffeeMachine, pos: [4.01, 9.185], yaw_deg: 0, on: countertop_2}
+  - {id: fridge_1, category: Fridge, pos: [2.635, 9.08], yaw_deg: 0}
+  - {id: shelf_2, category: Shelf, pos: [1.81, 9.265], yaw_deg: 0, size_m: [0.9, 0.35, 1.6]}
+  - {id: garbagecan_1, category: GarbageCan, pos: [2.87, 5.97], yaw_deg: 180}
+  - {id: bed_1, category: Bed, pos: [7.16, 8.415], yaw_deg: 0, size_m: [1.6, 2.05, 0.55]}
+  - {id: sidetable_3, category: SideTable, pos: [6.06, 9.19], yaw_deg: 0}
+  - {id: sidetable_4, category: SideTable, pos: [8.26, 9.19], yaw_deg: 0}
+  - {id: desk_1, category: Desk, pos: [10.115, 7.31], yaw_deg: 270, size_m: [1.1, 0.65, 0.75]}
+  - {id: chair_1, category: Chair, pos: [9.52, 7.31], yaw_deg: 90}
+  - {id: dresser_2, category: Dresser, pos: [10.19, 8.46], yaw_deg: 270, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_3, category: Shelf, pos: [8.96, 9.265], yaw_deg: 0, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_1, category: LaundryHamper, pos: [6.035, 6.01], yaw_deg: 180}
+  - {id: garbagecan_2, category: GarbageCan, pos: [9.57, 9.28], yaw_deg: 0}
+  - {id: armchair_2, category: ArmChair, pos: [6.71, 6.235], yaw_deg: 180}
+  - {id: bathtub_1, category: Bathtub, pos: [9.51, 1.435], yaw_deg: 180, size_m: [1.6, 0.75, 0.58]}
+  - {id: toilet_1, category: Toilet, pos: [8.51, 1.41], yaw_deg: 180}
+  - {id: sink_2, category: Sink, pos: [7.86, 1.36], yaw_deg: 180, size_m: [0.9, 0.6, 0.92]}
+  - {id: countertop_3, category: CounterTop, pos: [8.41, 3.89], yaw_deg: 0, size_m: [0.7, 0.6, 0.92]}
+  - {id: drawer_2, category: Drawer, pos: [7.16, 1.285], yaw_deg: 180}
+  - {id: shelf_4, category: Shelf, pos: [7.66, 4.015], yaw_deg: 0, size_m: [0.8, 0.35, 1.6]}
+  - {id: towelholder_1, category: TowelHolder, pos: [10.38, 3.76], yaw_deg: 270}
+  - {id: laundryhamper_2, category: LaundryHamper, pos: [10.24, 2.985], yaw_deg: 270}
+  - {id: garbagecan_3, category: GarbageCan, pos: [7.07, 4.03], yaw_deg: 0}
+  - {id: bed_2, category: Bed, pos: [14.19, 2.06], yaw_deg: 270, size_m: [1.4, 2.0, 0.55]}
+  - {id: sidetable_5, category: SideTable, pos: [14.94, 3.06], yaw_deg: 270}
+  - {id: sidetable_6, category: SideTable, pos: [14.94, 1.06], yaw_deg: 270}
+  - {id: desk_2, category: Desk, pos: [10.885, 1.41], yaw_deg: 90, size_m: [1.2, 0.65, 0.75]}
+  - {id: chair_2, category: Chair, pos: [11.48, 1.41], yaw_deg: 270}
+  - {id: dresser_3, category: Dresser, pos: [12.16, 3.94], yaw_deg: 0, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_5, category: Shelf, pos: [10.735, 2.46], yaw_deg: 90, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_3, category: LaundryHamper, pos: [10.76, 3.135], yaw_deg: 90}
+  - {id: drawer_3, category: Drawer, pos: [14.965, 3.56], yaw_deg: 270}
+  - {id: garbagecan_4, category: GarbageCan, pos: [10.72, 3.52], yaw_deg: 90}
+  - {id: bathtub_2, category: Bathtub, pos: [13.815, 8.06], yaw_deg: 270, size_m: [1.5, 0.75, 0.58]}
+  - {id: toilet_2, category: Toilet, pos: [10.76, 8.59], yaw_deg: 0}
+  - {id: sink_3, category: Sink, pos: [13.71, 6.11], yaw_deg: 180, size_m: [0.9, 0.6, 0.92]}
+  - {id: countertop_4, category: CounterTop, pos: [11.31, 8.64], yaw_deg: 0, size_m: [0.7, 0.6, 0.92]}
+  - {id: drawer_4, category: Drawer, pos: [11.91, 8.715], yaw_deg: 0}
+  - {id: shelf_6, category: Shelf, pos: [12.86, 5.985], yaw_deg: 180, size_m: [0.8, 0.35, 1.6]}
+  - {id: towelholder_2, category: TowelHolder, pos: [10.62, 7.31], yaw_deg: 90}
+  - {id: laundryhamper_4, category: LaundryHamper, pos: [12.385, 8.74], yaw_deg: 0}
+  - {id: bed_3, category: Bed, pos: [15.56, 8.44], yaw_deg: 0, size_m: [1.4, 2.0, 0.55]}
+  - {id: sidetable_7, category: SideTable, pos: [14.56, 9.19], yaw_deg: 0}
+  - {id: sidetable_8, category: SideTable, pos: [16.56, 9.19], yaw_deg: 0}
+  - {id: desk_3, category: Desk, pos: [17.36, 9.115], yaw_deg: 0, size_m: [1.1, 0.65, 0.75]}
+  - {id: chair_3, category: Chair, pos: [17.36, 8.52], yaw_deg: 180}
+  - {id: dresser_4, category: Dresser, pos: [19.31, 6.06], yaw_deg: 180, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_7, category: Shelf, pos: [18.36, 9.265], yaw_deg: 0, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_5, category: LaundryHamper, pos: [14.51, 6.485], yaw_deg: 90}
+  - {id: drawer_5, category: Drawer, pos: [19.06, 9.215], yaw_deg: 0}
+  - {id: bed_4, category: Bed, pos: [19.16, 1.06], yaw_deg: 180, size_m: [1.4, 2.0, 0.55]}
+  - {id: sidetable_9, category: SideTable, pos: [20.16, 0.31], yaw_deg: 180}
+  - {id: sidetable_10, category: SideTable, pos: [18.16, 0.31], yaw_deg: 180}
+  - {id: desk_4, category: Desk, pos: [18.61, 3.865], yaw_deg: 0, size_m: [1.3, 0.65, 0.75]}
+  - {id: chair_4, category: Chair, pos: [18.61, 3.27], yaw_deg: 180}
+  - {id: dresser_5, category: Dresser, pos: [15.56, 1.16], yaw_deg: 90, size_m: [1.2, 0.5, 0.85]}
+  - {id: shelf_8, category: Shelf, pos: [17.46, 0.235], yaw_deg: 180, size_m: [0.9, 0.35, 1.6]}
+  - {id: laundryhamper_6, category: LaundryHamper, pos: [20.685, 0.26], yaw_deg: 180}
+  - {id: drawer_6, category: Drawer, pos: [16.76, 0.285], yaw_deg: 180}
+  - {id: garbagecan_5, category: GarbageCan, pos: [15.47, 1.92], yaw_deg: 90}
+  - {id: houseplant_2, category: HousePlant, pos: [20.74, 3.96], yaw_deg: 270}
+objects:
+  - {id: newspaper_1, category: Newspaper, on: sofa_1, at: [0.0, -0.05]}
+  - {id: creditcard_1, category: CreditCard, in: cabinet_1, surface: shelf, at: [0.05, 0.05]}
+  - {id: cellphone_1, category: CellPhone, on: sidetable_2, surface: top, at: [0.05, 0.0]}
+  - {id: tissuebox_1, category: TissueBox, on: coffeetable_1, surface: top, at: [0.1, 0.15]}
+  - {id: watch_1, category: Watch, on: armchair_1, at: [-0.2, 0.05]}
+  - {id: box_1, category: Box, on: ottoman_1, at: [0.05, 0.0]}
+  - {id: remotecontrol_1, category: RemoteControl, on: dresser_1, at: [0.0, 0.1]}
+  - {id: statue_1, category: Statue, on: shelf_1, surface: shelf_0, at: [0.2, 0.1]}
+  - {id: book_1, category: Book, on: tvstand_1, surface: shelf, at: [-0.05, 0.0]}
+  - {id: vase_1, category: Vase, on: sidetable_1, surface: top, at: [-0.05, 0.05]}
+  - {id: pillow_1, category: Pillow, on: sofa_1, at: [-0.3, 0.0]}
+  - {id: keychain_1, category: KeyChain, on: armchair_1, at: [-0.2, -0.2]}
+  - {id: candle_1, category: Candle, on: shelf_1, surface: shelf_2, at: [-0.35, 0.0]}
+  - {id: laptop_1, category: Laptop, on: sidetable_1, surface: shelf, at: [0.0, 0.0]}
+  - {id: cellphone_2, category: CellPhone, in: box_1, at: [0.05, 0.05]}
+  - {id: pot_1, category: Pot, in: cabinet_2, surface: shelf, at: [-0.1, 0.05]}
+  - {id: egg_1, category: Egg, on: shelf_2, surface: shelf_0, at: [0.25, -0.1]}
+  - {id: peppershaker_1, category: PepperShaker, in: sink_1, at: [0.1, 0.0]}
+  - {id: cup_1, category: Cup, on: coffeemachine_1}
+  - {id: spatula_1, category: Spatula, on: countertop_1, at: [0.35, -0.15]}
+  - {id: dishsponge_1, category: DishSponge, on: countertop_2, at: [0.2, -0.1]}
+  - {id: knife_1, category: Knife, in: drawer_1, surface: drawer_0, at: [0.0, -0.05]}
+  - {id: pan_1, category: Pan, on: stove_1, at: [0.1, -0.1]}
+  - {id: bowl_1, category: Bowl, in: fridge_1, surface: shelf_1, at: [-0.1, -0.15]}
+  - {id: apple_1, category: Apple, in: microwave_1}
+  - {id: bread_1, category: Bread, in: sink_1, at: [-0.15, 0.0]}
+  - {id: kettle_1, category: Kettle, on: countertop_1, at: [-0.3, -0.1]}
+  - {id: spoon_1, category: Spoon, in: pot_1}
+  - {id: cd_1, category: CD, on: desk_1, at: [-0.3, -0.05]}
+  - {id: pen_1, category: Pen, on: armchair_2, at: [0.0, -0.15]}
+  - {id: pillow_2, category: Pillow, on: chair_1, at: [0.0, 0.0]}
+  - {id: watch_2, category: Watch, on: sidetable_4, surface: top, at: [-0.15, 0.05]}
+  - {id: basketball_1, category: BasketBall, on: shelf_3, surface: shelf_0, at: [0.05, 0.0]}
+  - {id: book_2, category: Book, on: dresser_2, at: [-0.2, 0.0]}
+  - {id: box_2, category: Box, on: sidetable_3, surface: top, at: [0.05, -0.05]}
+  - {id: keychain_2, category: KeyChain, on: bed_1, at: [-0.5, 0.5]}
+  - {id: cloth_1, category: Cloth, in: laundryhamper_1, at: [0.0, 0.0]}
+  - {id: pencil_1, category: Pencil, on: armchair_2, at: [0.1, 0.0]}
+  - {id: laptop_2, category: Laptop, on: sidetable_4, surface: shelf, at: [0.0, -0.05]}
+  - {id: baseballbat_1, category: BaseballBat, on: dresser_2, at: [0.05, 0.15]}
+  - {id: teddybear_1, category: TeddyBear, on: shelf_3, surface: shelf_3, at: [-0.1, 0.0]}
+  - {id: alarmclock_1, category: AlarmClock, on: desk_1, at: [-0.15, 0.0]}
+  - {id: creditcard_2, category: CreditCard, on: sidetable_3, surface: top, at: [0.15, -0.15]}
+  - {id: cellphone_3, category: CellPhone, in: box_2, at: [0.05, 0.0]}
+  - {id: soapbottle_1, category: SoapBottle, on: shelf_4, surface: shelf_2, at: [0.1, -0.05]}
+  - {id: towel_1, category: Towel, on: towelholder_1}
+  - {id: spraybottle_1, category: SprayBottle, on: toilet_1, surface: lid}
+  - {id: soapbar_1, category: SoapBar, on: countertop_3, at: [-0.1, 0.05]}
+  - {id: toiletpaper_1, category: ToiletPaper, in: drawer_2, surface: drawer_1, at: [0.1, -0.05]}
+  - {id: candle_2, category: Candle, in: bathtub_1, at: [0.2, 0.0]}
+  - {id: cloth_2, category: Cloth, in: laundryhamper_2, at: [0.05, 0.0]}
+  - {id: handtowel_1, category: HandTowel, in: bathtub_1, at: [-0.45, 0.0]}
+  - {id: tissuebox_2, category: TissueBox, on: toilet_1, surface: tank}
+  - {id: soapbottle_2, category: SoapBottle, on: countertop_3, at: [0.2, -0.05]}
+  - {id: candle_3, category: Candle, on: shelf_4, surface: shelf_2, at: [-0.2, 0.0]}
+  - {id: soapbar_2, category: SoapBar, in: sink_2, at: [-0.05, 0.1]}
+  - {id: towel_2, category: Towel, in: bathtub_1, at: [0.35, 0.05]}
+  - {id: handtowel_2, category: HandTowel, in: bathtub_1, at: [0.2, -0.15]}
+  - {id: tissuebox_3, category: TissueBox, on: countertop_3, at: [0.1, 0.1]}
+  - {id: teddybear_2, category: TeddyBear, on: desk_2, at: [-0.3, 0.15]}
+  - {id: cellphone_4, category: CellPhone, on: shelf_5, surface: shelf_3, at: [-0.05, 0.0]}
+  - {id: alarmclock_2, category: AlarmClock, on: sidetable_5, surface: shelf, at: [-0.1, 0.05]}
+  - {id: keychain_3, category: KeyChain, on: bed_2, at: [-0.3, 0.2]}
+  - {id: pillow_3, category: Pillow, on: chair_2, at: [0.0, 0.0]}
+  - {id: book_3, category: Book, on: sidetable_6, surface: shelf, at: [0.0, 0.0]}
+  - {id: baseballbat_2, category: BaseballBat, on: dresser_3, at: [0.0, 0.05]}
+  - {id: pencil_2, category: Pencil, in: drawer_3, surface: drawer_0, at: [-0.05, -0.1]}
+  - {id: cloth_3, category: Cloth, in: laundryhamper_3, at: [0.05, 0.0]}
+  - {id: creditcard_3, category: CreditCard, on: dresser_3, at: [0.0, 0.0]}
+  - {id: watch_3, category: Watch, on: sidetable_5, surface: top, at: [0.0, 0.1]}
+  - {id: basketball_2, category: BasketBall, on: desk_2, at: [0.3, 0.1]}
+  - {id: spraybottle_2, category: SprayBottle, on: toilet_2, surface: lid}
+  - {id: towel_3, category: Towel, in: bathtub_2, at: [-0.2, 0.1]}
+  - {id: toiletpaper_2, category: ToiletPaper, in: drawer_4, surface: drawer_1, at: [-0.1, -0.05]}
+  - {id: soapbar_3, category: SoapBar, on: countertop_4, at: [-0.2, 0.2]}
+  - {id: soapbottle_3, category: SoapBottle, on: shelf_6, surface: shelf_1, at: [0.1, 0.0]}
+  - {id: cloth_4, category: Cloth, in: laundryhamper_4, at: [0.0, 0.0]}
+  - {id: handtowel_3, category: HandTowel, on: towelholder_2}
+  - {id: tissuebox_4, category: TissueBox, on: countertop_4, at: [-0.05, 0.0]}
+  - {id: candle_4, category: Candle, on: toilet_2, surface: tank}
+  - {id: cloth_5, category: Cloth, in: sink_3, at: [-0.15, 0.0]}
+  - {id: toiletpaper_3, category: ToiletPaper, in: drawer_4, surface: drawer_1, at: [0.0, 0.05]}
+  - {id: spraybottle_3, category: SprayBottle, on: shelf_6, surface: shelf_3, at: [0.15, 0.05]}
+  - {id: tissuebox_5, category: TissueBox, on: countertop_4, at: [0.05, -0.15]}
+  - {id: handtowel_4, category: HandTowel, in: bathtub_2, at: [0.05, -0.15]}
+  - {id: cd_2, category: CD, on: dresser_4, at: [0.45, -0.1]}
+  - {id: teddybear_3, category: TeddyBear, on: sidetable_8, surface: top, at: [0.05, 0.1]}
+  - {id: baseballbat_3, category: BaseballBat, on: desk_3, at: [0.0, 0.05]}
+  - {id: basketball_3, category: BasketBall, on: sidetable_7, surface: shelf, at: [0.0, 0.05]}
+  - {id: pillow_4, category: Pillow, on: bed_3, at: [0.15, -0.25]}
+  - {id: pencil_3, category: Pencil, on: shelf_7, surface: shelf_2, at: [-0.05, 0.0]}
+  - {id: watch_4, category: Watch, on: chair_3, at: [0.1, 0.05]}
+  - {id: box_3, category: Box, on: bed_3, at: [0.3, 0.0]}
+  - {id: cloth_6, category: Cloth, in: laundryhamper_5, at: [0.0, 0.0]}
+  - {id: creditcard_4, category: CreditCard, in: drawer_5, surface: drawer_1, at: [-0.05, 0.1]}
+  - {id: alarmclock_3, category: AlarmClock, on: sidetable_7, surface: top, at: [-0.15, 0.05]}
+  - {id: laptop_3, category: Laptop, on: dresser_4, at: [0.3, 0.05]}
+  - {id: keychain_4, category: KeyChain, in: box_3, at: [-0.1, -0.1]}
+  - {id: pen_2, category: Pen, on: desk_4, at: [0.45, 0.25]}
+  - {id: creditcard_5, category: CreditCard, in: drawer_6, surface: drawer_1, at: [0.1, -0.1]}
+  - {id: pencil_4, category: Pencil, on: sidetable_9, surface: top, at: [0.05, -0.05]}
+  - {id: cd_3, category: CD, on: dresser_5, at: [-0.35, 0.15]}
+  - {id: cloth_7, category: Cloth, in: laundryhamper_6, at: [-0.05, 0.0]}
+  - {id: watch_5, category: Watch, on: sidetable_10, surface: top, at: [-0.1, -0.05]}
+  - {id: book_4, category: Book, on: shelf_8, surface: shelf_3, at: [-0.2, 0.0]}
+  - {id: baseballbat_4, category: BaseballBat, on: bed_4, at: [-0.15, 0.4]}
+  - {id: alarmclock_4, category: AlarmClock, on: sidetable_10, surface: shelf, at: [0.05, 0.0]}
+  - {id: basketball_4, category: BasketBall, on: sidetable_9, surface: shelf, at: [0.05, -0.05]}
+  - {id: teddybear_4, category: TeddyBear, on: desk_4, at: [0.45, 0.0]}
+  - {id: cellphone_5, category: CellPhone, on: chair_4, at: [0.05, -0.05]}
+  - {id: laptop_4, category: Laptop, on: shelf_8, surface: shelf_2, at: [0.05, 0.0]}
+  - {id: keychain_5, category: KeyChain, in: drawer_6, surface: drawer_0, at: [-0.05, -0.15]}
+  - {id: pillow_5, category: Pillow, on: bed_4, at: [0.0, 0.25]}
+lights:
+  - {pos: [1.688, 2.25, 2.3]}
+  - {pos: [5.062, 2.25, 2.3]}
+  - {pos: [1.438, 7.625, 2.3]}
+  - {pos: [4.312, 7.625, 2.3]}
+  - {pos: [6.938, 7.625, 2.3]}
+  - {pos: [9.312, 7.625, 2.3]}
+  - {pos: [8.625, 2.625, 2.3]}
+  - {pos: [11.688, 2.375, 2.3]}
+  - {pos: [14.062, 2.375, 2.3]}
+  - {pos: [12.375, 7.375, 2.3]}
+  - {pos: [15.688, 7.625, 2.3]}
+  - {pos: [18.562, 7.625, 2.3]}
+  - {pos: [16.688, 2.125, 2.3]}
+  - {pos: [19.562, 2.125, 2.3]}
+  - {pos: [1.5, 5.0, 2.3]}
+  - {pos: [4.5, 5.0, 2.3]}
+  - {pos: [7.5, 5.0, 2.3]}
+  - {pos: [10.5, 5.0, 2.3]}
+  - {pos: [13.5, 5.0, 2.3]}
+  - {pos: [16.5, 5.0, 2.3]}
+  - {pos: [19.5, 5.0, 2.3]}
+ego_spawn: [3.5, 0.75, 0]
+human_spawn: [2.5, 8.25, 0]

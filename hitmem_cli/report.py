@@ -210,6 +210,25 @@ def plot_suite(root: Path, path: Path) -> Path:
     return _save(fig, path, caption)
 
 
+def suite_pairs(suite, rows_by: dict[str, list[dict]]) -> list:
+    """Every variant with episodes against the suite's reference (``compare_to``, else the first) over their
+    shared episodes; with a ``group_by``, also within each of its values ("lambda 0.3 [rooms 8]")."""
+    ref = suite.reference
+    if not rows_by.get(ref):
+        return []
+    others = [n for n in rows_by if n != ref and rows_by[n]]
+    g = suite.group_by
+    groups = [None] + (sorted({r[g] for rows in rows_by.values() for r in rows if g in r}) if g else [])
+    out = []
+    for x in groups:
+        def of(rows, x=x):
+            return rows if x is None else [r for r in rows if r.get(g) == x]
+
+        tag = "" if x is None else f" [{g} {x}]"
+        out += [p for n in others if (p := paired(n + tag, of(rows_by[n]), ref + tag, of(rows_by[ref]))) is not None]
+    return out
+
+
 def failure_table(rows: list[dict]) -> Table:
     """Failure reasons per method (sub-goal prefixes dropped: "<Pick, Pen>: not found" counts as "not found")."""
     methods = sorted({r["method"] for r in rows})
@@ -263,11 +282,12 @@ def report(dirs: list[Path], out: Path, formats=FORMATS, notes: list[str] | None
         written += _write(suite_table(root), out, suite.name, formats)
         notes += [f"warning: {root}: variant '{n}' has no episodes (hitmem ablate {suite.name} --resume runs it)"
                   for n, rows in rows_by.items() if not rows]
-        names = [n for n in rows_by if rows_by[n]]
-        pairs = [p for n in names[1:] if (p := paired(names[0], rows_by[names[0]], n, rows_by[n])) is not None]
+        ref = suite.reference
+        pairs = suite_pairs(suite, rows_by)
         if pairs:
-            written += _write(paired_table(f"{suite.title or suite.name}: each variant against {names[0]}", pairs),
-                              out, f"{suite.name}_paired", formats)
+            written += _write(paired_table(f"{suite.title or suite.name}: each variant against {ref}"
+                                           + (f", overall and per {suite.group_by}" if suite.group_by else ""),
+                                           pairs), out, f"{suite.name}_paired", formats)
         written.append(plot_suite(root, out / f"{suite.name}.png"))
     return written
 

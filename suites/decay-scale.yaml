@@ -16,3 +16,4 @@ variants:
   - {name: "lambda 0.3", set: {lambda_base: 0.3, scale_decay: false}}
   - {name: no decay, set: {lambda_base: 0.0}}
   - {name: "adaptive (0.1 / eta)", set: {lambda_base: 0.1}}
+compare_to: "adaptive (0.1 / eta)"

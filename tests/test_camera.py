@@ -32,14 +32,15 @@ def test_depth_and_segmentation_match_mujoco_renderer(tiny_scene):
 
 
 def test_segmentation_decodes_ids_above_255():
-    """house_4's view holds more than 255 scene geoms, so its id colours use a second byte."""
+    """house_4's scene update holds more than 255 geoms unculled, so its id colours use a second byte."""
     from hitmem_cli.sim.env import DynaEnv
 
     with DynaEnv("house_4", render_rgb=False) as env:
         env.reset()
         m, d = env.world.model, env.world.data
-        r = env._renderer
+        r = Renderer(m, camera=EGO_CAMERA, cull=False)  # culled, fewer than 255 geoms would be in the scene
         view = r.render(d, rgb=False)
+        r.close()
         assert r._scene.ngeom > 255
         with mujoco.Renderer(m, 400, 400) as ref:
             ref.update_scene(d, EGO_CAMERA, scene_option=r._opt)
@@ -112,3 +113,36 @@ def test_the_rasterizer_thread_count_does_not_change_pixels():
         assert out.returncode == 0, out.stderr[-2000:]
         digests.add(out.stdout.strip())
     assert len(digests) == 1
+
+
+def test_frustum_culling_changes_no_pixel_and_culls_in_a_house():
+    """The culled render (default) equals the unculled one, depth, segmentation and RGB, at poses all around a room
+    and an 8-room house (every heading, two tilts, standing in several rooms); in the house it leaves most geoms
+    out of the scene update."""
+    from hitmem_cli.sim.scene import load_scene
+    from hitmem_cli.sim.world import World
+
+    for name, stride in (("kitchen_1", 9), ("house_8r_0", 97)):
+        scene = load_scene(name)
+        world = World(scene)
+        grid = scene.grid
+        cells = sorted(grid.reachable(grid.cell_of(*scene.spec.ego_spawn[:2])))[::stride]
+        culled, full = (Renderer(world.model, camera=EGO_CAMERA, cull=c) for c in (True, False))
+        kept = []
+        try:
+            for k, cell in enumerate(cells):
+                if cell == world.agents["human"].cell:
+                    continue
+                world.set_agent("ego", cell, 90 * (k % 4))
+                world.set_horizon(30.0 * (k % 2))
+                a = culled.render(world.data, seg_map=scene.catalog.geom_object)
+                kept.append(culled._scene.ngeom)
+                b = full.render(world.data, seg_map=scene.catalog.geom_object)
+                assert np.array_equal(a.depth, b.depth) and np.array_equal(a.geom_ids, b.geom_ids), (name, cell)
+                assert np.array_equal(a.rgb, b.rgb), (name, cell)
+                assert culled._scene.ngeom <= full._scene.ngeom
+            if name.startswith("house"):
+                assert len(cells) >= 15 and np.median(kept) < 0.5 * full._scene.ngeom
+        finally:
+            culled.close()
+            full.close()

@@ -136,3 +136,25 @@ def test_report_writes_paired_tables_for_methods_and_suites(tmp_path):
     text = (tmp_path / "table2_paired.md").read_text()
     assert "| hitmem vs dynamem | 16 |" in text and "McNemar" in text
     assert any(p.name == "table2_paired.tex" for p in files)
+
+
+def test_suite_pairs_compare_with_the_reference_overall_and_per_group():
+    from hitmem_cli.bench.suites import Suite
+    from hitmem_cli.report import suite_pairs
+
+    suite = Suite(name="s", group_by="rooms", compare_to="adaptive",
+                  variants=[{"name": "fixed"}, {"name": "adaptive"}, {"name": "off"}])
+
+    def rows(ok_by_rooms):
+        return [{"task": f"r{n}_t{i}", "seed": 0, "instruction_level": "clear", "rooms": n, "success": bool(ok),
+                 "spl": 0.0, "goal_met": int(ok), "goal_total": 1}
+                for n, oks in ok_by_rooms.items() for i, ok in enumerate(oks)]
+
+    pairs = suite_pairs(suite, {"fixed": rows({1: [1, 1], 8: [0, 0]}), "adaptive": rows({1: [1, 1], 8: [1, 1]}),
+                                "off": []})
+    names = [(p.a, p.b) for p in pairs]
+    assert names == [("fixed", "adaptive"), ("fixed [rooms 1]", "adaptive [rooms 1]"),
+                     ("fixed [rooms 8]", "adaptive [rooms 8]")]  # a variant without rows is left out
+    assert [p.diffs["SR"].value for p in pairs] == [-50.0, 0.0, -100.0] and pairs[2].keys == 2
+    with pytest.raises(ValueError, match="compare_to: 'nope'"):
+        Suite(name="s", compare_to="nope", variants=[{"name": "a"}])

@@ -37,10 +37,11 @@ from hitmem_cli.planning.rule import RulePlanner
 PLANNING = Path(__file__).resolve().parent.parent / "hitmem_cli" / "planning"
 LEVELS = ("clear", "medium", "vague")
 
-# Measured with the rule planner after repair (exact, subgoal_acc) on all 182 task files (dyna v1 60, dyna v2 72,
-# smoke 4, houses 6, generalization 40): clear 1.000 / 1.000, medium 1.000 / 1.000, vague 0.912 / 0.960 (dyna v1
-# alone: vague 0.967 / 0.989; dyna v2 alone: 0.861 / 0.936, its vague wordings from the drafter's phrase lists).
-VAGUE_EXACT, VAGUE_SUBGOAL, MARGIN = 0.912, 0.960, 0.04
+# Measured with the rule planner after repair (exact, subgoal_acc) on all 242 task files (dyna v1 60, dyna v2 72,
+# smoke 4, houses-v1 6, generalization 40, the house set 60): clear 1.000 / 1.000, medium 0.996 / 0.998, vague
+# 0.901 / 0.956 (dyna v1 alone: vague 0.967 / 0.989; dyna v2 alone: 0.861 / 0.936, its vague wordings from the
+# drafter's phrase lists; before the house set, on 182 files: vague 0.912 / 0.960).
+VAGUE_EXACT, VAGUE_SUBGOAL, MARGIN = 0.901, 0.956, 0.04
 
 
 # ---- fixtures --------------------------------------------------------------------------------------------------
@@ -74,7 +75,7 @@ def _plan(rule, text):
 # ---- the rule parser on the task files -------------------------------------------------------------------------
 
 def test_every_task_file_is_scored(tasks, scores):
-    assert len(tasks) == 182  # dyna v1 60, dyna v2 72, smoke 4, houses 6, generalization 40
+    assert len(tasks) == 242  # dyna v1 60, dyna v2 72, smoke 4, houses-v1 6, generalization 40, house set 60
     for level in LEVELS:
         assert scores[level]["n"] == len(tasks)
     print("\nrule planner, all task files:",
@@ -177,6 +178,12 @@ def test_hints_pronouns_and_state_words(rule):
         ["Pick", "HandTowel"], ["Put", "HandTowel", "TowelHolder"]]
     assert _plan(rule, "Put the sponge on the counter in the kitchen.") == [
         ["Pick", "DishSponge"], ["Put", "DishSponge", "CounterTop"]]
+    # "it" after a source that could itself be picked up is the object, not the bowl or cup it came from
+    assert _plan(rule, "Take the apple from the bowl and put it on the table.") == [
+        ["Pick", "Apple"], ["Put", "Apple", "DiningTable"]]
+    assert _plan(rule, "Grab the spoon out of the cup in the kitchen and hold on to it.") == [["Pick", "Spoon"]]
+    assert _plan(rule, "Get the pen from the box next to the lamp, then drop it on the bed.") == [
+        ["Pick", "Pen"], ["Put", "Pen", "Bed"]]
 
 
 def test_lexicon_only_mode_still_reads_every_clear_instruction(tasks):

@@ -281,7 +281,8 @@ def summarize(tasks: list[TaskSpec], rows: dict[str, list[dict]], scenes: dict,
     for t in tasks:
         scene = scenes[t.scene]
         cats = [e.category for e in scene.catalog.entries.values()]
-        entry: dict[str, Any] = {"task": t.id, "scene": t.scene, "rooms": len(scene.spec.rooms),
+        entry: dict[str, Any] = {"task": t.id, "scene": t.scene,
+                                 "rooms": sum(r.type != "corridor" for r in scene.spec.rooms),
                                  "subgoals": len(t.subgoals), "expert_steps": t.expert_steps}
         for p, rs in by.items():
             mine = rs.get(t.id, [])
@@ -299,6 +300,7 @@ def summarize(tasks: list[TaskSpec], rows: dict[str, list[dict]], scenes: dict,
             cat = scene.catalog[b["object"]].category
             rec = {k: b.get(k) for k in ("kind", "object", "trigger", "ok", "source", "dest", "moved_m",
                                          "other_room", "seen_from_source", "put_seen")}
+            rec["human_seen"] = b.get("seen_ticks", 0) > 0  # the ego saw the human during the burst
             rec["distractor"] = cats.count(cat) > 1 or any(a in cats for a in LOOKALIKES.get(cat, ()))
             rec["same_furniture"] = bool(b.get("dest")) and _top(scene, b["dest"]) == _top(scene, b.get("source") or "")
             entry["bursts"].append(rec)
@@ -340,6 +342,10 @@ def _overall(per_task: list[dict], bursts: list[dict], rows: dict[str, list[dict
     out["moves"] = len(moves)
     out["failed_bursts"] = len(bursts) - len(moves)
     out["other_room_moves"] = sum(bool(b["other_room"]) for b in moves)
+    # of those, the ones the ego saw any of (the human carrying it, through a doorway, or the put): the rest it
+    # never saw at all
+    out["other_room_moves_seen"] = sum(bool(b["other_room"]) and (b.get("human_seen") or b["put_seen"])
+                                       for b in moves)
     out["explore_steps_per_m2_median"] = round(float(np.median(per_m2)), 3) if per_m2 else None
     return out
 
@@ -378,7 +384,8 @@ def format_summary(summary: dict) -> list[str]:
     lines.append("")
     lines.append("overall: " + ", ".join(f"{p} SR {_fmt(o[p]['sr'])} GCR {_fmt(o[p]['gcr'])} "
                                          f"({o[p]['episodes']} episodes)" for p in probes))
-    lines.append(f"moves: {o['moves']} ({o['other_room_moves']} to another room), bursts that failed: "
+    lines.append(f"moves: {o['moves']} ({o['other_room_moves']} to another room, "
+                 f"{o.get('other_room_moves_seen', 0)} of them seen in part by the ego), bursts that failed: "
                  f"{o['failed_bursts']}; pre-exploration steps per m2 of free floor, median: "
                  f"{_fmt(o['explore_steps_per_m2_median'])}")
     lines.append(f"fresh-oracle failures: {o['fresh_failures']} tasks, {o['fresh_failures_unperceivable']} of them "

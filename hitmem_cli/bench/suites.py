@@ -27,7 +27,7 @@ import re
 from pathlib import Path
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from ..errors import HitmemError
 from ..outputs import write_atomic
@@ -68,6 +68,19 @@ class Suite(_Strict):
     tasks: str = "dyna"
     group_by: Literal["rooms", "category", "instruction_level"] | None = None
     variants: list[Variant] = Field(min_length=1)
+    compare_to: str | None = Field(None, description="the variant the paired tables compare every other with "
+                                                     "(overall and per group_by value); the first if absent")
+
+    @model_validator(mode="after")
+    def _known_reference(self) -> Suite:
+        names = [v.name for v in self.variants]
+        if self.compare_to is not None and self.compare_to not in names:
+            raise ValueError(f"compare_to: '{self.compare_to}' is not a variant (one of {', '.join(names)})")
+        return self
+
+    @property
+    def reference(self) -> str:
+        return self.compare_to or self.variants[0].name
 
 
 def suite_names() -> list[str]:

@@ -645,12 +645,12 @@ class RulePlanner:
             obj = f.obj.cat if isinstance(f.obj, Ent) else last(_is_pickupable)
             if obj is None:
                 continue
-            mentions.append(obj)
             src = f.source.cat if isinstance(f.source, Ent) else None
             if src:
                 sources[obj] = src
-                mentions.append(src)
-            mentions.extend(e.cat for e in f.others)
+            # the clause's object is its last mention: "take the apple from the bowl and put it on the table" puts
+            # the apple, not the bowl it came from (nor a landmark named beside it)
+            mentions.extend([*(e.cat for e in f.others), *([src] if src else []), obj])
             if f.act == "pick":
                 pick(obj, src, f.obj_near.cat if f.obj_near else None)
                 continue

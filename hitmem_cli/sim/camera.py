@@ -5,6 +5,14 @@ buffers), RGB from a second pass only when asked for: on software GL this is abo
 ``mujoco.Renderer``'s separate passes (REFERENCE.md section 2). Depth is metric z-depth along the optical axis,
 converted with the same reversed-Z formula ``mujoco.Renderer`` uses. Shadows and MSAA are off unless asked for.
 
+Frustum culling (``cull=True``, the default): before the scene update, every geom whose bounding sphere lies
+wholly outside the camera's view frustum (its four side planes and the near plane) gets alpha 0 for that one
+update, which ``mjv_updateScene`` skips, and its alpha back right after. A geom outside the frustum cannot put a
+pixel in the image, so the frames are the same (``tests/test_render.py`` compares them pose by pose); the GL pass
+draws fewer geoms: in an 8-room house most of them are behind the camera or off to the side (a median 67 of 561
+drawn, 2.4x faster; a room 1.1x). Geoms with a material (whose colour is the material's) are always drawn, and
+nothing is culled with shadows on (a geom outside the frustum can cast one into it).
+
 Image conventions: row 0 at the top; camera frame x right, y up, looking along -z; a pixel (u, v) at depth d
 back-projects to ``cam_pos + cam_rot @ [(u + 0.5 - cx) d / f, -(v + 0.5 - cy) d / f, -d]``.
 """
@@ -73,7 +81,7 @@ class Renderer:
     """Renders one camera of a model. Use as a context manager or call close()."""
 
     def __init__(self, model: mujoco.MjModel, *, width: int = 400, height: int = 400, camera: str | int = 0,
-                 shadows: bool = False, hidden_groups=HIDDEN_GROUPS):
+                 shadows: bool = False, hidden_groups=HIDDEN_GROUPS, cull: bool = True):
         if width > model.vis.global_.offwidth or height > model.vis.global_.offheight:
             raise ValueError(f"{width}x{height} exceeds the model's offscreen buffer "
                              f"{model.vis.global_.offwidth}x{model.vis.global_.offheight}")
@@ -100,6 +108,16 @@ class Renderer:
         self._ids = np.empty((height, width, 3), np.uint8)
         self._zbuf = np.empty((height, width), np.float32)
         self._blank: tuple[np.ndarray, np.ndarray] | None = None
+        # culling candidates: drawn geoms (a shown group, some alpha) without a material, with their bounding radii
+        shown = np.array([g not in hidden_groups for g in range(len(self._opt.geomgroup))])
+        group = np.clip(model.geom_group, 0, len(shown) - 1)
+        cull = cull and not shadows  # a geom outside the frustum can cast a shadow into it
+        self._cullable = np.flatnonzero(cull & shown[group] & (model.geom_matid < 0) & (model.geom_rgba[:, 3] > 0)
+                                        & (model.geom_rbound > 0))
+        self._rbound = model.geom_rbound[self._cullable]
+        # the side planes' slopes: tan of half the field of view, vertically and horizontally
+        ty = np.tan(np.radians(float(model.cam_fovy[self.cam_id])) / 2)
+        self._slopes = (ty * width / height, ty)
         near = model.vis.map.znear * model.stat.extent
         far = model.vis.map.zfar * model.stat.extent
         # reversed-Z perspective coefficients, in float32 as OpenGL computes them
@@ -124,8 +142,15 @@ class Renderer:
         if self._con is None:
             raise RuntimeError("renderer is closed")
         self._gl.make_current()
-        mujoco.mjv_updateScene(self.model, data, self._opt, None, self._cam, mujoco.mjtCatBit.mjCAT_ALL.value,
-                               self._scene)
+        hide = self._outside(data)
+        alpha = self.model.geom_rgba[:, 3]
+        saved = alpha[hide].copy()
+        alpha[hide] = 0.0  # skipped by this update only
+        try:
+            mujoco.mjv_updateScene(self.model, data, self._opt, None, self._cam, mujoco.mjtCatBit.mjCAT_ALL.value,
+                                   self._scene)
+        finally:
+            alpha[hide] = saved
         out_rgb = out_depth = out_ids = None
         if rgb:
             mujoco.mjr_render(self._rect, self._scene, self._con)
@@ -149,6 +174,19 @@ class Renderer:
                 out_ids = self._decode_ids(seg_map)
         rot = data.cam_xmat[self.cam_id].reshape(3, 3).copy()
         return CameraView(out_rgb, out_depth, out_ids, self.K, data.cam_xpos[self.cam_id].copy(), rot)
+
+    def _outside(self, data: mujoco.MjData) -> np.ndarray:
+        """Ids of the culling candidates whose bounding sphere is wholly outside the view frustum (module doc)."""
+        if not len(self._cullable):
+            return self._cullable
+        rot = data.cam_xmat[self.cam_id].reshape(3, 3)
+        p = (data.geom_xpos[self._cullable] - data.cam_xpos[self.cam_id]) @ rot  # camera frame: x right, y up, -z
+        ahead, r = -p[:, 2], self._rbound
+        out = ahead + r < self.model.vis.map.znear * self.model.stat.extent  # behind the near plane
+        for axis, t in ((0, self._slopes[0]), (1, self._slopes[1])):
+            reach = (np.abs(p[:, axis]) - t * ahead) / np.hypot(1.0, t)  # distance outside the nearer side plane
+            out |= reach > r
+        return self._cullable[out]
 
     def blank(self, data: mujoco.MjData) -> CameraView:
         """The camera's pose with an empty frame (depth 0, segment -1) and nothing rendered: for blind checks."""

@@ -29,7 +29,7 @@ import re
 from collections import Counter
 from pathlib import Path
 
-from .bench.metrics import CATEGORIES, CATEGORY_TITLES, METRICS, Table, aggregate, cell, main_table
+from .bench.metrics import CATEGORIES, CATEGORY_TITLES, METRICS, Table, aggregate, cell, main_table, task_interval
 from .bench.paired import paired, paired_table
 from .bench.runner import read_config, read_rows
 from .bench.suites import suite_rows, suite_table
@@ -126,9 +126,11 @@ def _n_text(cells: list[tuple[str, object]]) -> str:
     return ", ".join(f"{name} {c.episodes}" for name, c in cells)
 
 
-def _seeds_text(cells) -> str:
+def _seeds_text(cells, over_tasks: bool = False) -> str:
     seeds = sorted({c.seeds for c in cells if c.episodes})
     many = seeds and seeds[-1] > 1
+    if over_tasks:  # the whiskers were said in the caption
+        return f"{'/'.join(map(str, seeds)) or '0'} seed(s)"
     return (f"{'/'.join(map(str, seeds)) or '0'} seed(s)" +
             ("; whiskers: 95% bootstrap interval over seeds" if many else "; one seed: no interval"))
 
@@ -179,21 +181,29 @@ def plot_suite(root: Path, path: Path) -> Path:
             0.3 * min(b - a for a, b in zip(xs, xs[1:], strict=False))
         markers = "osD^vP*X"
         for i, (name, rows) in enumerate(rows_by.items()):
-            pts = [(x, cell([r for r in rows if r.get(g) == x], "SR")) for x in xs]
-            pts = [(x, c) for x, c in pts if c.episodes]
-            every += [c for _, c in pts]
+            pts = [(x, cell(mine, "SR"), task_interval(mine)) for x in xs
+                   if (mine := [r for r in rows if r.get(g) == x])]
+            every += [c for _, c, _ in pts]
             if pts:  # variants side by side around each x: equal SRs no longer hide each other
                 dx = (i - (len(rows_by) - 1) / 2) * spread / max(1, len(rows_by) - 1) if len(rows_by) > 1 else 0
-                xpos = [x + dx if isinstance(x, int | float) else xs.index(x) + dx for x, _ in pts]
-                ax.errorbar(xpos, [c.value for _, c in pts], yerr=list(zip(*[_errbar(c) for _, c in pts], strict=True)),
+                xpos = [x + dx if isinstance(x, int | float) else xs.index(x) + dx for x, _, _ in pts]
+                err = [[max(0.0, c.value - lo) for _, c, (_, lo, _) in pts],
+                       [max(0.0, hi - c.value) for _, c, (_, _, hi) in pts]]
+                ax.errorbar(xpos, [c.value for _, c, _ in pts], yerr=err,
                             marker=markers[i % len(markers)], markersize=4, capsize=2, label=name,
                             linestyle="--" if "no decay" in name else "-", alpha=0.85)
+        base = [r for r in rows_by.get("no decay", []) if xs and r.get(g) == xs[0]]
+        if g == "rooms" and base:  # the paper's fixed baseline: the no-decay variant's SR in the smallest scene
+            ax.axhline(cell(base, "SR").value, color="0.6", linestyle="--", linewidth=1,
+                       label=f"no decay at {xs[0]} room(s)")
         ticks = [x if isinstance(x, int | float) else j for j, x in enumerate(xs)]
         ax.set_xticks(ticks, [f"{x}\n{'/'.join(map(str, n_x[x]))} task(s)" for x in xs])
         ax.set_xlabel(g)
-        caption = (f"SR against {g}: mean over seeds; variants offset sideways around each {g} so equal values stay "
+        caption = (f"SR against {g}: mean over seeds; bars: 95% bootstrap interval over the point's tasks (a task's "
+                   f"seeds drawn together); variants offset sideways around each {g} so equal values stay "
                    f"visible. Tasks per point under each {g}: few tasks make a point that cannot separate the "
-                   f"variants. {_seeds_text(every)}.")
+                   f"variants; which differences are separable is in the suite's _paired table. "
+                   f"{_seeds_text(every, over_tasks=True)}.")
     else:
         names = list(rows_by)
         cells = every = [cell(rows_by[n], "SR") for n in names]

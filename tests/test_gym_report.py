@@ -158,3 +158,15 @@ def test_suite_pairs_compare_with_the_reference_overall_and_per_group():
     assert [p.diffs["SR"].value for p in pairs] == [-50.0, 0.0, -100.0] and pairs[2].keys == 2
     with pytest.raises(ValueError, match="compare_to: 'nope'"):
         Suite(name="s", compare_to="nope", variants=[{"name": "a"}])
+
+
+def test_task_interval_resamples_tasks_with_their_seeds():
+    from hitmem_cli.bench.metrics import task_interval
+
+    def rows(oks, seeds=3):
+        return [{"task": f"t{i}", "seed": s, "success": bool(ok)} for i, ok in enumerate(oks) for s in range(seeds)]
+
+    sr, lo, hi = task_interval(rows([1] * 6 + [0] * 6))
+    assert sr == 50.0 and lo < 35 and hi > 65  # 12 tasks: wide, whatever the 3 seeds
+    assert task_interval(rows([1] * 12)) == (100.0, 100.0, 100.0) and task_interval([]) == (0.0, 0.0, 0.0)
+    assert task_interval(rows([1] * 6 + [0] * 6, seeds=1))[1:] == (lo, hi)  # the same tasks: the same interval

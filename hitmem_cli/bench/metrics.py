@@ -80,6 +80,21 @@ def cell(rows: list[dict], metric: str, n_boot: int = 1000) -> Cell:
     return Cell(mean, float(np.percentile(boot, 2.5)), float(np.percentile(boot, 97.5)), len(rows), len(seeds))
 
 
+def task_interval(rows: list[dict], n_boot: int = 2000) -> tuple[float, float, float]:
+    """SR (%) of ``rows`` with a 95% bootstrap interval over tasks: a drawn task brings all its episodes (seeds,
+    levels), so a point of 12 tasks gets the width 12 tasks give, whatever the seed count (fixed seed: the same
+    rows give the same interval). Returns (SR, low, high); (0, 0, 0) without rows."""
+    if not rows:
+        return 0.0, 0.0, 0.0
+    tasks = sorted({r["task"] for r in rows})
+    ok = [np.array([bool(r["success"]) for r in rows if r["task"] == t], dtype=float) for t in tasks]
+    wins, counts = np.array([o.sum() for o in ok]), np.array([len(o) for o in ok])
+    rng = np.random.default_rng(0)
+    draw = rng.integers(0, len(tasks), size=(n_boot, len(tasks)))
+    boot = 100.0 * wins[draw].sum(axis=1) / counts[draw].sum(axis=1)
+    return (100.0 * wins.sum() / counts.sum(), float(np.percentile(boot, 2.5)), float(np.percentile(boot, 97.5)))
+
+
 def n_notes(counts: dict[str, list[tuple[str, Cell]]]) -> tuple[str, ...]:
     """A table's footer: the episodes (and seeds) behind each cell, one line for all rows when they agree, else
     a line per row; then what a cell and its interval are. ``counts``: row name -> [(column group, its cell)]."""

@@ -15,7 +15,8 @@ Two measurements, medians over repeats, nothing asserted, both with a pool worke
   carrier and object categories on a lattice far from the scene. The four memories take turns, 10 frames each
   per round (``--repeats`` rounds), so the machine's slow spells fall on every size alike.
 
-Usage: python benchmarks/bench_scale.py [pipeline|scale|all] [--repeats 5] [--frames 40] [--json FILE]
+Usage: python benchmarks/bench_scale.py [pipeline|scale|all] [--repeats 5] [--frames 40] [--scenes a,b] [--sizes 50,200]
+       [--json FILE]
 """
 
 from __future__ import annotations
@@ -172,8 +173,16 @@ def main() -> None:
     ap.add_argument("part", nargs="?", default="all", choices=["pipeline", "scale", "all"])
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--frames", type=int, default=40)
+    ap.add_argument("--scenes", default=",".join(SCENES), help="the pipeline part's scenes, comma-separated")
+    ap.add_argument("--sizes", default=",".join(map(str, SIZES)),
+                    help="other-node counts of the scale part, comma-separated (an 8-room house run ends with about "
+                         "200: README, the house set's runs)")
     ap.add_argument("--json", type=Path, help="also write the figures here")
     a = ap.parse_args()
+    try:
+        sizes = tuple(int(x) for x in a.sizes.split(","))
+    except ValueError:
+        ap.error(f"--sizes: '{a.sizes}' is not a list of node counts")
     out: dict = {}
     if a.part in ("pipeline", "all"):
         print(f"--- ego step pipeline (depth+seg render + perception + HitMem update), median of {a.repeats} x "
@@ -181,18 +190,18 @@ def main() -> None:
         print(f"{'scene':<15}{'steps/s':>9}{'raw fps':>9}{'ratio':>7}{'render':>9}{'percept':>9}{'memory':>9}"
               f"{'nodes':>7}")
         out["pipeline"] = {}
-        for s in SCENES:
+        for s in a.scenes.split(","):
             r = out["pipeline"][s] = pipeline(s, a.frames, a.repeats)
             print(f"{s:<15}{r['steps_per_s']:>9.1f}{r['raw_all3_fps']:>9.1f}{r['ratio']:>7.2f}"
                   f"{r['render_ms']:>7.1f}ms{r['perception_ms']:>7.1f}ms{r['memory_ms']:>7.1f}ms"
                   f"{r['memory_nodes']:>7}", flush=True)
     if a.part in ("scale", "all"):
         print("--- HitMem with N other nodes in memory: update of a 10-detection frame, first retrieval candidate")
-        out["scale"] = scale(SIZES, a.repeats)
-        base = out["scale"][SIZES[0]]
+        out["scale"] = scale(sizes, a.repeats)
+        base = out["scale"][sizes[0]]
         for n, r in out["scale"].items():
             print(f"{n:>5} nodes (+scene): update {r['update_ms']:6.2f} ms ({r['update_ms'] / base['update_ms']:.2f}x"
-                  f" the {SIZES[0]}-node cost), retrieval {r['retrieval_ms']:6.3f} ms "
+                  f" the {sizes[0]}-node cost), retrieval {r['retrieval_ms']:6.3f} ms "
                   f"({r['retrieval_ms'] / base['retrieval_ms']:.2f}x), median of {r['frames']} frames", flush=True)
     if a.json:
         a.json.write_text(json.dumps(out, indent=2))

@@ -23,10 +23,9 @@ import numpy as np
 
 from ..sim.actions import Action
 from ..sim.env import DynaEnv, Observation
-from .protocol import STEP_LIMIT, budgets
+from .protocol import budgets
 from .spec import GoalCondition, TaskSpec
 
-MAX_EGO_STEPS = STEP_LIMIT  # the paper's limit; version 4 scales it with the house (protocol.budgets)
 SEEN_PX = 50
 
 

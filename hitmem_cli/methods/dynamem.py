@@ -67,7 +67,8 @@ Adapted, and why
    give the loop of this file before the protocols issue). Besides, ours stops after ``max_explore`` = 20 places
    per search (kept, now looser than the 10 queries), and a place already tried excludes the candidate cells
    within ``explore_exclude_m`` = 0.5 m (cells that can never be seen, e.g. under furniture, would otherwise be
-   chosen forever). The controller's 500-step limit applies as to every method.
+   chosen forever). The controller's step limit (500; a house's from benchmark version 4 on) applies as to every
+   method.
 8. Every query runs the same pipeline: the memory first (re-read on every ``next()``, so an object seen while
    exploring is taken at once), then exploration places (kind "place", stage "explore"; a box of +-0.25 m around
    (x, y, 0.5)). ``source`` and ``near`` are not used: DynaMem has no object relations.

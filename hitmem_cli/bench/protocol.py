@@ -14,8 +14,8 @@ What this project chose:
   memory's own scene factor over the floor the ego can stand on, eta = max(1, floor / 20 m2)
   (``memory.decay.eta``, S_ref about one AI2-THOR room): ``200 eta`` and ``500 eta`` steps. The same steps per
   square metre as a one-room task, so a house is not harder only because the clock is shorter. An 8-room house has
-  about 104 m2 of floor (eta 5.2: 1,040 and 2,600 steps); its frontier exploration ends and returns in 480-580
-  steps, so the budget is a cap that is not reached (measured with ``hitmem explore``; README, "Houses").
+  96-106 m2 of floor (eta 4.8-5.3: 963-1,057 and 2,400-2,650 steps); its frontier exploration ends and returns in
+  482-666 steps, so the budget is a cap that is not reached (``benchmarks/bench_explore.py``; BENCHMARKS.md).
 """
 
 from __future__ import annotations

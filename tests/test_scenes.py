@@ -36,8 +36,7 @@ def test_scene_has_enough_carriers_and_objects(scene):
     carriers = scene.catalog.of_role("carrier")
     carried = scene.catalog.of_role("carried")
     if scene.spec.category == "house":  # house_N (hand-made), house_<N>r_<seed> (generated): N rooms and a corridor
-        rooms = [r for r in scene.spec.rooms if r.type != "corridor"]
-        assert len(rooms) == int(re.match(r"house_(\d+)", scene.name).group(1))
+        assert scene.spec.room_count == int(re.match(r"house_(\d+)", scene.name).group(1))
         assert len(scene.spec.doors) >= len(scene.spec.rooms) - 1
     else:
         assert len(carriers) >= 8 and len(carried) >= 12

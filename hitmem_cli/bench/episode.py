@@ -217,8 +217,7 @@ class Episode:
         expert = self.task.expert_steps or 0
         return EpisodeResult(
             task=self.task.id, scene=self.task.scene, category=self.task.category, method=method, seed=seed,
-            instruction_level=level, rooms=sum(r.type != "corridor" for r in self.env.scene.spec.rooms),
-            success=success,
+            instruction_level=level, rooms=self.env.scene.spec.room_count, success=success,
             goal_met=int(sum(status)), goal_total=len(status),
             steps=steps, exploration_steps=exploration_steps, expert_steps=expert,
             spl=round(spl(success, expert, steps), 6),

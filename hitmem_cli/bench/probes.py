@@ -281,8 +281,7 @@ def summarize(tasks: list[TaskSpec], rows: dict[str, list[dict]], scenes: dict,
     for t in tasks:
         scene = scenes[t.scene]
         cats = [e.category for e in scene.catalog.entries.values()]
-        entry: dict[str, Any] = {"task": t.id, "scene": t.scene,
-                                 "rooms": sum(r.type != "corridor" for r in scene.spec.rooms),
+        entry: dict[str, Any] = {"task": t.id, "scene": t.scene, "rooms": scene.spec.room_count,
                                  "subgoals": len(t.subgoals), "expert_steps": t.expert_steps}
         for p, rs in by.items():
             mine = rs.get(t.id, [])

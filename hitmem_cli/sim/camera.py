@@ -8,7 +8,7 @@ converted with the same reversed-Z formula ``mujoco.Renderer`` uses. Shadows and
 Frustum culling (``cull=True``, the default): before the scene update, every geom whose bounding sphere lies
 wholly outside the camera's view frustum (its four side planes and the near plane) gets alpha 0 for that one
 update, which ``mjv_updateScene`` skips, and its alpha back right after. A geom outside the frustum cannot put a
-pixel in the image, so the frames are the same (``tests/test_render.py`` compares them pose by pose); the GL pass
+pixel in the image, so the frames are the same (``tests/test_camera.py`` compares them pose by pose); the GL pass
 draws fewer geoms: in an 8-room house most of them are behind the camera or off to the side (a median 67 of 561
 drawn, 2.4x faster; a room 1.1x). Geoms with a material (whose colour is the material's) are always drawn, and
 nothing is culled with shadows on (a geom outside the frustum can cast one into it).

@@ -107,6 +107,11 @@ class SceneSpec(_Strict):
     human_spawn: Vec3 = Field(description="x, y, heading_deg of the external agent")
     source: str = Field("", exclude=True)
 
+    @property
+    def room_count(self) -> int:
+        """Rooms, a house's corridor not counted (the scalability study's x axis)."""
+        return sum(r.type != "corridor" for r in self.rooms)
+
     def item(self, ident: str) -> FurnitureSpec | ObjectSpec | None:
         for it in (*self.furniture, *self.objects):
             if it.id == ident:

@@ -9,6 +9,8 @@ folders, found recursively), it writes:
 - figures as PNG: ``table2_sr.png`` (SR per room category and method), ``<suite>.png`` (SR per variant, or SR
   against the suite's ``group_by`` field as curves: the decay-scale plot);
 - ``failures.md``: failure reasons per method, counted from the rows;
+- ``by_rooms.{md,csv,tex}``: when the rows span scenes of several room counts (the house set): SR per room count
+  and method (clear wording), with 95% bootstrap intervals over each cell's tasks, as the decay-scale figure's;
 - ``table2_paired.{md,csv,tex}`` and ``<suite>_paired.{md,csv,tex}``: paired differences over the shared
   (task, seed, level) keys with 95% paired bootstrap intervals and exact McNemar p-values (``bench.paired``):
   every pair of methods in Table 2 (the higher SR first), each variant of a suite against its first variant (the
@@ -251,6 +253,34 @@ def failure_table(rows: list[dict]) -> Table:
                  (f"Failed episodes of all episodes, per method: {n}.",))
 
 
+def rooms_table(rows: list[dict]) -> Table | None:
+    """SR per room count (the rows' ``rooms``) and method, clear wording; None when the rows have one room count.
+    A cell: "SR [low, high]", the interval a 95% bootstrap over its tasks (``metrics.task_interval``: with 12
+    tasks a point the seeds cannot narrow much)."""
+    rows = [r for r in rows if r["instruction_level"] == "clear" and isinstance(r.get("rooms"), int)]
+    counts = sorted({r["rooms"] for r in rows})
+    if len(counts) < 2:
+        return None
+    sr = {m: task_interval([r for r in rows if r["method"] == m])[0] for m in {r["method"] for r in rows}}
+    methods = sorted(sr, key=lambda m: (-sr[m], m))
+
+    def text(mine: list[dict]) -> str:
+        if not mine:
+            return "-"
+        sr, lo, hi = task_interval(mine)
+        return f"{sr:.1f} [{lo:.0f}, {hi:.0f}]"
+
+    table = [[m, *(text([r for r in rows if r["method"] == m and r["rooms"] == n]) for n in counts),
+              text([r for r in rows if r["method"] == m])] for m in methods]
+    tasks = {n: len({r["task"] for r in rows if r["rooms"] == n}) for n in counts}
+    seeds = sorted({len({r["seed"] for r in rows if r["method"] == m}) for m in methods})
+    return Table("SR by room count (clear wording)",
+                 ["Method", *(f"{n} room{'s' if n > 1 else ''} SR" for n in counts), "all SR"], table,
+                 ("Tasks per column: " + ", ".join(f"{n} rooms {k}" for n, k in tasks.items()) +
+                  f"; seeds per method: {'/'.join(map(str, seeds))}.",
+                  "[low, high]: 95% bootstrap interval over the column's tasks (a task's seeds drawn together)."))
+
+
 def report(dirs: list[Path], out: Path, formats=FORMATS, notes: list[str] | None = None) -> list[Path]:
     """Write every table and figure for the runs under ``dirs`` into ``out``; returns the files written.
     ``notes`` (a list) gets what was read: a line per run folder, warnings starting with "warning:"."""
@@ -277,6 +307,8 @@ def report(dirs: list[Path], out: Path, formats=FORMATS, notes: list[str] | None
         written += _write(main_table(aggregate(rows), title), out, "table2", formats)
         written.append(plot_table2(rows, out / "table2_sr.png"))
         written += _write(failure_table(rows), out, "failures", ("md",))
+        if (by_rooms := rooms_table(rows)) is not None:
+            written += _write(by_rooms, out, "by_rooms", formats)
         clear = {m: [r for r in rows if r["method"] == m and r["instruction_level"] == "clear"]
                  for m in sorted({r["method"] for r in rows})}
         order = sorted((m for m in clear if clear[m]), key=lambda m: -sum(r["success"] for r in clear[m]))
@@ -302,4 +334,4 @@ def report(dirs: list[Path], out: Path, formats=FORMATS, notes: list[str] | None
     return written
 
 
-__all__ = ["report", "find_runs", "failure_table", "METRICS"]
+__all__ = ["report", "find_runs", "failure_table", "rooms_table", "METRICS"]

@@ -107,6 +107,25 @@ def test_shadow_behind_a_low_obstacle_stays_unknown():
     assert crude.state_at(2.4, 0.0) == FREE
 
 
+def test_walls_between_tells_a_room_wall_from_furniture():
+    """A 2.5 m wall reaches the wall band, a 1.6 m shelf does not: a pose behind the wall has the wall between it
+    and a box against it; a pose on the box's own side, or looking past the shelf, has none; the part of the line
+    inside the box itself never counts (its back touches the wall)."""
+    m = EgoMap()
+    m.update(synthetic_frame(walls=[(2.0, 1.6), (3.0, 2.5)], pitch_deg=0.0))
+    m.update(synthetic_frame(cam=(1.0, 0.0, 1.5), walls=[(3.0, 2.5)], pitch_deg=0.0))
+    target, lo, hi = np.array([2.8, 0.0]), np.array([2.6, -0.3, 0.0]), np.array([3.0, 0.3, 0.9])
+    behind = np.array([[3.6, 0.0], [3.4, 0.5]])
+    in_front = np.array([[1.5, 0.0], [2.3, -0.6], [0.5, 0.2]])  # the last one past the shelf at x = 2
+    assert m.walls_between(behind, target, lo, hi).all()
+    assert not m.walls_between(in_front, target, lo, hi).any()
+    assert m.walls_between(behind, target, lo - 0.0, np.array([3.8, 0.6, 0.9])).tolist() == [False, False]
+    unseen = EgoMap()
+    assert unseen.walls_between(behind, target, lo, hi).tolist() == [False, False]  # no frame, no wall
+    with pytest.raises(ValueError, match="wall_band_m"):
+        EgoMap(wall_band_m=(2.0, 1.9))
+
+
 def test_ego_map_checks_its_options():
     with pytest.raises(ValueError, match="cell_m"):
         EgoMap(cell_m=0.07)

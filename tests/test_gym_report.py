@@ -48,6 +48,24 @@ def test_report_matches_the_golden_tables(tmp_path):
     assert {p.name: p.read_bytes() for p in again} == before
 
 
+def test_rooms_table_reads_sr_per_room_count_with_task_intervals():
+    from hitmem_cli.report import rooms_table
+
+    def row(method, task, rooms, ok, seed=0, level="clear"):
+        return {"method": method, "task": task, "rooms": rooms, "success": ok, "seed": seed,
+                "instruction_level": level}
+
+    rows = [row("a", f"h2_{i}", 2, i < 3) for i in range(4)] + [row("a", f"h8_{i}", 8, i < 1) for i in range(4)]
+    rows += [row("b", f"h2_{i}", 2, True) for i in range(4)] + [row("a", "h2_0", 2, False, level="vague")]
+    t = rooms_table(rows)
+    assert t.header == ["Method", "2 rooms SR", "8 rooms SR", "all SR"]
+    assert [r[0] for r in t.rows] == ["b", "a"]  # the higher SR first; the vague row is left out
+    assert t.rows[1][1].startswith("75.0 [") and t.rows[1][2].startswith("25.0 [") and t.rows[1][3].startswith("50.0")
+    assert t.rows[0][1] == "100.0 [100, 100]" and t.rows[0][2] == "-"
+    assert "2 rooms 4, 8 rooms 4" in t.notes[0]
+    assert rooms_table([r for r in rows if r["rooms"] == 2]) is None  # one room count: no table
+
+
 def test_report_bad_input(tmp_path):
     from hitmem_cli.report import report
 

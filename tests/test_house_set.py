@@ -17,10 +17,11 @@ from hitmem_cli.sim.scene import load_scene
 from hitmem_cli.tasks_cmd import tasks_digest
 
 PROBE_DIR = Path(__file__).resolve().parents[1] / "results" / "probes" / "houses"
-# what the committed probe run does not meet (README, "The house set"): the stale oracle solves 11 of 60 (target
-# <= 15%), the shared body fails 12 tasks told where every target is (fresh oracle 80%, target >= 95%), and the
-# house kind plan uses neither other_carrier nor closed_receptacle
-KNOWN_UNMET = {"stale_sr", "fresh_sr", "schema_used"}
+# what the committed probe run does not meet (README, "The house set"): the stale oracle solves 12 of 60 (target
+# <= 15%; 10 of them a near_original move), and the house kind plan uses neither other_carrier nor
+# closed_receptacle. The fresh oracle's 95% (target >= 95%) needs the body's wall test (EgoMap.walls_between):
+# without it, 80%
+KNOWN_UNMET = {"stale_sr", "schema_used"}
 
 
 @pytest.fixture(scope="module")

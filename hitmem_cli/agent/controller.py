@@ -78,8 +78,10 @@ class ControllerConfig:
     as near it as the map allows, close_min_m or more from it (a hamper's walls hide its floor from 0.5 m; the
     probe found it, bedroom_2_v3_t2), or from the nearest cell in reach when none is that near (a box on a bed, from
     the bed's edge: bedroom_3_v3_t4). far_bands_m: the bands (metres from the box) of the farther looks, one each:
-    the next try after a pose that does not show the place stands in the next band (a low cabinet's top hides its
-    inside from close by, bathroom_4_v3_t2; a table top what is under it, from 1.3 m: living_room_2_v3_t5); a
+    the next try after a pose that does not show the place stands in the next band with a pose unlike those
+    that did not (a bed before a shelf leaves the nearer bands only its side: bedroom_2_v3_t3; a low cabinet's
+    top hides its inside from close by, bathroom_4_v3_t2; a table top what is under it, from 1.3 m:
+    living_room_2_v3_t5); a
     container the memory names that perception does not show from here is looked for from the first (a fridge
     right in front fills more than half the frame, and masks that large are dropped: kitchen_3_v3_t3).
     explore_max_steps: the pre-exploration budget; None: the task's (``bench.protocol.budgets``: 200 steps, scaled
@@ -425,11 +427,12 @@ class Controller:
                                         else self._sees_point(cand.position) or self._closed_around(cand.position)):
                 break
             hidden.append((*self.obs.ego_pose[:2], int(self.obs.ego_pose[2]) % 360, self.cfg.other_side_m))
-            if far:  # the next try from farther
+            while far:  # the next try from farther: the nearest band with a pose unlike the hidden ones
                 q = next((q for q in self._view_poses(lo, hi, band=far.pop(0)) if not self._like_hidden(q, hidden)),
                          None)
                 if q is not None:
                     poses.appendleft(q)
+                    break
         return None, arrived
 
     @staticmethod
@@ -548,7 +551,10 @@ class Controller:
         first: fewest steps from here plus ``far_penalty`` per metre beyond ``view_near_m``. Each faces the
         box's nearest point, the camera tilted at its top (where things rest) for low boxes, its middle else.
         ``close``: only poses within view_near_m (to look into an open container); ``band``: only poses whose
-        distance to the box is in [band[0], band[1]] metres."""
+        distance to the box is in [band[0], band[1]] metres. Poses whose line to the box's centre crosses a wall
+        the ego has seen (:meth:`EgoMap.walls_between`) are left out while any other is left: from the next room
+        a box against the wall between is in reach and out of sight (the fresh-oracle probe on the house set
+        found it: house_3r_0_v4_t1, house_3r_2_v4_t1)."""
         grid = self.ego_map.nav_grid(unknown_is_free=True)  # the walk itself is planned by the navigation stack
         x, y, heading, _ = self.obs.ego_pose
         start = grid.cell_of(x, y)
@@ -574,6 +580,10 @@ class Controller:
                 ok &= d >= self.cfg.close_min_m
                 if ok.any():
                     ok &= d <= d[ok].min() + 0.05
+        sel = np.flatnonzero(ok)  # not from behind a wall: in the next room the box is in reach, not in view
+        blocked = self.ego_map.walls_between(pts[sel], (lo[:2] + hi[:2]) / 2, lo, hi)
+        if not blocked.all():
+            ok[sel[blocked]] = False
         near_m = self.cfg.view_min_m if close else self.cfg.view_near_m  # into an open container: as close as can be
         cost = best[tuple(cells[ok].T)] + self.cfg.far_penalty * np.maximum(0.0, d[ok] - near_m)
         pts, near = pts[ok], near[ok]

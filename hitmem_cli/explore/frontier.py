@@ -74,13 +74,16 @@ class EgoMap:
         that also clears the floor in the shadow behind furniture, under rays that passed above it); without
         ray_free only floor hits are free. Rays are unioned per azimuth bin of ray_bin_rad.
     grow_m: margin added when points fall outside the map.
+    wall_band_m: (low, high) world heights whose points mark a cell as wall (:meth:`walls_between`): above the
+        tallest furniture (a fridge, 1.8 m) and the human (1.7 m), below the doors' lintels (2.1 m), so only a
+        room's walls reach it.
     """
 
     def __init__(self, cell_m: float = 0.05, *, agent_step_m: float = AGENT_STEP_M,
                  agent_radius_m: float = AGENT_RADIUS_M, obstacle_band_m: tuple[float, float] = (0.05, 1.8),
                  floor_tol_m: float = 0.03, max_range_m: float = 5.0, stride: int = 4,
                  ray_bin_rad: float = 0.005, ray_free: bool = True, ray_free_below_m: float = 0.25,
-                 occ_min_hits: int = 1, grow_m: float = 2.0):
+                 occ_min_hits: int = 1, grow_m: float = 2.0, wall_band_m: tuple[float, float] = (1.9, 2.05)):
         ratio = agent_step_m / cell_m
         if not (cell_m > 0 and abs(ratio - round(ratio)) < 1e-6 and round(ratio) >= 1):
             raise ValueError(f"cell_m must divide agent_step_m={agent_step_m} into whole cells, got {cell_m!r}")
@@ -96,6 +99,9 @@ class EgoMap:
         self.agent_radius_m = float(agent_radius_m)
         self.ratio = int(round(ratio))
         self.obstacle_band_m = (float(lo), float(hi))
+        if not wall_band_m[0] < wall_band_m[1]:
+            raise ValueError(f"wall_band_m must be (low, high) with low < high, got {wall_band_m!r}")
+        self.wall_band_m = (float(wall_band_m[0]), float(wall_band_m[1]))
         self.floor_tol_m = float(floor_tol_m)
         self.max_range_m = float(max_range_m)
         self.stride = int(stride)
@@ -107,7 +113,7 @@ class EgoMap:
             raise ValueError(f"ray_free_below_m must be positive, got {ray_free_below_m!r}")
         self._grow_cells = max(1, math.ceil(grow_m / agent_step_m)) * self.ratio
         self.x0 = self.y0 = 0.0
-        self._occ = self._floor = self._ray = None  # uint32 counters, created on the first frame
+        self._occ = self._floor = self._ray = self._wall = None  # uint32 counters, created on the first frame
         self._state: np.ndarray | None = None
         self._dirs: dict = {}
         self.camera_positions: list[np.ndarray] = []
@@ -220,7 +226,7 @@ class EgoMap:
             nx = int(np.ceil((xs.max() - self.x0) / self.cell_m)) + g + 1
             ny = int(np.ceil((ys.max() - self.y0) / self.cell_m)) + g + 1
             nx, ny = (-(-n // self.ratio) * self.ratio for n in (nx, ny))
-            self._occ, self._floor, self._ray = (np.zeros((nx, ny), np.uint32) for _ in range(3))
+            self._occ, self._floor, self._ray, self._wall = (np.zeros((nx, ny), np.uint32) for _ in range(4))
             return
         nx, ny = self._occ.shape
         i = np.floor((xs - self.x0) / self.cell_m + 0.5)
@@ -233,7 +239,8 @@ class EgoMap:
             if hi >= n:
                 pad[axis][1] = int(-(-(hi - n + 1 + g) // self.ratio) * self.ratio)
         if any(p for pp in pad for p in pp):
-            self._occ, self._floor, self._ray = (np.pad(a, pad) for a in (self._occ, self._floor, self._ray))
+            self._occ, self._floor, self._ray, self._wall = (np.pad(a, pad) for a in (self._occ, self._floor, self._ray,
+                                                                                     self._wall))
             self.x0 -= pad[0][0] * self.cell_m
             self.y0 -= pad[1][0] * self.cell_m
 
@@ -276,6 +283,8 @@ class EgoMap:
         self._ensure(np.append(pts[:, 0], pos[0]), np.append(pts[:, 1], pos[1]))
         self._add(self._occ, self._flat(pts[obst, 0], pts[obst, 1]))
         self._add(self._floor, self._flat(pts[floor, 0], pts[floor, 1]))
+        wall = (z >= self.wall_band_m[0]) & (z <= self.wall_band_m[1])
+        self._add(self._wall, self._flat(pts[wall, 0], pts[wall, 1]))
         if not self.ray_free:
             return
         # rays: the stretch of each camera ray that runs lower than ray_free_below_m (nothing taller stands
@@ -332,6 +341,28 @@ class EgoMap:
         self._state = None
 
     # ---- visibility (for choosing where to look) -------------------------------------------------------------
+
+    def walls_between(self, points: np.ndarray, target: np.ndarray, box_lo: np.ndarray,
+                      box_hi: np.ndarray) -> np.ndarray:
+        """For each (x, y) in ``points`` (N, 2): whether the straight line to ``target`` (x, y) crosses a cell
+        seen as wall (``wall_band_m``) outside the box box_lo..box_hi (its x, y; the thing looked at, against its
+        wall). A wall never seen counts as no wall."""
+        pts = np.asarray(points, float).reshape(-1, 2)
+        if self._wall is None or not pts.size:
+            return np.zeros(len(pts), bool)
+        t = np.asarray(target, float)[:2]
+        n = max(2, int(math.ceil(float(np.hypot(*(pts - t).T).max()) / (0.5 * self.cell_m))) + 1)
+        s = np.linspace(0.0, 1.0, n)
+        xs = pts[:, :1] + (t[0] - pts[:, :1]) * s
+        ys = pts[:, 1:] + (t[1] - pts[:, 1:]) * s
+        i = np.floor((xs - self.x0) / self.cell_m + 0.5).astype(np.int64)
+        j = np.floor((ys - self.y0) / self.cell_m + 0.5).astype(np.int64)
+        nx, ny = self._wall.shape
+        inside = (i >= 0) & (i < nx) & (j >= 0) & (j < ny)
+        wall = np.where(inside, self._wall[np.clip(i, 0, nx - 1), np.clip(j, 0, ny - 1)] > 0, False)
+        lo, hi = np.asarray(box_lo, float), np.asarray(box_hi, float)
+        in_box = (xs >= lo[0]) & (xs <= hi[0]) & (ys >= lo[1]) & (ys <= hi[1])
+        return (wall & ~in_box).any(axis=1)
 
     def view_gain(self, x: float, y: float, heading_deg: float, *, fov_deg: float = 90.0, range_m: float = 3.0,
                   min_range_m: float = 0.3, n_rays: int = 46) -> int:

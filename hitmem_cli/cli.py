@@ -46,6 +46,16 @@ RayAddress = Annotated[str | None, typer.Option(help="Ray cluster address, with 
 CacheDir = Annotated[Path | None, typer.Option("--cache-dir", help="pre-exploration cache folder (default: "
                                                "HITMEM_CACHE_DIR, else ~/.cache/hitmem)")]
 NoCache = Annotated[bool, typer.Option("--no-cache", help="do not read or write the on-disk exploration cache")]
+LLMCache = Annotated[Path | None, typer.Option("--llm-cache", help="the LLM planner's recording: answers found in "
+                                               "FILE are replayed offline, new ones asked and added (default: "
+                                               "HITMEM_LLM_CACHE)")]
+
+
+def _llm_cache(path: Path | None) -> None:
+    if path is not None:
+        from .planning.llm import set_llm_cache
+
+        set_llm_cache(path)
 
 
 def _echo_json_lines(rows) -> None:
@@ -265,12 +275,13 @@ def run(method: Annotated[str, typer.Option(help="expert, hitmem, delta, concept
         set_: Annotated[list[str] | None, typer.Option("--set", help="method parameter key=value (repeatable)")]
         = None, cache_dir: CacheDir = None, no_cache: NoCache = False,
         record: Annotated[bool, typer.Option(help="record every episode: OUT/videos/*.gif, OUT/traces/*.json")]
-        = False):
+        = False, llm_cache: LLMCache = None):
     """Run a method on tasks: a live bar (a line per episode off a terminal), then SR / SPL / GCR per method."""
     from .bench.progress import RunDisplay
 
     with RunDisplay(typer.echo) as display:
         display.phase("checking options and tasks")
+        _llm_cache(llm_cache)
         rows = _run(display, method, tasks, out, seeds, instructions, overwrite, resume, workers, executor, address,
                     planner, noise, set_ or [], cache_dir, no_cache, record)
     from .bench.metrics import summary_lines
@@ -347,7 +358,7 @@ def ablate(suite: Annotated[str, typer.Argument(help="components, tracking, deca
            workers: Workers = 0, executor: ExecutorName = "auto", address: RayAddress = None,
            resume: Annotated[bool, typer.Option(help="keep finished episodes, run the rest")] = False,
            overwrite: Annotated[bool, typer.Option(help="replace existing variant runs")] = False,
-           cache_dir: CacheDir = None, no_cache: NoCache = False):
+           cache_dir: CacheDir = None, no_cache: NoCache = False, llm_cache: LLMCache = None):
     """Run an ablation suite (variants of a method as config overrides) and print its table."""
     from .agent.cache import set_cache_dir
     from .bench.executors import make_executor
@@ -359,6 +370,7 @@ def ablate(suite: Annotated[str, typer.Argument(help="components, tracking, deca
         display.phase("checking the suite, options and tasks")
         check_out_dir(out)
         set_cache_dir(cache_dir, no_cache)
+        _llm_cache(llm_cache)
         make_executor(executor, workers, address)
         table = run_suite(load_suite(suite), out, tasks=tasks, seeds=seeds, workers=workers, executor=executor,
                           address=address, resume=resume, overwrite=overwrite, progress=display)
@@ -428,10 +440,11 @@ def report_cmd(dirs: Annotated[list[Path], typer.Argument(help="run or suite fol
 def plan(instruction: Annotated[str, typer.Argument(help="the instruction, quoted")],
          planner: Annotated[str, typer.Option(help="rule, llm or oracle")] = "rule",
          task: Annotated[str | None, typer.Option(help="task id (the oracle needs one)")] = None,
-         as_json: Annotated[bool, typer.Option("--json", help="print JSON")] = False):
+         as_json: Annotated[bool, typer.Option("--json", help="print JSON")] = False, llm_cache: LLMCache = None):
     """Turn an instruction into sub-goals (after the plan checker's repairs)."""
     from .plan_cmd import plan_text
 
+    _llm_cache(llm_cache)
     r = plan_text(instruction, planner, task=task)
     if as_json:
         typer.echo(json.dumps(r))
@@ -448,10 +461,12 @@ def plan(instruction: Annotated[str, typer.Argument(help="the instruction, quote
 @app.command("plan-accuracy")
 def plan_accuracy(tasks: Annotated[str, typer.Option(help="dyna, smoke, houses, all, ids, a glob")] = "dyna",
                   planner: Annotated[str, typer.Option(help="rule, llm or oracle")] = "rule",
-                  as_json: Annotated[bool, typer.Option("--json", help="print JSON (with the misses)")] = False):
+                  as_json: Annotated[bool, typer.Option("--json", help="print JSON (with the misses)")] = False,
+                  llm_cache: LLMCache = None):
     """A planner's accuracy against the gold sub-goals, per wording level (exact plans and sub-goal LCS)."""
     from .plan_cmd import accuracy_lines, parse_accuracy_report
 
+    _llm_cache(llm_cache)
     r = parse_accuracy_report(tasks, planner)
     if as_json:
         typer.echo(json.dumps(r))

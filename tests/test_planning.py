@@ -469,6 +469,73 @@ def test_llm_configuration(monkeypatch):
     assert LLMPlanner().base_url == "http://other.invalid/v1"
 
 
+@pytest.fixture()
+def no_llm_env(monkeypatch):
+    for var in ("HITMEM_LLM_BASE_URL", "OPENAI_BASE_URL", "HITMEM_LLM_MODEL", "HITMEM_LLM_API_KEY", "OPENAI_API_KEY",
+                "HITMEM_LLM_CACHE"):
+        monkeypatch.setenv(var, "")  # so that teardown restores what was there (or nothing), whatever a test sets
+        monkeypatch.delenv(var)
+
+
+def test_llm_recording_replays_offline_turn_for_turn(fake_llm, tmp_path, no_llm_env):
+    """Recorded once against the endpoint (a malformed answer and its retry included), the plan comes back from
+    the file with the endpoint gone and no model named; a request not recorded is an error naming the file."""
+    rec = tmp_path / "llm.jsonl"
+    fake_llm.script = [("reply", '{"subgoals": [["Pick", "Book"'), ("reply", GOOD)]
+    first = _llm(fake_llm, cache=rec).plan("Put the book on the couch.")
+    assert len(fake_llm.requests) == 2 and len(rec.read_text().splitlines()) == 2
+    again = _llm(fake_llm, cache=rec).plan("Put the book on the couch.")  # with the endpoint: from the file
+    assert len(fake_llm.requests) == 2 and again.gold() == first.gold()
+    fake_llm.close()
+    replay = LLMPlanner(cache=rec, retry_delay_s=0)
+    assert replay.model == "test-model" and "recording" in replay.url
+    plan = replay.plan("Put the book on the couch.")
+    assert plan.gold() == first.gold() == [["Pick", "Book"], ["Put", "Book", "Sofa"]] and plan.raw == GOOD
+    with pytest.raises(PlannerError, match="not in the recording .*llm.jsonl") as e:
+        replay.plan("Take the apple.")
+    assert "after 1 attempt" in str(e.value)  # not retried: the file will not change its mind
+    rule_plan = LLMPlanner(cache=rec, fallback="rule").plan("Take the apple.")
+    assert rule_plan.gold() == [["Pick", "Apple"]] and "not in the recording" in rule_plan.error
+
+
+def test_llm_recording_bad_files(tmp_path, no_llm_env):
+    with pytest.raises(PlannerError, match="no such folder"):
+        LLMPlanner(cache=tmp_path / "missing" / "llm.jsonl")
+    with pytest.raises(PlannerError, match="is a folder"):
+        LLMPlanner(cache=tmp_path)
+    with pytest.raises(PlannerError, match="HITMEM_LLM_BASE_URL.*--llm-cache"):
+        LLMPlanner()
+    rec = tmp_path / "llm.jsonl"
+    line = {"key": "k1", "model": "m1", "request": {}, "content": GOOD}
+    rec.write_text("not json\n" + json.dumps(line) + "\n")
+    with pytest.raises(PlannerError, match="line 1 is not a recorded answer"):
+        LLMPlanner(cache=rec)
+    rec.write_text(json.dumps(line) + "\n" + json.dumps(line | {"key": "k2", "model": "m2"}) + "\n" + '{"key": "k')
+    with pytest.raises(PlannerError, match=r"no model.*\(the recording has m1, m2\)"):
+        LLMPlanner(cache=rec)  # a torn last line is skipped, two models leave the choice to the user
+    assert LLMPlanner(cache=rec, model="m2").model == "m2"
+
+
+def test_llm_cache_option_on_the_cli(fake_llm, tmp_path, no_llm_env, monkeypatch, capsys):
+    from hitmem_cli.bench.suites import Variant, _available
+    from hitmem_cli.cli import main
+
+    rec = tmp_path / "llm.jsonl"
+    fake_llm.script = [("reply", GOOD)]
+    _llm(fake_llm, cache=rec).plan("Put the book on the couch.")
+    fake_llm.close()
+    assert not _available(Variant(name="llm", planner="llm", needs="llm"))
+    with pytest.raises(SystemExit) as e:
+        main(["plan", "Put the book on the couch.", "--planner", "llm", "--llm-cache", str(rec)])
+    assert e.value.code == 0 and "Sofa" in capsys.readouterr().out
+    assert os.environ["HITMEM_LLM_CACHE"] == str(rec.resolve())
+    assert _available(Variant(name="llm", planner="llm", needs="llm"))  # the suite's LLM rows run from the file
+    with pytest.raises(SystemExit) as e:
+        main(["plan", "x", "--planner", "llm", "--llm-cache", str(tmp_path / "nope" / "llm.jsonl")])
+    err = capsys.readouterr().err.strip()
+    assert e.value.code == 2 and len(err.splitlines()) == 1 and "nope" in err and "no such folder" in err
+
+
 def test_few_shot_examples_are_valid_plans_and_not_benchmark_text(tasks):
     texts = {getattr(t.instructions, lv).lower() for t in tasks for lv in LEVELS}
     for text, plan in FEW_SHOT:

@@ -39,6 +39,8 @@ CASES = [
      {"HITMEM_LLM_BASE_URL": "", "OPENAI_BASE_URL": ""}),
     ("--planner llm without a model", ["run", "--method", "hitmem", "--planner", "llm"],
      {"HITMEM_LLM_BASE_URL": "http://127.0.0.1:8000/v1", "HITMEM_LLM_MODEL": ""}),
+    ("--llm-cache in a missing folder", ["run", "--method", "hitmem", "--planner", "llm", "--llm-cache",
+                                         "missing/llm.jsonl"], {}),
     ("--seeds 0", ["run", "--seeds", "0"], {}),
     ("--workers abc", ["run", "--workers", "abc"], {}),
     ("--size out of range", ["scenes", "render", "kitchen_1", "--out", "r", "--size", "900"], {}),

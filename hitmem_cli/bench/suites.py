@@ -22,7 +22,6 @@ here and by ``hitmem report``.
 from __future__ import annotations
 
 import json
-import os
 import re
 from pathlib import Path
 from typing import Any, Literal
@@ -120,7 +119,9 @@ def _check_methods(suite: Suite, path: Path) -> None:
 
 
 def _available(v: Variant) -> bool:
-    return v.needs != "llm" or bool(os.environ.get("HITMEM_LLM_BASE_URL") or os.environ.get("OPENAI_BASE_URL"))
+    from ..planning.llm import llm_configured
+
+    return v.needs != "llm" or llm_configured()
 
 
 def run_suite(suite: Suite, out: Path, *, tasks: str | None = None, seeds: int = 1, workers: int = 1,

@@ -21,6 +21,15 @@ matched case- and space-insensitively and through the rule planner's synonym lex
 Fridge). ``["Pick", X, S]`` (the paper's <Pick, Apple, Table> form) keeps S as the ``source`` hint. Verbs, arity,
 categories and placement are then validated (``checker.validate``; an unknown category gets a did-you-mean).
 
+Recording and replay (``cache`` or ``HITMEM_LLM_CACHE``, ``--llm-cache FILE`` on the commands): a JSON-lines
+file of the endpoint's answers, one line per request, keyed by the SHA-256 of the request body (model, messages,
+temperature). A request already in the file is answered from it without a connection; a new one goes to the
+endpoint and its answer is appended (one ``write`` per line, so workers can share the file; a torn last line is
+skipped). With a cache and no base URL the planner only replays: a request not recorded is an error naming the
+file, and the model, when not given, is the file's own when it records one model. So an LLM row of Table 6 re-runs
+offline, answer for answer, once it has been recorded. Every answer with text is recorded, one the parser rejects
+included (its retry is another request, and a replay takes the same turns); HTTP errors and timeouts are not.
+
 Failure handling: timeouts, connection errors, HTTP 5xx / 408 / 429 and malformed or invalid answers are retried
 ``retries`` times (an invalid answer is retried with the validation error added to the conversation); other HTTP
 4xx (bad key, unknown model) are not retried. When every attempt failed: with a ``fallback`` planner, its plan
@@ -30,6 +39,7 @@ exception other than ``PlannerError`` leaves ``plan``.
 
 from __future__ import annotations
 
+import hashlib
 import http.client
 import json
 import os
@@ -47,6 +57,7 @@ from .types import ARITY, VERBS, Plan, PlannerError, SubGoal
 ENV_BASE_URL = ("HITMEM_LLM_BASE_URL", "OPENAI_BASE_URL")
 ENV_MODEL = ("HITMEM_LLM_MODEL",)
 ENV_API_KEY = ("HITMEM_LLM_API_KEY", "OPENAI_API_KEY")
+ENV_CACHE = ("HITMEM_LLM_CACHE",)
 
 FEW_SHOT: list[tuple[str, list[list[str]]]] = [
     ("Grab the apple from the dining table and drop it in the bowl.",
@@ -237,6 +248,80 @@ def _one_line(text: str, limit: int = 200) -> str:
     return text if len(text) <= limit else text[:limit - 3] + "..."
 
 
+def set_llm_cache(path) -> None:
+    """What ``--llm-cache FILE`` does: set ``HITMEM_LLM_CACHE`` (pool and Ray workers inherit it), after checking
+    that the file can be a recording (one line naming it when not)."""
+    from pathlib import Path
+
+    ReplyCache(path)
+    os.environ[ENV_CACHE[0]] = str(Path(path).expanduser().resolve())
+
+
+def llm_configured() -> bool:
+    """Whether the LLM planner has an endpoint or a recording to answer from (the environment's)."""
+    return bool(_env(ENV_BASE_URL) or _env(ENV_CACHE))
+
+
+class ReplyCache:
+    """The recorded answers of an endpoint (module docstring, "Recording and replay"): ``path`` a JSON-lines file
+    of ``{"key", "model", "request", "content"}``; a missing file is an empty cache, created on the first answer."""
+
+    def __init__(self, path):
+        from pathlib import Path
+
+        self.path = Path(path).expanduser()
+        if self.path.is_dir():
+            raise PlannerError(f"LLM cache {self.path}: is a folder, not a file")
+        if not self.path.parent.is_dir():
+            raise PlannerError(f"LLM cache {self.path}: no such folder {self.path.parent}")
+        self._answers: dict[str, str] = {}
+        self.models: set[str] = set()
+        self._read()
+
+    @staticmethod
+    def key(body: dict) -> str:
+        return hashlib.sha256(json.dumps(body, sort_keys=True, ensure_ascii=False).encode("utf-8")).hexdigest()
+
+    def _read(self) -> None:
+        if not self.path.exists():
+            return
+        try:
+            text = self.path.read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as e:
+            raise PlannerError(f"LLM cache {self.path}: cannot read it: {_one_line(e)}") from None
+        for n, line in enumerate(text.splitlines(), 1):
+            try:
+                rec = json.loads(line)
+                key, content, model = rec["key"], rec["content"], rec["model"]
+            except (ValueError, KeyError, TypeError):
+                if n == len(text.splitlines()) and not text.endswith("\n"):
+                    continue  # a torn last line: an answer that was being written when a run was killed
+                raise PlannerError(f"LLM cache {self.path}: line {n} is not a recorded answer") from None
+            self._answers[key] = content
+            self.models.add(model)
+
+    def get(self, body: dict) -> str | None:
+        key = self.key(body)
+        if key not in self._answers:
+            self._read()  # another worker may have recorded it since
+        return self._answers.get(key)
+
+    def put(self, body: dict, content: str) -> None:
+        key = self.key(body)
+        line = json.dumps({"key": key, "model": body["model"], "request": body, "content": content},
+                          ensure_ascii=False) + "\n"
+        try:
+            fd = os.open(self.path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+            try:
+                os.write(fd, line.encode("utf-8"))
+            finally:
+                os.close(fd)
+        except OSError as e:
+            raise PlannerError(f"LLM cache {self.path}: cannot write it: {_one_line(e)}") from None
+        self._answers[key] = content
+        self.models.add(body["model"])
+
+
 class LLMPlanner:
     """Sub-goals from an OpenAI-compatible chat endpoint (module docstring: prompt, parsing, failure handling).
 
@@ -247,18 +332,25 @@ class LLMPlanner:
     name = "llm"
 
     def __init__(self, base_url: str | None = None, model: str | None = None, api_key: str | None = None, *,
-                 timeout_s: float = 30.0, retries: int = 2, fallback=None, retry_delay_s: float = 0.5):
+                 timeout_s: float = 30.0, retries: int = 2, fallback=None, retry_delay_s: float = 0.5,
+                 cache=None):
         self.base_url = (base_url or _env(ENV_BASE_URL) or "").strip().rstrip("/")
         self.model = (model or _env(ENV_MODEL) or "").strip()
         self.api_key = api_key if api_key is not None else _env(ENV_API_KEY)
-        if not self.base_url:
+        cache = cache if cache is not None else _env(ENV_CACHE)
+        self.cache = ReplyCache(cache) if cache else None
+        if not self.base_url and self.cache is None:
             raise PlannerError("LLM planner: no base URL: pass base_url (e.g. http://localhost:8000/v1) or set "
-                               "HITMEM_LLM_BASE_URL (or OPENAI_BASE_URL)")
+                               "HITMEM_LLM_BASE_URL (or OPENAI_BASE_URL), or replay a recording (--llm-cache FILE)")
         parsed = urllib.parse.urlparse(self.base_url)
-        if parsed.scheme not in ("http", "https") or not parsed.netloc:
+        if self.base_url and (parsed.scheme not in ("http", "https") or not parsed.netloc):
             raise PlannerError(f"LLM planner: base_url '{self.base_url}' is not an http(s) URL")
+        if not self.model and not self.base_url and len(self.cache.models) == 1:
+            self.model = next(iter(self.cache.models))  # replay: the recording's own model
         if not self.model:
-            raise PlannerError("LLM planner: no model: pass model or set HITMEM_LLM_MODEL")
+            known = f" (the recording has {', '.join(sorted(self.cache.models))})" if self.cache and \
+                self.cache.models else ""
+            raise PlannerError(f"LLM planner: no model: pass model or set HITMEM_LLM_MODEL{known}")
         if timeout_s <= 0:
             raise PlannerError(f"LLM planner: timeout_s must be > 0, got {timeout_s}")
         if retries < 0:
@@ -277,14 +369,30 @@ class LLMPlanner:
 
     @property
     def url(self) -> str:
-        return self.base_url + "/chat/completions"
+        return self.base_url + "/chat/completions" if self.base_url else f"the recording {self.cache.path}"
 
     def request_body(self, messages: list[dict]) -> dict:
         return {"model": self.model, "messages": messages, "temperature": 0}
 
     def _post(self, messages: list[dict]) -> str:
-        """One chat completion: the answer text, or _Retryable / _Fatal with a one-line reason."""
-        data = json.dumps(self.request_body(messages)).encode("utf-8")
+        """One chat completion: the answer text (from the recording when it has it), or _Retryable / _Fatal with a
+        one-line reason."""
+        body = self.request_body(messages)
+        if self.cache is not None:
+            content = self.cache.get(body)
+            if content is not None:
+                return content
+            if not self.base_url:
+                raise _Fatal(f"this request is not in the recording {self.cache.path} (record it with the "
+                             "endpoint configured)")
+        content = self._ask(body)
+        if self.cache is not None:
+            self.cache.put(body, content)
+        return content
+
+    def _ask(self, body: dict) -> str:
+        """POST one request body to the endpoint: the answer text, or _Retryable / _Fatal / _BadReply."""
+        data = json.dumps(body).encode("utf-8")
         headers = {"Content-Type": "application/json", "Accept": "application/json"}
         if self.api_key:
             headers["Authorization"] = f"Bearer {self.api_key}"

@@ -476,6 +476,10 @@ def plan_accuracy(tasks: Annotated[str, typer.Option(help="dyna, smoke, houses, 
     for lv, s in r["levels"].items():
         for m in s["misses"]:
             typer.echo(f"miss [{lv}] {m['task']}: {m['instruction']!r} -> {m['predicted']} (gold {m['gold']})")
+    for lv, s in (r["heldout"] or {}).get("dev", {}).items():  # the test half's misses are never printed
+        for m in s["misses"]:
+            typer.echo(f"miss [dev {lv}] {m['task']} ({m['author']}): {m['instruction']!r} -> {m['predicted']} "
+                       f"(gold {m['gold']})")
 
 
 @app.command("demo")

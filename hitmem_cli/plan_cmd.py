@@ -3,9 +3,13 @@ return plain data (dicts, lists, strings); the CLI layer formats and prints them
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from .bench.spec import LEVELS, load_task_file, resolve_tasks
 from .planning import make_planner, parser_accuracy, plan_instruction
 from .planning.types import PlannerError
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def _planner(planner, options: dict):
@@ -45,9 +49,12 @@ def plan_text(instruction: str, planner="rule", *, task=None, repair: bool = Tru
 
 
 def parse_accuracy_report(selector: str = "dyna", planner="rule", *, levels=LEVELS, repair: bool = True,
-                          **options) -> dict:
+                          wordings=None, **options) -> dict:
     """Parser accuracy of a planner on the tasks a selector names: ``{"selector", "planner", "tasks", "levels":
-    {level: {"exact", "subgoal_acc", "n", "misses": [{"task", "instruction", "predicted", "gold"}], "errors"}}}``.
+    {level: {"exact", "subgoal_acc", "n", "misses": [{"task", "instruction", "predicted", "gold"}], "errors"}},
+    "heldout": {"dev" / "test": {level: {"exact", "subgoal_acc", "n", "tasks"}} (dev with its "misses")} or {}}``:
+    in-sample (the task files' own wordings), then the held-out wordings of ``wordings`` (default
+    ``wordings/heldout/``, ``bench.heldout``) for the selected Dyna v2 tasks.
     """
     bad = [lv for lv in levels if lv not in LEVELS]
     if bad:
@@ -65,7 +72,30 @@ def parse_accuracy_report(selector: str = "dyna", planner="rule", *, levels=LEVE
                  "errors": [{"task": t, "error": e} for t, e in s["errors"]]}
             for lv, s in scores.items()
         },
+        "heldout": _heldout(tasks, p, tuple(levels), wordings),
     }
+
+
+def _heldout(tasks, planner, levels, folder) -> dict:
+    """The held-out wordings' figures per half and level (``bench.heldout``), for the selected tasks that have
+    wordings; the test half without its misses (never shown: work on a planner looks at the dev half only)."""
+    from .bench.heldout import HALVES, WORDINGS_DIR, heldout_accuracy, load_wordings
+
+    folder = WORDINGS_DIR if folder is None else folder
+    if not folder.is_dir():
+        return {}
+    words = load_wordings(folder, [t.id for t in _load_tasks("dyna")])
+    if not {w.task for w in words} & {t.id for t in tasks}:
+        return {}
+    shown = folder.relative_to(ROOT) if folder.is_relative_to(ROOT) else folder
+    out = {"folder": str(shown), "authors": sorted({w.author for w in words})}
+    for half in HALVES:
+        scores = heldout_accuracy(planner, tasks, words, half, levels)
+        out[half] = {lv: {"exact": s["exact"], "subgoal_acc": s["subgoal_acc"], "n": s["n"], "tasks": s["tasks"],
+                          **({"misses": [{"task": t, "author": a, "instruction": i, "predicted": pr, "gold": g}
+                                         for t, a, i, pr, g in s["misses"]]} if half == "dev" else {})}
+                     for lv, s in scores.items()}
+    return out
 
 
 def accuracy_lines(report: dict) -> list[str]:
@@ -74,4 +104,13 @@ def accuracy_lines(report: dict) -> list[str]:
              f"{'level':<8} {'exact':>7} {'subgoal':>8} {'n':>4}"]
     for lv, s in report["levels"].items():
         lines.append(f"{lv:<8} {s['exact']:>7.3f} {s['subgoal_acc']:>8.3f} {s['n']:>4}")
+    held = report.get("heldout") or {}
+    if held:
+        lines.append(f"held out ({held['folder']}, authors {', '.join(held['authors'])}; written without the "
+                     "planner in view):")
+        lines.append(f"{'half':<5} {'level':<8} {'exact':>7} {'subgoal':>8} {'n':>4} {'tasks':>5}")
+        for half in ("dev", "test"):
+            for lv, s in held[half].items():
+                lines.append(f"{half:<5} {lv:<8} {s['exact']:>7.3f} {s['subgoal_acc']:>8.3f} {s['n']:>4} "
+                             f"{s['tasks']:>5}")
     return lines

@@ -536,6 +536,77 @@ def test_llm_cache_option_on_the_cli(fake_llm, tmp_path, no_llm_env, monkeypatch
     assert e.value.code == 2 and len(err.splitlines()) == 1 and "nope" in err and "no such folder" in err
 
 
+# The rule planner on the held-out wordings (wordings/heldout/, written without the planner in view; README,
+# "Planning"): exact plans on the test half. A change of the planner that moves them updates README's figures too.
+HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.792, "vague": 0.306}
+
+
+def test_heldout_wordings_cover_every_task_and_level_once_per_author(tasks):
+    from hitmem_cli.bench.heldout import load_wordings, split
+
+    dyna = [t for t in tasks if t.benchmark_version == 3]
+    words = load_wordings(task_ids=[t.id for t in dyna])
+    assert {w.author for w in words} == {"author_a", "author_b"}
+    for author in ("author_a", "author_b"):
+        assert sorted((w.task, w.level) for w in words if w.author == author) == \
+            sorted((t.id, lv) for t in dyna for lv in LEVELS)
+    halves = split(w.task for w in words)
+    assert sorted(halves.values()).count("dev") == sorted(halves.values()).count("test") == len(dyna) // 2
+    own = {" ".join(getattr(t.instructions, lv).lower().split()) for t in tasks for lv in LEVELS}
+    same = [w for w in words if w.text.lower() in own]  # the canonical "Pick up the X and put it on the Y, ..."
+    assert {w.level for w in same} <= {"clear"} and len(same) == 16  # of 144 clear ones; no medium or vague one
+
+
+def test_heldout_figures_of_the_rule_planner(tasks, rule):
+    from hitmem_cli.bench.heldout import heldout_accuracy, load_wordings
+
+    dyna = [t for t in tasks if t.benchmark_version == 3]
+    words = load_wordings(task_ids=[t.id for t in dyna])
+    test = heldout_accuracy(rule, dyna, words, "test")
+    assert {lv: round(s["exact"], 3) for lv, s in test.items()} == HELDOUT_TEST_EXACT
+    assert {s["n"] for s in test.values()} == {72} and {s["tasks"] for s in test.values()} == {36}
+
+
+def test_heldout_wordings_bad_files(tmp_path, rule, tasks):
+    from hitmem_cli.bench.heldout import heldout_accuracy, load_wordings
+
+    with pytest.raises(PlannerError, match="no held-out wordings"):
+        load_wordings(tmp_path)
+    f = tmp_path / "x.yaml"
+    for body, needle in (("{task: a}", "expected a list"),
+                         ("- {task: nope, level: clear, text: hi}", "entry 0: unknown task 'nope'"),
+                         ("- {task: kitchen_1_v3_t1, level: loud, text: hi}", "level 'loud'"),
+                         ("- {task: kitchen_1_v3_t1, level: clear, text: ' '}", "empty text"),
+                         ("- {task: kitchen_1_v3_t1, level: clear}", "exactly the keys")):
+        f.write_text(body + "\n")
+        with pytest.raises(PlannerError, match=needle) as e:
+            load_wordings(tmp_path, task_ids=["kitchen_1_v3_t1"])
+        assert str(f) in str(e.value) and "\n" not in str(e.value)
+    with pytest.raises(PlannerError, match="half 'train'"):
+        heldout_accuracy(rule, tasks, [], "train")
+
+
+def test_plan_accuracy_prints_the_dev_half_misses_never_the_test_half(tmp_path, capsys):
+    from hitmem_cli.bench.heldout import split
+    from hitmem_cli.cli import main
+    from hitmem_cli.plan_cmd import parse_accuracy_report
+
+    ids = ["kitchen_1_v3_t1", "kitchen_1_v3_t2"]
+    halves = split(ids)
+    (tmp_path / "me.yaml").write_text("".join(f"- {{task: {t}, level: vague, text: 'Do the thing, you know.'}}\n"
+                                              for t in ids))
+    r = parse_accuracy_report(",".join(ids), levels=("vague",), wordings=tmp_path)
+    assert r["heldout"]["authors"] == ["me"]
+    for half in ("dev", "test"):
+        assert r["heldout"][half]["vague"]["n"] == list(halves.values()).count(half)
+        assert r["heldout"][half]["vague"]["exact"] == 0.0
+    assert "misses" in r["heldout"]["dev"]["vague"] and "misses" not in r["heldout"]["test"]["vague"]
+    with pytest.raises(SystemExit) as e:
+        main(["plan-accuracy", "--tasks", "smoke"])  # no wordings for these tasks: no held-out part
+    out = capsys.readouterr().out
+    assert e.value.code == 0 and "held out" not in out
+
+
 def test_few_shot_examples_are_valid_plans_and_not_benchmark_text(tasks):
     texts = {getattr(t.instructions, lv).lower() for t in tasks for lv in LEVELS}
     for text, plan in FEW_SHOT:

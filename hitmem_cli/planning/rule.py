@@ -596,7 +596,8 @@ class RulePlanner:
         if obj is None and embed_object:
             obj = self._embed(text, "object")
         for role, res in (("target", target), ("source", source)):
-            if role in embedded and (obj is None or isinstance(obj, Ent) and not can_place(obj.cat, res.cat)):
+            if role in embedded and (obj is None or isinstance(obj, Ent) and isinstance(res, Ent)
+                                     and not can_place(obj.cat, res.cat)):
                 return None, embedded[role]
         if obj is None:
             return None, None

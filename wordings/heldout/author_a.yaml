@@ -1,0 +1,216 @@
+- {task: bathroom_4_v3_t1, level: clear, text: "Open the drawer, take out the soap bottle, put it on the shelf, and then close the drawer."}
+- {task: bathroom_4_v3_t1, level: medium, text: "Grab the soap bottle out of the drawer and set it on the shelf, then shut the drawer."}
+- {task: bathroom_4_v3_t1, level: vague, text: "The hand soap with the pump is stuck in the drawer; open it, get that bottle up on the shelf, and close the drawer after, thanks."}
+- {task: bathroom_4_v3_t2, level: clear, text: "Pick up the towel and put it in the bathtub, then pick up the soap bottle and put it on the shelf."}
+- {task: bathroom_4_v3_t2, level: medium, text: "Take the towel off the towel rack and toss it in the tub, and move the soap bottle onto the shelf."}
+- {task: bathroom_4_v3_t2, level: vague, text: "Could you drape my big bath towel over the tub? And the liquid soap should live on the shelf."}
+- {task: bathroom_4_v3_t3, level: clear, text: "Pick up the candle and put it on the toilet, then pick up the toilet paper and put it on the bathtub."}
+- {task: bathroom_4_v3_t3, level: medium, text: "Move the candle from the counter over to the toilet, and put the roll of toilet paper from the shelf on the edge of the tub."}
+- {task: bathroom_4_v3_t3, level: vague, text: "Set the thing I light for my bubble baths on top of the toilet, and leave a spare loo roll on the edge of the tub."}
+- {task: bathroom_4_v3_t4, level: clear, text: "Pick up the spray bottle and put it on the shelf, then bring me the tissue box."}
+- {task: bathroom_4_v3_t4, level: medium, text: "Put the spray bottle that's on the tub up on the shelf, and grab me the tissues off the toilet."}
+- {task: bathroom_4_v3_t4, level: vague, text: "Get the cleaning spray off the tub and onto the shelf, then hand me the box of tissues, my nose is running."}
+- {task: bathroom_4_v3_t5, level: clear, text: "Open the drawer, pick up the soap bottle, put it on the toilet, and close the drawer."}
+- {task: bathroom_4_v3_t5, level: medium, text: "Open the drawer, fish out the soap bottle and leave it on the toilet, then close the drawer again."}
+- {task: bathroom_4_v3_t5, level: vague, text: "The pump soap's hiding in the drawer. Pull it open, set the bottle on top of the toilet, and push the drawer shut when you're done."}
+- {task: bathroom_5_v3_t1, level: clear, text: "Pick up the soap bottle and put it in the drawer, then pick up the tissue box and put it on the toilet."}
+- {task: bathroom_5_v3_t1, level: medium, text: "Put the soap bottle sitting on the toilet away in the drawer, and bring the tissue box down from the shelf to the toilet."}
+- {task: bathroom_5_v3_t1, level: vague, text: "The hand soap pump doesn't belong on the toilet, stick it in the drawer. Then I'd like the tissues for my runny nose on the toilet tank."}
+- {task: bathroom_5_v3_t2, level: clear, text: "Pick up the cloth and put it in the drawer, then pick up the candle and put it on the bathtub."}
+- {task: bathroom_5_v3_t2, level: medium, text: "Take the cloth off the sink and put it in the drawer, then move the candle from the toilet to the tub."}
+- {task: bathroom_5_v3_t2, level: vague, text: "Put the little cleaning rag from the sink into the drawer, and I'd like the candle on the edge of the tub for my soak tonight."}
+- {task: bathroom_5_v3_t3, level: clear, text: "Pick up the cloth and put it on the shelf, then pick up the toilet paper and put it on the toilet."}
+- {task: bathroom_5_v3_t3, level: medium, text: "Move the cloth from the sink up to the shelf, and the toilet paper on the tub goes on the toilet."}
+- {task: bathroom_5_v3_t3, level: vague, text: "Rag on the shelf please. And the loo roll sitting on the bathtub should go back on the toilet where it's handy."}
+- {task: bathroom_5_v3_t4, level: clear, text: "Open the drawer, pick up the cloth, put it in the drawer, and close the drawer."}
+- {task: bathroom_5_v3_t4, level: medium, text: "Open the drawer, put the cloth from the sink inside, and shut it."}
+- {task: bathroom_5_v3_t4, level: vague, text: "The cleaning rag's still on the sink. Open the drawer, tuck it in there and close it up."}
+- {task: bathroom_5_v3_t5, level: clear, text: "Open the drawer, take out the bar of soap, put it on the toilet, and close the drawer."}
+- {task: bathroom_5_v3_t5, level: medium, text: "Open the drawer, grab the soap bar, leave it on the toilet, then close the drawer."}
+- {task: bathroom_5_v3_t5, level: vague, text: "Open the drawer and grab the solid soap, not the pump one, then put it on the back of the loo and close the drawer."}
+- {task: bathroom_6_v3_t1, level: clear, text: "Pick up the cloth and put it in the bathtub, then pick up the spray bottle and put it on the toilet."}
+- {task: bathroom_6_v3_t1, level: medium, text: "Toss the cloth in the tub and move the spray bottle off the tub onto the toilet."}
+- {task: bathroom_6_v3_t1, level: vague, text: "I'm going to scrub the tub later, so throw the rag in it, and park the cleaner spray on the toilet for now."}
+- {task: bathroom_6_v3_t2, level: clear, text: "Pick up the spray bottle and put it on the toilet, then pick up the soap bar and put it on the shelf."}
+- {task: bathroom_6_v3_t2, level: medium, text: "Move the spray bottle from the tub to the toilet, and put the bar of soap from the sink on the shelf."}
+- {task: bathroom_6_v3_t2, level: vague, text: "Cleaning spray goes on the toilet, and the hard soap by the sink goes up on the shelf so it dries out."}
+- {task: bathroom_6_v3_t3, level: clear, text: "Pick up the spray bottle and put it on the toilet, then pick up the bar of soap and put it on the counter."}
+- {task: bathroom_6_v3_t3, level: medium, text: "Shift the spray bottle over to the toilet, then take the soap bar out of the sink and leave it on the counter."}
+- {task: bathroom_6_v3_t3, level: vague, text: "Put the bathroom cleaner on the toilet lid, and that bar I wash my hands with, set it on the countertop, it's getting mushy in the sink."}
+- {task: bathroom_6_v3_t4, level: clear, text: "Pick up the cloth and put it in the sink, then pick up the spray bottle and put it on the toilet."}
+- {task: bathroom_6_v3_t4, level: medium, text: "Drop the cloth in the sink, then take the spray bottle off the edge of the tub and put it on the toilet."}
+- {task: bathroom_6_v3_t4, level: vague, text: "Rag goes in the basin where I wash my hands, and stick the cleaning spray on the toilet."}
+- {task: bathroom_6_v3_t5, level: clear, text: "Pick up the soap bar and put it in the drawer, then pick up the spray bottle and put it on the toilet."}
+- {task: bathroom_6_v3_t5, level: medium, text: "Put the bar of soap from the sink away in the drawer, and move the spray bottle over to the toilet."}
+- {task: bathroom_6_v3_t5, level: vague, text: "Tuck the bar of hand soap into the drawer, and the stuff I spray the tiles with can sit on the toilet."}
+- {task: bedroom_1_v3_t1, level: clear, text: "Pick up the alarm clock and put it on the desk, then pick up the cloth and put it on the shelf."}
+- {task: bedroom_1_v3_t1, level: medium, text: "Move the alarm clock off the nightstand onto the desk, and put the cloth from the hamper on the shelf."}
+- {task: bedroom_1_v3_t1, level: vague, text: "Put the clock that buzzes me awake every morning over on the desk, and fold the rag from the laundry basket onto the shelf."}
+- {task: bedroom_1_v3_t2, level: clear, text: "Pick up the cell phone and put it on the bed, then pick up the laptop and put it on the shelf."}
+- {task: bedroom_1_v3_t2, level: medium, text: "Toss my phone from the nightstand onto the bed, and put the laptop from the desk up on the shelf."}
+- {task: bedroom_1_v3_t2, level: vague, text: "Leave my phone where I sleep, and I'd like the work computer off the desk and up on the shelf."}
+- {task: bedroom_1_v3_t3, level: clear, text: "Pick up the laptop and put it on the bed, then pick up the alarm clock and put it on the shelf."}
+- {task: bedroom_1_v3_t3, level: medium, text: "Bring the laptop over from the desk and leave it on the bed, then move the alarm clock to the shelf."}
+- {task: bedroom_1_v3_t3, level: vague, text: "I want to watch something in bed, so put my laptop on it, and the noisy clock that wakes me up can go on the shelf for once."}
+- {task: bedroom_1_v3_t4, level: clear, text: "Pick up the box and put it on the shelf, then pick up the watch and put it on the desk."}
+- {task: bedroom_1_v3_t4, level: medium, text: "Put the box from the desk up on the shelf and move the watch from the dresser to the desk."}
+- {task: bedroom_1_v3_t4, level: vague, text: "Clear that cardboard box off the desk onto the shelf, then leave the thing I wear on my wrist on the desk where I'll see it."}
+- {task: bedroom_1_v3_t5, level: clear, text: "Pick up the alarm clock and put it on the dresser, then bring me the basketball."}
+- {task: bedroom_1_v3_t5, level: medium, text: "Move the alarm clock from the nightstand to the dresser, then grab me the basketball."}
+- {task: bedroom_1_v3_t5, level: vague, text: "Put my alarm clock on the dresser and toss me my ball for shooting hoops, I'm heading out."}
+- {task: bedroom_2_v3_t1, level: clear, text: "Pick up the box and put it on the nightstand, then pick up the alarm clock and put it on the dresser."}
+- {task: bedroom_2_v3_t1, level: medium, text: "Take the box off the dresser and put it on the nightstand, then the alarm clock goes over to the dresser."}
+- {task: bedroom_2_v3_t1, level: vague, text: "Put the box on the little table by my bed, and the clock that wakes me up can sit on the dresser instead."}
+- {task: bedroom_2_v3_t2, level: clear, text: "Pick up the cloth and put it on the shelf, then pick up the laptop and put it on the dresser."}
+- {task: bedroom_2_v3_t2, level: medium, text: "Pull the cloth out of the laundry hamper and put it on the shelf, then move the laptop from the desk to the dresser."}
+- {task: bedroom_2_v3_t2, level: vague, text: "The rag in the dirty laundry basket goes on the shelf, and I'd like my computer on the dresser tonight."}
+- {task: bedroom_2_v3_t3, level: clear, text: "Pick up the cell phone and put it on the side table, then pick up the CD and put it on the desk."}
+- {task: bedroom_2_v3_t3, level: medium, text: "Grab my phone off the dresser and put it on the nightstand, and take the CD from the shelf to the desk."}
+- {task: bedroom_2_v3_t3, level: vague, text: "My phone goes on the nightstand where I keep it overnight, and the music disc from the shelf can go on my desk."}
+- {task: bedroom_2_v3_t4, level: clear, text: "Pick up the watch and put it in the box, then pick up the box and put it on the side table."}
+- {task: bedroom_2_v3_t4, level: medium, text: "Put the watch in the box and then set the box on the nightstand."}
+- {task: bedroom_2_v3_t4, level: vague, text: "Pop my wristwatch in the box so I don't lose it, and then I'd like the whole box on the table next to my bed."}
+- {task: bedroom_2_v3_t5, level: clear, text: "Pick up the teddy bear and put it on the side table, then bring me the laptop."}
+- {task: bedroom_2_v3_t5, level: medium, text: "Move the teddy bear off the bed onto the nightstand, and hand me the laptop from the desk."}
+- {task: bedroom_2_v3_t5, level: vague, text: "Sit the kid's cuddly bear on the nightstand, and could you bring me my computer? Need to answer some emails."}
+- {task: bedroom_3_v3_t1, level: clear, text: "Pick up the credit card and put it in the box, then pick up the box and put it on the bed."}
+- {task: bedroom_3_v3_t1, level: medium, text: "Put the credit card in the box, then bring the box over from the dresser and leave it on the bed."}
+- {task: bedroom_3_v3_t1, level: vague, text: "Put the card I pay with into the box, then put the box on my bed so I remember it."}
+- {task: bedroom_3_v3_t2, level: clear, text: "Open the drawer, take out the credit card, put it on the armchair, and close the drawer."}
+- {task: bedroom_3_v3_t2, level: medium, text: "Get the credit card out of the drawer, drop it on the armchair, and shut the drawer."}
+- {task: bedroom_3_v3_t2, level: vague, text: "My plastic for online shopping is in the drawer. Open it, leave the card on the armchair for me, and close the drawer again."}
+- {task: bedroom_3_v3_t3, level: clear, text: "Pick up the watch and put it in the box, then pick up the box and put it on the shelf."}
+- {task: bedroom_3_v3_t3, level: medium, text: "The watch and the box are both on the dresser; put the watch in the box and move the box to the shelf."}
+- {task: bedroom_3_v3_t3, level: vague, text: "Put the thing I wear on my wrist to check the time into the box, then set the box up on the shelf."}
+- {task: bedroom_3_v3_t4, level: clear, text: "Open the drawer, pick up the CD, put it in the drawer, and close the drawer."}
+- {task: bedroom_3_v3_t4, level: medium, text: "Open the drawer, put the CD in it, and shut it again."}
+- {task: bedroom_3_v3_t4, level: vague, text: "Open up the drawer and put that disc of old songs in, then close it."}
+- {task: bedroom_3_v3_t5, level: clear, text: "Open the drawer, pick up the cell phone, and put it in the drawer."}
+- {task: bedroom_3_v3_t5, level: medium, text: "Open the drawer and put the phone from the nightstand in it."}
+- {task: bedroom_3_v3_t5, level: vague, text: "Open the drawer and hide the thing I keep doomscrolling on in there, it's on the nightstand."}
+- {task: house_2_v3_t1, level: clear, text: "Open the cabinet, pick up the fork, put it in the cabinet, and close the cabinet."}
+- {task: house_2_v3_t1, level: medium, text: "Open the cabinet, stick the fork in there, and close it back up."}
+- {task: house_2_v3_t1, level: vague, text: "Open the cupboard, put the pronged thing I eat spaghetti with inside, and shut it again."}
+- {task: house_2_v3_t2, level: clear, text: "Pick up the remote control and put it in the box, then pick up the box and put it on the side table."}
+- {task: house_2_v3_t2, level: medium, text: "Take the remote off the coffee table, drop it in the box, and move the box to the side table."}
+- {task: house_2_v3_t2, level: vague, text: "Put the thing I change channels with into the box, and then I'd like the box on the side table."}
+- {task: house_2_v3_t3, level: clear, text: "Pick up the watch and put it on the TV stand, then bring me the statue."}
+- {task: house_2_v3_t3, level: medium, text: "Move the watch from the side table to the TV stand and hand me the statue off the shelf."}
+- {task: house_2_v3_t3, level: vague, text: "Leave my watch on the stand the telly sits on, and bring me that little sculpture from the shelf, I want to dust it."}
+- {task: house_2_v3_t4, level: clear, text: "Pick up the salt shaker and put it on the coffee table, then bring me the credit card."}
+- {task: house_2_v3_t4, level: medium, text: "Carry the salt shaker from the dining table over to the coffee table, and grab me the credit card."}
+- {task: house_2_v3_t4, level: vague, text: "Bring the salt over to the coffee table for the popcorn, and hand me the card I pay with, the pizza guy's here."}
+- {task: house_3_v3_t1, level: clear, text: "Open the drawer, take out the fork, put it in the cabinet, and close the drawer."}
+- {task: house_3_v3_t1, level: medium, text: "Get the fork out of the drawer, put it in the cabinet, and shut the drawer after."}
+- {task: house_3_v3_t1, level: vague, text: "Open the drawer, grab the pronged thing I eat salad with and put it in the cupboard, then close the drawer."}
+- {task: house_3_v3_t2, level: clear, text: "Open the microwave, take out the tomato, put it on the side table, and close the microwave."}
+- {task: house_3_v3_t2, level: medium, text: "Open the microwave, pull the tomato out and set it on the side table, then shut the microwave."}
+- {task: house_3_v3_t2, level: vague, text: "Someone left a tomato in the thing we reheat leftovers in. Open it, put the tomato on the side table, and close it back up."}
+- {task: house_3_v3_t3, level: clear, text: "Pick up the watch and put it in the box, then pick up the box and put it on the side table."}
+- {task: house_3_v3_t3, level: medium, text: "Drop the watch into the box and then put the box back on the side table."}
+- {task: house_3_v3_t3, level: vague, text: "I'd like the thing I tell time with on my wrist kept in the box, and the box on the little table at the end of the sofa."}
+- {task: house_3_v3_t4, level: clear, text: "Pick up the remote control and put it in the box, then pick up the credit card and put it on the side table."}
+- {task: house_3_v3_t4, level: medium, text: "Put the remote from the coffee table in the box, and move the credit card over to the side table."}
+- {task: house_3_v3_t4, level: vague, text: "Stash the TV clicker in the box, and put my card for paying onto the side table."}
+- {task: house_4_v3_t1, level: clear, text: "Open the drawer, take out the cloth, put it in the cabinet, and close the drawer."}
+- {task: house_4_v3_t1, level: medium, text: "Pull the cloth out of the drawer, put it in the cabinet, and close the drawer."}
+- {task: house_4_v3_t1, level: vague, text: "Open the drawer, grab the rag I wipe things down with and put it in the cabinet, then close the drawer."}
+- {task: house_4_v3_t2, level: clear, text: "Pick up the sponge and put it on the plate, then pick up the plate and put it on the dresser."}
+- {task: house_4_v3_t2, level: medium, text: "Set the sponge from the sink on the plate, then take the plate over to the dresser."}
+- {task: house_4_v3_t2, level: vague, text: "Put the thing I scrub the dishes with on a plate, then carry the plate to the dresser."}
+- {task: house_4_v3_t3, level: clear, text: "Pick up the watch and put it on the chair, then pick up the knife and put it in the sink."}
+- {task: house_4_v3_t3, level: medium, text: "Move the watch from the side table onto the chair, and put the knife from the counter in the sink."}
+- {task: house_4_v3_t3, level: vague, text: "Leave my watch on the chair, and the sharp one I cut the bread with can go in the sink to be washed."}
+- {task: house_4_v3_t4, level: clear, text: "Pick up the vase and put it on the shelf, then pick up the credit card and put it on the dresser."}
+- {task: house_4_v3_t4, level: medium, text: "Move the vase off the dresser to the shelf, and put the credit card on the dresser."}
+- {task: house_4_v3_t4, level: vague, text: "The thing I keep flowers in goes up on the shelf, and my credit card belongs on the dresser."}
+- {task: kitchen_1_v3_t1, level: clear, text: "Pick up the lettuce and put it in the pan, then pick up the pan and put it on the counter."}
+- {task: kitchen_1_v3_t1, level: medium, text: "Put the lettuce in the frying pan, then bring the pan down off the shelf onto the counter."}
+- {task: kitchen_1_v3_t1, level: vague, text: "Put the head of leafy salad greens in the skillet and then leave the skillet on the counter."}
+- {task: kitchen_1_v3_t2, level: clear, text: "Pick up the spoon and put it on the counter, then pick up the mug and put it on the shelf."}
+- {task: kitchen_1_v3_t2, level: medium, text: "Set a spoon out on the counter, and move the mug from the coffee machine to the shelf."}
+- {task: kitchen_1_v3_t2, level: vague, text: "I need something to stir my tea with on the counter, and put my coffee mug up on the shelf."}
+- {task: kitchen_1_v3_t3, level: clear, text: "Pick up the plate and put it on the counter, then bring me the butter knife."}
+- {task: kitchen_1_v3_t3, level: medium, text: "Move the plate from the dining table to the counter and hand me a butter knife."}
+- {task: kitchen_1_v3_t3, level: vague, text: "Plate from the table onto the counter, please, and pass me the blunt little knife I spread butter with."}
+- {task: kitchen_1_v3_t4, level: clear, text: "Pick up the bread and put it in the pot, then pick up the fork and put it in the sink."}
+- {task: kitchen_1_v3_t4, level: medium, text: "Drop the bread from the counter into the pot, then take the fork off the plate and put it in the sink."}
+- {task: kitchen_1_v3_t4, level: vague, text: "Bread goes in the big cooking pot, and that dirty fork on the plate needs to go where the dishes get washed."}
+- {task: kitchen_1_v3_t5, level: clear, text: "Pick up the sponge and put it in the cabinet, then pick up the pot and put it on the dining table."}
+- {task: kitchen_1_v3_t5, level: medium, text: "Put the sponge from the sink away in the cabinet, then bring the pot from the stove to the dining table."}
+- {task: kitchen_1_v3_t5, level: vague, text: "Put away the scrubby thing I do the dishes with in the cupboard, and the soup pot goes on the table where we eat."}
+- {task: kitchen_2_v3_t1, level: clear, text: "Open the fridge, pick up the egg, put it in the microwave, and close the fridge."}
+- {task: kitchen_2_v3_t1, level: medium, text: "Open the fridge, then take the egg from the bowl and put it in the microwave, and shut the fridge."}
+- {task: kitchen_2_v3_t1, level: vague, text: "Open the fridge, then grab the egg sitting in the bowl and pop it in the box I zap leftovers in, and close the fridge afterwards."}
+- {task: kitchen_2_v3_t2, level: clear, text: "Pick up the bread and put it in the pot, then pick up the salt shaker and put it in the sink."}
+- {task: kitchen_2_v3_t2, level: medium, text: "Put the bread from the counter into the pot, and the salt shaker can go in the sink."}
+- {task: kitchen_2_v3_t2, level: vague, text: "Stick the loaf in the pot, and the salt, put it where I rinse the dishes so I can wipe it off."}
+- {task: kitchen_2_v3_t3, level: clear, text: "Pick up the potato and put it in the pot, then pick up the tomato and put it in the pan."}
+- {task: kitchen_2_v3_t3, level: medium, text: "Put the potato by the sink into the pot, and put the tomato in the frying pan."}
+- {task: kitchen_2_v3_t3, level: vague, text: "For dinner I'd like the spud in the pot for boiling and the tomato in the pan I fry eggs in."}
+- {task: kitchen_2_v3_t4, level: clear, text: "Open the cabinet, pick up the butter knife, put it in the cabinet, and close the cabinet."}
+- {task: kitchen_2_v3_t4, level: medium, text: "Open the cabinet, put the butter knife from the plate inside, and close it."}
+- {task: kitchen_2_v3_t4, level: vague, text: "Open the cupboard, put away the blunt knife I spread butter on my toast with, and shut it."}
+- {task: kitchen_2_v3_t5, level: clear, text: "Pick up the spatula and put it in the mug, then pick up the mug and put it in the cabinet."}
+- {task: kitchen_2_v3_t5, level: medium, text: "Stand the spatula up in the mug, then put the mug from the coffee machine away in the cabinet."}
+- {task: kitchen_2_v3_t5, level: vague, text: "Put the thing I flip pancakes with in my coffee mug, then put the mug in the cupboard."}
+- {task: kitchen_3_v3_t1, level: clear, text: "Pick up the soap bottle and put it on the counter, then pick up the sponge and put it on the shelf."}
+- {task: kitchen_3_v3_t1, level: medium, text: "Pick up the dish soap and set it back down on the counter, and take the sponge off the sink and put it on the shelf."}
+- {task: kitchen_3_v3_t1, level: vague, text: "Pick up the dish soap and set it on the counter, and put the scrubby thing I wash the pans with up on the shelf to dry."}
+- {task: kitchen_3_v3_t2, level: clear, text: "Open the fridge, pick up the cup, and put it in the fridge."}
+- {task: kitchen_3_v3_t2, level: medium, text: "Open the fridge and stick the cup from the coffee machine in there."}
+- {task: kitchen_3_v3_t2, level: vague, text: "I want my drink cold, so open up the thing that keeps the milk cold and put the cup in it."}
+- {task: kitchen_3_v3_t3, level: clear, text: "Open the cabinet, pick up the pot, put it in the cabinet, and close the cabinet."}
+- {task: kitchen_3_v3_t3, level: medium, text: "Open the cabinet, take the pot off the burner and put it away in there, then shut the cabinet."}
+- {task: kitchen_3_v3_t3, level: vague, text: "Open the cupboard, put away the big pot I boil pasta in, and close it after."}
+- {task: kitchen_3_v3_t4, level: clear, text: "Pick up the lettuce and put it in the pot, then bring me the fork."}
+- {task: kitchen_3_v3_t4, level: medium, text: "Put the lettuce in the pot and grab me the fork off the plate."}
+- {task: kitchen_3_v3_t4, level: vague, text: "Put the salad greens in the pot, then hand me the pronged thing I eat with."}
+- {task: kitchen_3_v3_t5, level: clear, text: "Open the drawer, take out the knife, put it in the cup, and close the drawer."}
+- {task: kitchen_3_v3_t5, level: medium, text: "Get the knife out of the drawer, stand it in the cup, and close the drawer again."}
+- {task: kitchen_3_v3_t5, level: vague, text: "Open the drawer, grab the sharp thing I cut veggies with, stick it in the cup, and shut the drawer."}
+- {task: living_room_1_v3_t1, level: clear, text: "Pick up the watch and put it in the box, then pick up the box and put it on the side table."}
+- {task: living_room_1_v3_t1, level: medium, text: "Put the watch in the box, then set the box on the side table."}
+- {task: living_room_1_v3_t1, level: vague, text: "Tuck the thing I wear on my wrist into the box, then leave the box on the end table by the couch."}
+- {task: living_room_1_v3_t2, level: clear, text: "Pick up the statue and put it on the side table, then pick up the credit card and put it on the ottoman."}
+- {task: living_room_1_v3_t2, level: medium, text: "Take the statue off the shelf and put it on the side table, and leave the credit card on the ottoman."}
+- {task: living_room_1_v3_t2, level: vague, text: "The little sculpture from the shelf should go on the side table, and I'd like my credit card on the footrest."}
+- {task: living_room_1_v3_t3, level: clear, text: "Pick up the cell phone and put it on the dresser, then pick up the book and put it on the TV stand."}
+- {task: living_room_1_v3_t3, level: medium, text: "Move my phone from the ottoman to the dresser, and the book from the shelf to the TV stand."}
+- {task: living_room_1_v3_t3, level: vague, text: "My phone goes on the dresser, and the novel I'm reading can sit on the stand under the TV."}
+- {task: living_room_1_v3_t4, level: clear, text: "Pick up the watch and put it in the box, then pick up the box and put it on the TV stand."}
+- {task: living_room_1_v3_t4, level: medium, text: "Drop the watch into the box and move the box from the side table over to the TV stand."}
+- {task: living_room_1_v3_t4, level: vague, text: "Put my watch in the little box and then set the box on the thing the telly sits on."}
+- {task: living_room_1_v3_t5, level: clear, text: "Pick up the laptop and put it on the side table, then bring me the statue."}
+- {task: living_room_1_v3_t5, level: medium, text: "Move the laptop off the coffee table to the side table, and fetch me the statue from the shelf."}
+- {task: living_room_1_v3_t5, level: vague, text: "Clear my work computer off the coffee table onto the side table, and bring me that little sculpture from the shelf."}
+- {task: living_room_2_v3_t1, level: clear, text: "Pick up the watch and put it on the armchair, then pick up the vase and put it on the shelf."}
+- {task: living_room_2_v3_t1, level: medium, text: "Leave the watch on the armchair, and move the vase from the side table up to the shelf."}
+- {task: living_room_2_v3_t1, level: vague, text: "Leave my watch on the armchair, and I'd like the thing I put flowers in up on the shelf."}
+- {task: living_room_2_v3_t2, level: clear, text: "Open the box, pick up the remote control, put it in the box, and close the box."}
+- {task: living_room_2_v3_t2, level: medium, text: "Open the box, drop the remote from the coffee table in, and close the lid."}
+- {task: living_room_2_v3_t2, level: vague, text: "Kids keep stealing the thing I change channels with, so open the box, hide it in there and close the lid."}
+- {task: living_room_2_v3_t3, level: clear, text: "Pick up the cell phone and put it on the dresser, then pick up the tissue box and put it on the coffee table."}
+- {task: living_room_2_v3_t3, level: medium, text: "Take my phone off the TV stand and put it on the dresser, and bring the tissues from the dresser to the coffee table."}
+- {task: living_room_2_v3_t3, level: vague, text: "Phone on the dresser please, and I've got a cold, so the tissues need to be on the low table in front of the couch."}
+- {task: living_room_2_v3_t4, level: clear, text: "Pick up the candle and put it on the shelf, then pick up the credit card and put it on the coffee table."}
+- {task: living_room_2_v3_t4, level: medium, text: "Move the candle from the dresser to the shelf, and leave the credit card on the coffee table."}
+- {task: living_room_2_v3_t4, level: vague, text: "Put the candle up on the shelf, out of the cat's reach, and I'd like the card I shop with on the coffee table."}
+- {task: living_room_2_v3_t5, level: clear, text: "Pick up the box and put it on the TV stand, then pick up the laptop and put it on the dresser."}
+- {task: living_room_2_v3_t5, level: medium, text: "Shift the box off the ottoman onto the TV stand, then take the laptop from the armchair to the dresser."}
+- {task: living_room_2_v3_t5, level: vague, text: "Box goes on the stand under the telly, and my work computer can go on the dresser."}
+- {task: living_room_3_v3_t1, level: clear, text: "Pick up the credit card and put it on the ottoman, then pick up the watch and put it on the side table."}
+- {task: living_room_3_v3_t1, level: medium, text: "Move the credit card from the side table to the ottoman, and the watch from the dresser to the side table."}
+- {task: living_room_3_v3_t1, level: vague, text: "Leave my card on the footstool, and put my watch on the side table."}
+- {task: living_room_3_v3_t2, level: clear, text: "Pick up the statue and put it on the shelf, then pick up the newspaper and put it on the dresser."}
+- {task: living_room_3_v3_t2, level: medium, text: "Put the statue from the dresser up on the shelf and move the newspaper off the coffee table onto the dresser."}
+- {task: living_room_3_v3_t2, level: vague, text: "The little sculpture belongs on the shelf, and my morning paper can go on the dresser."}
+- {task: living_room_3_v3_t3, level: clear, text: "Pick up the remote control and put it on the dresser, then pick up the candle and put it on the TV stand."}
+- {task: living_room_3_v3_t3, level: medium, text: "Get the remote off the couch and put it on the dresser, then move the candle from the side table to the TV stand."}
+- {task: living_room_3_v3_t3, level: vague, text: "Put the clicker for the telly on the dresser, and the candle can sit on the stand the TV's on."}
+- {task: living_room_3_v3_t4, level: clear, text: "Pick up the laptop and put it on the sofa, then pick up the CD and put it on the shelf."}
+- {task: living_room_3_v3_t4, level: medium, text: "Move the laptop from the ottoman to the couch, and put the CD on the shelf."}
+- {task: living_room_3_v3_t4, level: vague, text: "I'd like my laptop on the couch, and that old music disc put away on the shelf."}
+- {task: living_room_3_v3_t5, level: clear, text: "Pick up the statue and put it on the side table, then pick up the watch and put it on the ottoman."}
+- {task: living_room_3_v3_t5, level: medium, text: "Both are on the dresser: put the statue on the side table and the watch on the ottoman."}
+- {task: living_room_3_v3_t5, level: vague, text: "Put the figurine on the side table, and my watch on the padded footrest."}

@@ -1,0 +1,216 @@
+- {task: bathroom_4_v3_t1, level: clear, text: "Open the drawer, take out the soap bottle, put it on the shelf, and then close the drawer."}
+- {task: bathroom_4_v3_t1, level: medium, text: "Could you get the bottle of soap out of the drawer and stick it up on the shelf? Shut the drawer after, please."}
+- {task: bathroom_4_v3_t1, level: vague, text: "Ugh, somebody buried my hand-wash pump in the drawer. Open it up, set the pump bottle on the shelf, and close the drawer again, would you?"}
+- {task: bathroom_4_v3_t2, level: clear, text: "Pick up the towel and put it in the bathtub, then pick up the soap bottle and put it on the shelf."}
+- {task: bathroom_4_v3_t2, level: medium, text: "Grab the towel off the towel rack and drop it in the tub, and then move the soap bottle from the drawer onto the shelf."}
+- {task: bathroom_4_v3_t2, level: vague, text: "Sweetheart, I'm about to have a soak, so I'd like the big fluffy thing I dry myself off with after a bath put in the tub, and the pump bottle of hand soap should go up on the shelf."}
+- {task: bathroom_4_v3_t3, level: clear, text: "Put the candle on the toilet, then take the toilet paper and put it in the bathtub."}
+- {task: bathroom_4_v3_t3, level: medium, text: "Move the candle from the counter over to the toilet, and take the roll of toilet paper off the shelf and set it in the tub."}
+- {task: bathroom_4_v3_t3, level: vague, text: "Setting up a spa night here: I'd like the thing with the wick sitting on top of the toilet, and the roll you wipe with put in the bathtub, don't ask."}
+- {task: bathroom_4_v3_t4, level: clear, text: "Put the spray bottle on the shelf, then bring me the tissue box."}
+- {task: bathroom_4_v3_t4, level: medium, text: "Take that spray bottle off the edge of the tub and put it on the shelf, then bring the tissues from the toilet over to me."}
+- {task: bathroom_4_v3_t4, level: vague, text: "Can you move the cleaning spray off the bathtub up onto the shelf? And then fetch me the box I pull a fresh sheet from when I sneeze, this cold is killing me."}
+- {task: bathroom_4_v3_t5, level: clear, text: "Open the drawer, pick up the soap bottle, put it on the toilet, and close the drawer."}
+- {task: bathroom_4_v3_t5, level: medium, text: "Get the soap bottle out of the drawer, set it on top of the toilet and close the drawer back up."}
+- {task: bathroom_4_v3_t5, level: vague, text: "Hey, the hand-wash pump's shut away in the drawer. Can you open it, pull that out and leave it on top of the loo, then close the drawer so nobody bangs their knee?"}
+- {task: bathroom_5_v3_t1, level: clear, text: "Put the soap bottle in the drawer, and then put the tissue box on the toilet."}
+- {task: bathroom_5_v3_t1, level: medium, text: "Could you tuck the soap bottle that's on the toilet into the drawer, and bring the tissues down from the shelf and set them on the toilet?"}
+- {task: bathroom_5_v3_t1, level: vague, text: "My mother-in-law is coming, so I'd like the pump of hand soap out of sight in the drawer, and the little box of sneeze tissues sitting on the toilet."}
+- {task: bathroom_5_v3_t2, level: clear, text: "Put the cloth in the drawer, then put the candle in the bathtub."}
+- {task: bathroom_5_v3_t2, level: medium, text: "Take the cloth off the sink and put it away in the drawer, then move the candle from the toilet to the edge of the tub."}
+- {task: bathroom_5_v3_t2, level: vague, text: "The rag I wipe the mirror with is lying on the sink, drawer please. And the thing with the wick on the toilet is a fire hazard, so I'd like it on the bathtub instead."}
+- {task: bathroom_5_v3_t3, level: clear, text: "Put the cloth on the shelf, and then put the toilet paper on the toilet."}
+- {task: bathroom_5_v3_t3, level: medium, text: "Move the cleaning cloth from the sink up to the shelf, and grab the toilet roll off the tub and put it on the toilet."}
+- {task: bathroom_5_v3_t3, level: vague, text: "Oh dear, the rag I scrub the sink with is still lying there, would you lay it on the shelf? And the roll of paper you wipe with belongs on the toilet, not on the bathtub."}
+- {task: bathroom_5_v3_t4, level: clear, text: "Open the drawer, pick up the cloth, put it in the drawer, and close the drawer."}
+- {task: bathroom_5_v3_t4, level: medium, text: "Open up the drawer, stash the cloth that's on the sink in there, and shut it."}
+- {task: bathroom_5_v3_t4, level: vague, text: "The thing I wipe the basin down with is still lying on the sink. Would you open the drawer, put it in there, and close it again?"}
+- {task: bathroom_5_v3_t5, level: clear, text: "Open the drawer, take the bar of soap out, put it on the toilet, and close the drawer."}
+- {task: bathroom_5_v3_t5, level: medium, text: "There's a bar of soap in the drawer; get it out, leave it on top of the toilet, and close the drawer again."}
+- {task: bathroom_5_v3_t5, level: vague, text: "Darling, open the drawer and find me the little solid block I lather up with, set it on the loo for me and close the drawer after you."}
+- {task: bathroom_6_v3_t1, level: clear, text: "Put the cloth in the bathtub, then put the spray bottle on the toilet."}
+- {task: bathroom_6_v3_t1, level: medium, text: "Grab the cloth that's in the drawer and toss it in the tub, then move the spray bottle from the bathtub over to the toilet."}
+- {task: bathroom_6_v3_t1, level: vague, text: "I'm going to scrub the tub later, so I'd like the cleaning rag in the bathtub and the bottle that squirts cleaner sitting on the toilet for now."}
+- {task: bathroom_6_v3_t2, level: clear, text: "Pick up the spray bottle and put it on the toilet, then put the bar of soap on the shelf."}
+- {task: bathroom_6_v3_t2, level: medium, text: "Move that spray bottle off the bathtub onto the toilet, and take the soap bar from the sink up to the shelf."}
+- {task: bathroom_6_v3_t2, level: vague, text: "Whoever left the squirty cleaning stuff on the tub, it goes on the toilet, okay? And the slippery little block by the sink that I wash my hands with, I'd like that up on the shelf."}
+- {task: bathroom_6_v3_t3, level: clear, text: "Put the spray bottle on the toilet, and then put the bar of soap on the counter."}
+- {task: bathroom_6_v3_t3, level: medium, text: "Could you set the spray bottle from the tub on top of the toilet and then move the bar of soap from the sink onto the counter?"}
+- {task: bathroom_6_v3_t3, level: vague, text: "First, the trigger bottle of bathroom cleaner that's on the tub should go on the toilet. Then, since Grandpa keeps knocking the solid bit of soap into the sink, I'd like it on the counter."}
+- {task: bathroom_6_v3_t4, level: clear, text: "Put the cloth in the sink, then put the spray bottle on the toilet."}
+- {task: bathroom_6_v3_t4, level: medium, text: "Get the cloth from the drawer and put it in the sink, then stick the spray bottle on the toilet."}
+- {task: bathroom_6_v3_t4, level: vague, text: "I'm about to clean up in here, so could the wiping rag from the drawer go in the basin, and the cleaner you squeeze the trigger on end up on the toilet?"}
+- {task: bathroom_6_v3_t5, level: clear, text: "Put the bar of soap in the drawer, then put the spray bottle on the toilet."}
+- {task: bathroom_6_v3_t5, level: medium, text: "Put the soap bar from the sink away in the drawer and move the spray bottle from the tub onto the toilet."}
+- {task: bathroom_6_v3_t5, level: vague, text: "The sink's a mess. That soggy block I wash my hands with, stick it in the drawer, and the bottle of cleaning spray can sit on the toilet where I'll see it."}
+- {task: bedroom_1_v3_t1, level: clear, text: "Put the alarm clock on the desk, then put the cloth on the shelf."}
+- {task: bedroom_1_v3_t1, level: medium, text: "Move the alarm clock off the nightstand onto the desk, and fish the cloth out of the laundry hamper and put it on the shelf."}
+- {task: bedroom_1_v3_t1, level: vague, text: "I keep sleeping through the clock that beeps me awake, so move it over to my desk so I have to get up. Oh, and the cloth in the hamper is clean actually, so pop it on the shelf."}
+- {task: bedroom_1_v3_t2, level: clear, text: "Put the cell phone on the bed and then put the laptop on the shelf."}
+- {task: bedroom_1_v3_t2, level: medium, text: "Can you toss my phone from the nightstand onto the bed and move the laptop from the desk to the shelf?"}
+- {task: bedroom_1_v3_t2, level: vague, text: "I wanna scroll in bed, so could the thing in my pocket I text my friends on end up on my bed? And my computer for school can go up on the shelf, I'm done with homework."}
+- {task: bedroom_1_v3_t3, level: clear, text: "Put the laptop on the bed, then put the alarm clock on the shelf."}
+- {task: bedroom_1_v3_t3, level: medium, text: "Bring the laptop over from the desk and leave it on the bed, then move the alarm clock off the nightstand onto the shelf."}
+- {task: bedroom_1_v3_t3, level: vague, text: "Movie night in bed! I'd like my computer on the bed with me, and the clock that rings every morning at six put up on the shelf so it stops glaring at me."}
+- {task: bedroom_1_v3_t4, level: clear, text: "Put the box on the shelf, and then put the watch on the desk."}
+- {task: bedroom_1_v3_t4, level: medium, text: "Shift the box from the desk up to the shelf, and then lay the watch from the dresser on the desk."}
+- {task: bedroom_1_v3_t4, level: vague, text: "Clear my desk a bit: that cardboard box thing should go up on the shelf, and then I'd like what I wear on my wrist sitting on the desk so I don't forget it tomorrow."}
+- {task: bedroom_1_v3_t5, level: clear, text: "Put the alarm clock on the dresser, then bring me the basketball."}
+- {task: bedroom_1_v3_t5, level: medium, text: "Move the alarm clock from the nightstand to the dresser, then grab the basketball off the dresser and bring it to me."}
+- {task: bedroom_1_v3_t5, level: vague, text: "Can you move my wake-up clock over to the dresser, then toss me the thing I shoot hoops with? I'm heading out to the court."}
+- {task: bedroom_2_v3_t1, level: clear, text: "Put the box on the nightstand and then put the alarm clock on the dresser."}
+- {task: bedroom_2_v3_t1, level: medium, text: "Swap them around for me: the box on the dresser goes on the nightstand, and then the alarm clock goes over to the dresser."}
+- {task: bedroom_2_v3_t1, level: vague, text: "I'd like that little storage box sitting on the bedside table, and the ticking thing that wakes me up moved over to the chest of drawers."}
+- {task: bedroom_2_v3_t2, level: clear, text: "Take the cloth and put it on the shelf, then put the laptop on the dresser."}
+- {task: bedroom_2_v3_t2, level: medium, text: "Pull the cloth out of the laundry basket and set it on the shelf, then move the laptop from the desk to the dresser."}
+- {task: bedroom_2_v3_t2, level: vague, text: "That cloth in the hamper is clean, so just put it on the shelf, and the computer I write my essays on should go on the dresser so I can charge it there."}
+- {task: bedroom_2_v3_t3, level: clear, text: "Put the cell phone on the side table, then put the CD on the desk."}
+- {task: bedroom_2_v3_t3, level: medium, text: "Take my phone from the dresser to the nightstand, and bring the CD down from the shelf to the desk."}
+- {task: bedroom_2_v3_t3, level: vague, text: "Put my mobile on the little table by the bed, please, and then the shiny music disc on the shelf, I want to listen to it, so leave it on my desk."}
+- {task: bedroom_2_v3_t4, level: clear, text: "Put the watch in the box, then put the box on the nightstand."}
+- {task: bedroom_2_v3_t4, level: medium, text: "Pop the watch into the box and then move the box from the dresser onto the nightstand."}
+- {task: bedroom_2_v3_t4, level: vague, text: "My granddad's old thing I wear on my wrist to tell the time shouldn't just be lying out, put it in the box, would you, and then set the box on the table next to my bed."}
+- {task: bedroom_2_v3_t5, level: clear, text: "Put the teddy bear on the nightstand, then bring me the laptop."}
+- {task: bedroom_2_v3_t5, level: medium, text: "Move the teddy off the bed onto the nightstand and then fetch me the laptop from the desk."}
+- {task: bedroom_2_v3_t5, level: vague, text: "Could you set my little one's cuddly toy on the bedside table, and then bring me the computer from the desk? I need to answer some emails."}
+- {task: bedroom_3_v3_t1, level: clear, text: "Put the credit card in the box, then put the box on the bed."}
+- {task: bedroom_3_v3_t1, level: medium, text: "Drop the credit card into the box, and then carry the box from the dresser over to the bed."}
+- {task: bedroom_3_v3_t1, level: vague, text: "I'm sorting my wallet stuff: the plastic I pay with should go in the box, and then set the box on the bed where I'm working."}
+- {task: bedroom_3_v3_t2, level: clear, text: "Open the drawer, take out the credit card, put it on the armchair, and close the drawer."}
+- {task: bedroom_3_v3_t2, level: medium, text: "Could you open the drawer, get my credit card, leave it on the armchair and then close the drawer again?"}
+- {task: bedroom_3_v3_t2, level: vague, text: "I need to order something online. Open the drawer, grab the card I pay with and leave it on the comfy padded chair with the arms, then shut the drawer."}
+- {task: bedroom_3_v3_t3, level: clear, text: "Put the watch in the box, and then put the box on the shelf."}
+- {task: bedroom_3_v3_t3, level: medium, text: "Drop the watch from the dresser into the box, and put the box up on the shelf."}
+- {task: bedroom_3_v3_t3, level: vague, text: "Let's keep what I strap on my wrist every morning safe, put it in the little box, and then the box goes up high on the shelf where the kids can't reach."}
+- {task: bedroom_3_v3_t4, level: clear, text: "Open the drawer, take the CD, put it in the drawer, and close the drawer."}
+- {task: bedroom_3_v3_t4, level: medium, text: "There's a CD in the box; can you open the drawer, put the CD in it and close it again?"}
+- {task: bedroom_3_v3_t4, level: vague, text: "I'm done with that music disc that's sitting in the box. Open the drawer, put it inside, and close it up again, thanks."}
+- {task: bedroom_3_v3_t5, level: clear, text: "Open the drawer and put the cell phone in it."}
+- {task: bedroom_3_v3_t5, level: medium, text: "Open the drawer and stash my phone from the nightstand in there."}
+- {task: bedroom_3_v3_t5, level: vague, text: "I need a break from screens. Open a drawer and put the thing I keep texting on inside it, out of sight."}
+- {task: house_2_v3_t1, level: clear, text: "Open the cabinet, pick up the fork, put it in the cabinet, and then close the cabinet."}
+- {task: house_2_v3_t1, level: medium, text: "Open the cabinet, move the fork from the drawer into it, and shut the cabinet door."}
+- {task: house_2_v3_t1, level: vague, text: "Open up the cupboard, would you, and put the pronged thing I eat my dinner with in there, the one rattling around in the drawer, then close the cupboard."}
+- {task: house_2_v3_t2, level: clear, text: "Put the remote control in the box, then put the box on the side table."}
+- {task: house_2_v3_t2, level: medium, text: "Put the TV remote from the coffee table into the box, and then put the box back on the side table."}
+- {task: house_2_v3_t2, level: vague, text: "I always lose the clicker for the telly, so let's drop it in the box, and then put the box back down on the side table."}
+- {task: house_2_v3_t3, level: clear, text: "Put the watch on the TV stand, then bring me the statue."}
+- {task: house_2_v3_t3, level: medium, text: "Move the watch from the side table over to the TV stand, and then get me the statue off the shelf."}
+- {task: house_2_v3_t3, level: vague, text: "Leave my watch on the stand under the television, and then could you hand me that little sculpture from the shelf? I want to dust it."}
+- {task: house_2_v3_t4, level: clear, text: "Put the salt shaker on the coffee table, then bring me the credit card."}
+- {task: house_2_v3_t4, level: medium, text: "Take the salt shaker from the dining table to the coffee table, then fetch my credit card from the box for me."}
+- {task: house_2_v3_t4, level: vague, text: "We're eating in front of the telly tonight, so I'd like the salt on the low table in front of the sofa, and then bring me the card I pay with, I'm ordering dessert."}
+- {task: house_3_v3_t1, level: clear, text: "Open the drawer, take out the fork, put it in the cabinet, and close the drawer."}
+- {task: house_3_v3_t1, level: medium, text: "Pull the drawer open, grab the fork, put it away in the cabinet, and push the drawer shut."}
+- {task: house_3_v3_t1, level: vague, text: "The thing I twirl my spaghetti with is in the wrong place. Open the drawer, grab it, put it in the cupboard, and close the drawer again."}
+- {task: house_3_v3_t2, level: clear, text: "Open the microwave, take out the tomato, put it on the side table, and close the microwave."}
+- {task: house_3_v3_t2, level: medium, text: "Someone left a tomato in the microwave; open it up, take it out, put it on the side table, and close the microwave."}
+- {task: house_3_v3_t2, level: vague, text: "Why is there a tomato in the thing I heat my leftovers in? Open it, set the tomato on the side table, and close it back up."}
+- {task: house_3_v3_t3, level: clear, text: "Put the watch in the box, then put the box on the side table."}
+- {task: house_3_v3_t3, level: medium, text: "Drop the watch into the box, then pick the box up and set it on the side table."}
+- {task: house_3_v3_t3, level: vague, text: "I'd like the thing on my wrist that tells me I'm late tucked inside the box, and then the box set on the side table."}
+- {task: house_3_v3_t4, level: clear, text: "Put the remote control in the box, then take the credit card and put it on the side table."}
+- {task: house_3_v3_t4, level: medium, text: "Put the remote from the coffee table into the box, and take the credit card out of the box and leave it on the side table."}
+- {task: house_3_v3_t4, level: vague, text: "Put the TV clicker in the box so it doesn't get lost, and the card I shop with, which is in there, should go on the side table."}
+- {task: house_4_v3_t1, level: clear, text: "Open the drawer, take out the cloth, put it in the cabinet, and close the drawer."}
+- {task: house_4_v3_t1, level: medium, text: "Open the drawer, grab the cloth and stash it in the cabinet instead, then close the drawer."}
+- {task: house_4_v3_t1, level: vague, text: "The dusting rag doesn't belong in the drawer. Open it, move the rag into the cupboard, and close the drawer again."}
+- {task: house_4_v3_t2, level: clear, text: "Put the dish sponge on the plate, then put the plate on the dresser."}
+- {task: house_4_v3_t2, level: medium, text: "Take the sponge off the sink and set it on the plate from the cabinet, then put the plate on the dresser."}
+- {task: house_4_v3_t2, level: vague, text: "I know it's odd, but I'd like the squishy thing I scrub the dishes with set on a plate, and then that plate put on the dresser."}
+- {task: house_4_v3_t3, level: clear, text: "Put the watch on the chair, then put the knife in the sink."}
+- {task: house_4_v3_t3, level: medium, text: "Move the watch from the side table onto the chair, and put the knife from the counter in the sink."}
+- {task: house_4_v3_t3, level: vague, text: "Leave my watch on the chair for me, and the sharp thing I cut vegetables with shouldn't be lying on the counter, so pop it in the sink."}
+- {task: house_4_v3_t4, level: clear, text: "Put the vase on the shelf, then put the credit card on the dresser."}
+- {task: house_4_v3_t4, level: medium, text: "Move the vase off the dresser onto the shelf, and take the credit card out of the box and put it on the dresser."}
+- {task: house_4_v3_t4, level: vague, text: "I'd like the thing I put cut flowers in up on the shelf, and the card I pay with from the box put on the dresser where I'll see it."}
+- {task: kitchen_1_v3_t1, level: clear, text: "Put the lettuce in the pan, then put the pan on the counter."}
+- {task: kitchen_1_v3_t1, level: medium, text: "Grab the lettuce from the fridge and put it in the pan, then bring the pan down off the shelf onto the counter."}
+- {task: kitchen_1_v3_t1, level: vague, text: "I'm making a wilted salad: the leafy green head from the fridge goes into the frying pan, and then I'd like the pan sitting on the counter."}
+- {task: kitchen_1_v3_t2, level: clear, text: "Put the spoon on the counter, then put the mug on the shelf."}
+- {task: kitchen_1_v3_t2, level: medium, text: "Get a spoon from the drawer and leave it on the counter, then move the mug from the coffee machine up to the shelf."}
+- {task: kitchen_1_v3_t2, level: vague, text: "I'll want something to stir my tea with, so leave it out on the counter, and the mug sitting on the coffee maker can go back on the shelf."}
+- {task: kitchen_1_v3_t3, level: clear, text: "Put the plate on the counter, then bring me the butter knife."}
+- {task: kitchen_1_v3_t3, level: medium, text: "Bring the plate from the dining table over to the counter, and then get me the butter knife from the drawer."}
+- {task: kitchen_1_v3_t3, level: vague, text: "I'm making toast, so I'd like a plate over on the counter, and then could you hand me the blunt little knife I spread butter with?"}
+- {task: kitchen_1_v3_t4, level: clear, text: "Put the bread in the pot, then put the fork in the sink."}
+- {task: kitchen_1_v3_t4, level: medium, text: "Put the bread from the counter into the pot, and take the fork off the plate and drop it in the sink."}
+- {task: kitchen_1_v3_t4, level: vague, text: "Dump that loaf into the big cooking pot, weird I know, and the fork on my plate is dirty, so it goes where we wash the dishes."}
+- {task: kitchen_1_v3_t5, level: clear, text: "Put the sponge in the cabinet, then put the pot on the dining table."}
+- {task: kitchen_1_v3_t5, level: medium, text: "Put the dish sponge from the sink away in a cabinet and carry the pot off the stove to the dining table."}
+- {task: kitchen_1_v3_t5, level: vague, text: "Dinner's ready! Tuck the soggy thing I scrub the dishes with into a cupboard, and bring the pot of stew from the burner to the table where we eat."}
+- {task: kitchen_2_v3_t1, level: clear, text: "Open the fridge, pick up the egg, put it in the microwave, and close the fridge."}
+- {task: kitchen_2_v3_t1, level: medium, text: "Open the fridge, take the egg out of the bowl, put it in the microwave, and shut the fridge."}
+- {task: kitchen_2_v3_t1, level: vague, text: "I'm craving something a hen laid. Open the fridge, take one out of the bowl, pop it in the microwave, and close the fridge so the milk doesn't go off."}
+- {task: kitchen_2_v3_t2, level: clear, text: "Put the bread in the pot, then put the salt shaker in the sink."}
+- {task: kitchen_2_v3_t2, level: medium, text: "Both of these are on the counter: the bread goes in the pot, and then the salt shaker goes in the sink."}
+- {task: kitchen_2_v3_t2, level: vague, text: "Stick the loaf in the cooking pot, and the little thing I shake onto my chips needs a rinse, so leave it in the sink."}
+- {task: kitchen_2_v3_t3, level: clear, text: "Put the potato in the pot, then put the tomato in the pan."}
+- {task: kitchen_2_v3_t3, level: medium, text: "Drop the potato from the sink into the pot, and then get the tomato from the fridge and put it in the pan."}
+- {task: kitchen_2_v3_t3, level: vague, text: "For tonight's dinner, the lumpy brown thing in the sink, the one I mash, goes in the deep pot, and the tomato from the fridge goes into the frying pan."}
+- {task: kitchen_2_v3_t4, level: clear, text: "Open the cabinet, pick up the butter knife, put it in the cabinet, and close the cabinet."}
+- {task: kitchen_2_v3_t4, level: medium, text: "Open the cabinet, put the butter knife from the plate in there, and close it."}
+- {task: kitchen_2_v3_t4, level: vague, text: "Breakfast's done. Could you open the cupboard, put away the little knife I spread my butter with, and close the cupboard?"}
+- {task: kitchen_2_v3_t5, level: clear, text: "Put the spatula in the mug, then put the mug in the cabinet."}
+- {task: kitchen_2_v3_t5, level: medium, text: "Stand the spatula from the drawer up in the mug, then put the mug away in the cabinet."}
+- {task: kitchen_2_v3_t5, level: vague, text: "Take the flat thing I flip pancakes with and stick it in the mug, then the mug goes in the cupboard."}
+- {task: kitchen_3_v3_t1, level: clear, text: "Put the soap bottle on the counter, then put the sponge on the shelf."}
+- {task: kitchen_3_v3_t1, level: medium, text: "Move the dish soap bottle along the counter, and take the sponge off the sink and put it on the shelf."}
+- {task: kitchen_3_v3_t1, level: vague, text: "Could you put the washing-up liquid on the counter, and the scrubby thing from the sink up on the shelf to dry?"}
+- {task: kitchen_3_v3_t2, level: clear, text: "Open the fridge, pick up the cup, and put it in the fridge."}
+- {task: kitchen_3_v3_t2, level: medium, text: "Open the fridge and pop the cup from the coffee machine in there to chill."}
+- {task: kitchen_3_v3_t2, level: vague, text: "I like my drink cold. Open the fridge and put my drinking cup inside, the plain one with no handle that's on the coffee machine."}
+- {task: kitchen_3_v3_t3, level: clear, text: "Open the cabinet, take the pot, put it in the cabinet, and close the cabinet."}
+- {task: kitchen_3_v3_t3, level: medium, text: "Open up the cabinet, put the pot from the stove away in there, and close it."}
+- {task: kitchen_3_v3_t3, level: vague, text: "The soup's gone and the deep thing with two handles I made it in is still on the burner. Open the cupboard, put it away, and close the cupboard, please."}
+- {task: kitchen_3_v3_t4, level: clear, text: "Put the lettuce in the pot, then bring me the fork."}
+- {task: kitchen_3_v3_t4, level: medium, text: "Take the lettuce from the fridge and drop it in the pot, and then grab me the fork off the plate."}
+- {task: kitchen_3_v3_t4, level: vague, text: "The whole green salad head from the fridge, into the pot please, and then hand me something pronged to eat with."}
+- {task: kitchen_3_v3_t5, level: clear, text: "Open the drawer, take out the knife, put it in the cup, and close the drawer."}
+- {task: kitchen_3_v3_t5, level: medium, text: "Open the drawer, grab the knife, stand it in the cup, then close the drawer."}
+- {task: kitchen_3_v3_t5, level: vague, text: "Open the drawer and get the sharp thing we chop with, put it in the cup, the one without a handle, then close the drawer."}
+- {task: living_room_1_v3_t1, level: clear, text: "Put the watch in the box, then put the box on the side table."}
+- {task: living_room_1_v3_t1, level: medium, text: "Slide the watch into the box, then lift the box and place it on the side table again."}
+- {task: living_room_1_v3_t1, level: vague, text: "The ticking thing I wear to work keeps getting knocked on the floor, tuck it away in the box, would you, and then put the box on the end table."}
+- {task: living_room_1_v3_t2, level: clear, text: "Put the statue on the side table, then put the credit card on the ottoman."}
+- {task: living_room_1_v3_t2, level: medium, text: "Move the statue from the shelf to the side table, and take the credit card out of the box and leave it on the ottoman."}
+- {task: living_room_1_v3_t2, level: vague, text: "I'd like that little stone figure from the shelf on the end table, and my bank card from the box left on the footstool so I remember it."}
+- {task: living_room_1_v3_t3, level: clear, text: "Put the cell phone on the dresser, then put the book on the TV stand."}
+- {task: living_room_1_v3_t3, level: medium, text: "Take the phone off the ottoman and put it on the dresser, then move the book from the shelf onto the TV stand."}
+- {task: living_room_1_v3_t3, level: vague, text: "Put my mobile on the dresser so I'm not tempted, and I'd like the novel I'm reading from the shelf on the stand under the telly."}
+- {task: living_room_1_v3_t4, level: clear, text: "Put the watch in the box, then put the box on the TV stand."}
+- {task: living_room_1_v3_t4, level: medium, text: "Drop the watch that's on the side table into the box, then take the box over to the TV stand."}
+- {task: living_room_1_v3_t4, level: vague, text: "Grandma's wristwatch goes into the box to keep it safe, and then the box can sit on the stand the television's on."}
+- {task: living_room_1_v3_t5, level: clear, text: "Put the laptop on the side table, then bring me the statue."}
+- {task: living_room_1_v3_t5, level: medium, text: "Move the laptop off the coffee table onto the side table, and then bring the statue down from the shelf to me."}
+- {task: living_room_1_v3_t5, level: vague, text: "I need room for my tea, so the work computer can go on the side table, and then hand me that little figurine off the shelf, I want a closer look."}
+- {task: living_room_2_v3_t1, level: clear, text: "Put the watch on the armchair, then put the vase on the shelf."}
+- {task: living_room_2_v3_t1, level: medium, text: "Take the watch out of the box and leave it on the armchair, then put the vase from the side table up on the shelf."}
+- {task: living_room_2_v3_t1, level: vague, text: "I'd like my watch left on the comfy armchair, and the thing I put the flowers in moved from the side table onto the shelf."}
+- {task: living_room_2_v3_t2, level: clear, text: "Open the box, pick up the remote control, put it in the box, and close the box."}
+- {task: living_room_2_v3_t2, level: medium, text: "Open the box, put the remote from the coffee table inside, and close the lid."}
+- {task: living_room_2_v3_t2, level: vague, text: "The kids fight over the thing that changes the channels, so open the box, hide it inside, and close the box again."}
+- {task: living_room_2_v3_t3, level: clear, text: "Put the cell phone on the dresser, then put the tissue box on the coffee table."}
+- {task: living_room_2_v3_t3, level: medium, text: "Move my phone from the TV stand over to the dresser, and bring the tissues from the dresser to the coffee table."}
+- {task: living_room_2_v3_t3, level: vague, text: "Put my phone on the dresser, and I'm watching a sad film so I'd like the tissue box on the low table in front of the couch."}
+- {task: living_room_2_v3_t4, level: clear, text: "Put the candle on the shelf, then put the credit card on the coffee table."}
+- {task: living_room_2_v3_t4, level: medium, text: "Move the candle off the dresser onto the shelf and take the credit card out of the box and put it on the coffee table."}
+- {task: living_room_2_v3_t4, level: vague, text: "The scented thing with the wick should be up on the shelf away from the cat, and leave the card I pay with on the coffee table, I'm ordering pizza."}
+- {task: living_room_2_v3_t5, level: clear, text: "Put the box on the TV stand, then put the laptop on the dresser."}
+- {task: living_room_2_v3_t5, level: medium, text: "Shift the box off the ottoman onto the TV stand, then take the laptop from the armchair and set it on the dresser."}
+- {task: living_room_2_v3_t5, level: vague, text: "I need to sit down. The box on the footstool can go on the stand where the telly is, and my computer on the armchair should go on the dresser."}
+- {task: living_room_3_v3_t1, level: clear, text: "Put the credit card on the ottoman, then put the watch on the side table."}
+- {task: living_room_3_v3_t1, level: medium, text: "Move the credit card from the side table to the ottoman, and bring the watch from the dresser to the side table."}
+- {task: living_room_3_v3_t1, level: vague, text: "Could you leave the card I pay with on the footrest, and then the thing I wear on my wrist over on the side table? I'm heading out soon."}
+- {task: living_room_3_v3_t2, level: clear, text: "Put the statue on the shelf, then put the newspaper on the dresser."}
+- {task: living_room_3_v3_t2, level: medium, text: "Put the statue that's on the dresser up on the shelf, and move today's paper from the coffee table to the dresser."}
+- {task: living_room_3_v3_t2, level: vague, text: "My late husband's carved figurine belongs up on the shelf, dear, and the morning paper I've finished with can go on the dresser."}
+- {task: living_room_3_v3_t3, level: clear, text: "Put the remote control on the dresser, then put the candle on the TV stand."}
+- {task: living_room_3_v3_t3, level: medium, text: "Grab the remote off the couch and put it on the dresser, then move the candle from the side table to the TV stand."}
+- {task: living_room_3_v3_t3, level: vague, text: "Hide the channel changer from the sofa on the dresser, I'm sick of the telly, and the candle on the side table can go on the TV stand for some mood lighting."}
+- {task: living_room_3_v3_t4, level: clear, text: "Put the laptop on the sofa, then put the CD on the shelf."}
+- {task: living_room_3_v3_t4, level: medium, text: "Bring the laptop from the ottoman to the couch, and then take the CD out of the box and put it on the shelf."}
+- {task: living_room_3_v3_t4, level: vague, text: "I'll be working on the couch, so could my computer go on it? And the music disc in the box can go up on the shelf with the others."}
+- {task: living_room_3_v3_t5, level: clear, text: "Put the statue on the side table, then put the watch on the ottoman."}
+- {task: living_room_3_v3_t5, level: medium, text: "Take the statue off the dresser and put it on the side table, and then grab the watch from the dresser too and leave it on the ottoman."}
+- {task: living_room_3_v3_t5, level: vague, text: "That ornament of a little man on the dresser should go on the end table, and my wristwatch, also on the dresser, can go on the padded footstool."}

@@ -39,9 +39,10 @@ LEVELS = ("clear", "medium", "vague")
 
 # Measured with the rule planner after repair (exact, subgoal_acc) on all 242 task files (dyna v1 60, dyna v2 72,
 # smoke 4, houses-v1 6, generalization 40, the house set 60): clear 1.000 / 1.000, medium 0.996 / 0.998, vague
-# 0.901 / 0.956 (dyna v1 alone: vague 0.967 / 0.989; dyna v2 alone: 0.861 / 0.936, its vague wordings from the
-# drafter's phrase lists; before the house set, on 182 files: vague 0.912 / 0.960).
-VAGUE_EXACT, VAGUE_SUBGOAL, MARGIN = 0.901, 0.956, 0.04
+# 0.909 / 0.958 (dyna v1 alone: vague 0.983 / 0.994; dyna v2 alone: 0.861 / 0.936, its vague wordings from the
+# drafter's phrase lists; before the embedding fallback compared descriptions with the categories' uses: vague
+# 0.901 / 0.956, v1 0.967 / 0.989).
+VAGUE_EXACT, VAGUE_SUBGOAL, MARGIN = 0.909, 0.958, 0.04
 
 
 # ---- fixtures --------------------------------------------------------------------------------------------------
@@ -538,7 +539,7 @@ def test_llm_cache_option_on_the_cli(fake_llm, tmp_path, no_llm_env, monkeypatch
 
 # The rule planner on the held-out wordings (wordings/heldout/, written without the planner in view; README,
 # "Planning"): exact plans on the test half. A change of the planner that moves them updates README's figures too.
-HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.792, "vague": 0.306}
+HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.792, "vague": 0.361}
 
 
 def test_heldout_wordings_cover_every_task_and_level_once_per_author(tasks):

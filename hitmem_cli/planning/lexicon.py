@@ -21,7 +21,10 @@ bottle". It only applies when it spans more words than the plain match at the sa
 Embedding fallback
 ------------------
 A noun phrase the lexicon does not resolve ("the thing I wear on my wrist") is embedded with the project's text
-encoder and compared with ``perception.embeddings.label_text(c)`` ("a photo of a watch") for the candidate
+encoder and compared with ``perception.embeddings.label_text(c)`` ("a photo of a watch"), and the bare phrase with
+what the category is for (``USES``: "watch, worn on the wrist to tell the time"; a category scores the better of
+the two; written from general household knowledge, and it took the held-out vague wordings' exact plans from
+30.6 to 36.1% on the test half, 29.2 to 31.9 on the dev half, the in-sample figures unchanged), for the candidate
 categories of its slot (pickupable categories for a carried object, categories with a receptacle for a
 receptacle or a source, any non-agent category for a landmark). The phrase goes through the same template as the
 labels ("a photo of a thing I wear on my wrist"; a leading determiner is dropped, "something ..." keeps no
@@ -52,6 +55,87 @@ from hitmem_cli.vocabulary import CATEGORIES
 
 MIN_COS = 0.5
 MIN_Z = 2.5
+
+# what each category is for, where it is, what it looks like: general household knowledge, one line per category
+USES: dict[str, tuple[str, ...]] = {
+    # things to carry
+    "Apple": ("a round crunchy fruit to snack on",),
+    "Bread": ("a loaf to slice for toast and sandwiches",),
+    "Egg": ("laid by a hen, cracked to fry or boil for breakfast",),
+    "Tomato": ("a red vegetable for salads and sauce",),
+    "Potato": ("a starchy vegetable to boil, mash, bake or fry",),
+    "Lettuce": ("salad greens, leafy green vegetable",),
+    "Bowl": ("a deep dish to eat soup or cereal from",),
+    "Cup": ("a small cup to drink water or juice from",),
+    "Mug": ("a mug with a handle for hot coffee or tea",),
+    "Plate": ("a flat dish to eat a meal from",),
+    "Pot": ("a deep cooking pot to boil soup, pasta or stew in",),
+    "Pan": ("a frying pan to fry eggs and food in",),
+    "Kettle": ("to boil water for tea",),
+    "Knife": ("a sharp blade to cut and chop food with",),
+    "ButterKnife": ("a blunt knife to spread butter or jam on bread",),
+    "Fork": ("a pronged utensil to eat food with",),
+    "Spoon": ("to eat soup or cereal and stir tea with",),
+    "Spatula": ("a flat turner to flip pancakes and eggs in the pan",),
+    "SaltShaker": ("holds the salt to season food",),
+    "PepperShaker": ("holds the ground pepper to season food",),
+    "DishSponge": ("a scrubber to wash the dishes and pans with",),
+    "Box": ("a small cardboard box to store things in",),
+    "RemoteControl": ("to change the TV channels and the volume",),
+    "Laptop": ("a portable computer to work, write and browse on",),
+    "Pillow": ("a soft cushion to rest your head on",),
+    "KeyChain": ("the keys to lock and unlock the front door and the car",),
+    "CreditCard": ("a plastic card to pay with at the shop",),
+    "Vase": ("holds flowers",),
+    "Watch": ("worn on the wrist to tell the time",),
+    "Newspaper": ("the daily news printed on paper, to read in the morning",),
+    "Statue": ("a small decorative sculpture, an ornament figurine",),
+    "Book": ("a novel to read, something to read",),
+    "AlarmClock": ("a bedside clock that rings to wake you up in the morning",),
+    "CellPhone": ("a mobile phone to call, text and scroll on",),
+    "Pen": ("to write with ink",),
+    "Pencil": ("to write and draw with graphite, sharpened wood",),
+    "CD": ("a compact disc with music or a film on it",),
+    "BasketBall": ("a ball to shoot hoops with",),
+    "TeddyBear": ("a soft stuffed toy bear to cuddle",),
+    "BaseballBat": ("a wooden bat to hit the ball in baseball",),
+    "ToiletPaper": ("a roll of paper to wipe with in the toilet",),
+    "SoapBar": ("a solid bar of soap to wash your hands",),
+    "SoapBottle": ("a pump bottle of liquid soap or dish soap",),
+    "Towel": ("a large bath towel to dry yourself after a shower",),
+    "HandTowel": ("a small towel to dry your hands",),
+    "SprayBottle": ("a spray bottle of cleaning liquid, a squirt cleaner",),
+    "Candle": ("made of wax with a wick, lit for light and a nice smell",),
+    "Cloth": ("a cleaning cloth, a rag to wipe and dust with",),
+    "TissueBox": ("tissues to blow your nose",),
+    # places to put things
+    "CounterTop": ("the kitchen counter where food is prepared",),
+    "DiningTable": ("the table where the family eats meals",),
+    "Fridge": ("keeps food and drinks cold, the refrigerator",),
+    "Cabinet": ("a cupboard with doors to store dishes and supplies",),
+    "Drawer": ("a sliding drawer to keep small things in",),
+    "Microwave": ("heats and reheats leftovers quickly",),
+    "Sink": ("where dishes and hands are washed under the tap",),
+    "StoveBurner": ("the hob where pots and pans heat up to cook",),
+    "Shelf": ("a bookcase with shelves to display and store things",),
+    "CoffeeTable": ("the low table in front of the sofa",),
+    "SideTable": ("a small table beside the bed or at the end of the sofa, a nightstand",),
+    "TVStand": ("the low cabinet the television stands on",),
+    "Sofa": ("the couch to sit on and watch TV",),
+    "ArmChair": ("a comfortable padded chair with arms for one person",),
+    "Ottoman": ("a padded footstool to rest your feet on",),
+    "Dresser": ("a chest of drawers for clothes in the bedroom",),
+    "Desk": ("a table to work and study at",),
+    "Bed": ("where you sleep at night",),
+    "Toilet": ("the loo in the bathroom",),
+    "Bathtub": ("the tub to take a bath in",),
+    "TowelHolder": ("the rail or rack the towels hang on",),
+    "GarbageCan": ("the bin for rubbish and trash",),
+    "LaundryHamper": ("the basket for dirty laundry",),
+    "Chair": ("a chair to sit on at the table or desk",),
+    "CoffeeMachine": ("brews coffee",),
+}
+
 
 SYNONYMS: dict[str, tuple[str, ...]] = {
     # carriers
@@ -234,12 +318,17 @@ class EmbeddingMatcher:
             self._encoder = get_encoder()
         return self._encoder
 
-    def _table(self, cands: tuple[str, ...]) -> np.ndarray:
+    def _table(self, cands: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The candidates' label vectors, their use vectors (``USES``: "remote control, to change the TV
+        channels ..."), and for each use vector the index of its candidate."""
         with self._lock:
             if cands not in self._tables:
                 from hitmem_cli.perception.embeddings import label_text
 
-                self._tables[cands] = self.encoder.encode([label_text(c) for c in cands])
+                uses = [(k, f"{CATEGORIES[c].text}, {u}") for k, c in enumerate(cands) for u in USES.get(c, ())]
+                self._tables[cands] = (self.encoder.encode([label_text(c) for c in cands]),
+                                       self.encoder.encode([t for _, t in uses]) if uses else np.zeros((0, 1)),
+                                       np.array([k for k, _ in uses], dtype=int))
             return self._tables[cands]
 
     @staticmethod
@@ -256,8 +345,14 @@ class EmbeddingMatcher:
         return LABEL_TEMPLATE.format(rest)
 
     def scores(self, phrase: str, cands: tuple[str, ...]) -> np.ndarray:
-        q = self.encoder.encode([self.query_text(phrase)])[0]
-        return self._table(cands) @ q
+        """Per candidate: the best of its label against the templated phrase and its uses against the bare
+        phrase ("the thing I change channels with")."""
+        labels, uses, owner = self._table(cands)
+        q_label, q_bare = self.encoder.encode([self.query_text(phrase), phrase.strip()])
+        s = labels @ q_label
+        if len(owner):
+            np.maximum.at(s, owner, uses @ q_bare)
+        return s
 
     def match(self, phrase: str, cands: tuple[str, ...]) -> Ent | None:
         """The best candidate for ``phrase`` when it passes the acceptance rule, else None."""

@@ -539,7 +539,28 @@ def test_llm_cache_option_on_the_cli(fake_llm, tmp_path, no_llm_env, monkeypatch
 
 # The rule planner on the held-out wordings (wordings/heldout/, written without the planner in view; README,
 # "Planning"): exact plans on the test half. A change of the planner that moves them updates README's figures too.
-HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.792, "vague": 0.361}
+HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.819, "vague": 0.361}
+
+
+@pytest.mark.parametrize("text, gold", [
+    # what a user's wordings need that the task files' did not (issue 21); sentences of our own, not from wordings/
+    ("Hand me the fork.", [["Pick", "Fork"]]),
+    ("Put the pot on the stove, then pass me the spoon.", [["Pick", "Pot"], ["Put", "Pot", "StoveBurner"],
+                                                         ["Pick", "Spoon"]]),
+    ("The mug needs to go where I wash the dishes.", [["Pick", "Mug"], ["Put", "Mug", "Sink"]]),
+    ("Put the apple where we keep the milk cold.", [["Pick", "Apple"], ["Put", "Apple", "Fridge"]]),
+    ("Hide the remote in the box and close the lid.", [["Open", "Box"], ["Pick", "RemoteControl"],
+                                                      ["Put", "RemoteControl", "Box"], ["Close", "Box"]]),
+    ("Open the fridge, put the egg inside and shut the door.", [["Open", "Fridge"], ["Pick", "Egg"],
+                                                               ["Put", "Egg", "Fridge"], ["Close", "Fridge"]]),
+    ("Put the box on the little table by my bed.", [["Pick", "Box"], ["Put", "Box", "SideTable"]]),
+    ("Leave the remote on the low table in front of the couch.", [["Pick", "RemoteControl"],
+                                                                 ["Put", "RemoteControl", "CoffeeTable"]]),
+    ("Put the mug on the table.", [["Pick", "Mug"], ["Put", "Mug", "DiningTable"]]),  # a plain table stays one
+    ("Bring me the thing I change channels with.", [["Pick", "RemoteControl"]]),
+])
+def test_rule_planner_reads_what_users_say(rule, text, gold):
+    assert plan_instruction(rule, text).gold() == gold
 
 
 def test_heldout_wordings_cover_every_task_and_level_once_per_author(tasks):

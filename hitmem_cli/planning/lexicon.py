@@ -119,7 +119,7 @@ USES: dict[str, tuple[str, ...]] = {
     "StoveBurner": ("the hob where pots and pans heat up to cook",),
     "Shelf": ("a bookcase with shelves to display and store things",),
     "CoffeeTable": ("the low table in front of the sofa",),
-    "SideTable": ("a small table beside the bed or at the end of the sofa, a nightstand",),
+    "SideTable": ("a small end table at the end of the sofa or a nightstand beside the bed",),
     "TVStand": ("the low cabinet the television stands on",),
     "Sofa": ("the couch to sit on and watch TV",),
     "ArmChair": ("a comfortable padded chair with arms for one person",),
@@ -245,6 +245,12 @@ def words_of(text: str) -> tuple[str, ...]:
     return tuple(re.findall(r"[a-z0-9]+", text.lower()))
 
 
+# a word that names several kinds of thing, read as its default unless the words around it say which: "the little
+# table by my bed" is a side table, "the low table in front of the couch" a coffee table (EmbeddingMatcher.refine)
+BROAD: dict[str, tuple[str, ...]] = {"table": ("DiningTable", "SideTable", "CoffeeTable", "Desk")}
+REFINE_MARGIN = 0.05
+
+
 @dataclass(frozen=True)
 class Ent:
     """A noun phrase resolved to a category (``how``: lexicon, compound or embedding; ``score``: the cosine)."""
@@ -353,6 +359,24 @@ class EmbeddingMatcher:
         if len(owner):
             np.maximum.at(s, owner, uses @ q_bare)
         return s
+
+    def refine(self, ent: Ent, phrase: str) -> Ent:
+        """``ent`` read from a broad word (``BROAD``) inside a longer ``phrase``: the kind whose use
+        (``USES``) is closest to the whole phrase when it beats the default's by REFINE_MARGIN, else ``ent``."""
+        kinds = BROAD.get(ent.text.lower().rstrip("s"))
+        said = [w for w in words_of(phrase) if w not in _DETS and w.rstrip("s") not in BROAD]
+        if not kinds or ent.cat not in kinds or not said:  # "the table" alone: the default
+            return ent
+        texts = [f"{CATEGORIES[c].text}, {USES[c][0]}" for c in kinds]
+        with self._lock:
+            if kinds not in self._tables:
+                self._tables[kinds] = (self.encoder.encode(texts),)
+            table = self._tables[kinds][0]
+        s = table @ self.encoder.encode([phrase.strip()])[0]
+        k = int(np.argmax(s))
+        if kinds[k] != ent.cat and s[k] >= s[kinds.index(ent.cat)] + REFINE_MARGIN:
+            return Ent(kinds[k], phrase, "refined", float(s[k]))
+        return ent
 
     def match(self, phrase: str, cands: tuple[str, ...]) -> Ent | None:
         """The best candidate for ``phrase`` when it passes the acceptance rule, else None."""

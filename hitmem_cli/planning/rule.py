@@ -22,10 +22,11 @@ What the grammar covers
 4. Each clause is read in the first of these forms that fits:
 
    - imperative, verb first: pick (up) / grab / fetch / lift / collect / retrieve X [from S] -> Pick;
-     take / get / bring / carry X -> Pick, or Put with "to / over to / into / onto / inside" R ("take X from S
-     to R", "bring X to R", "carry X over to R", "get X out of C"); hold (on to) X / keep holding X / keep X
+     take / get / bring / carry / hand / pass / give X -> Pick ("hand me X"), or Put with "to / over to / into /
+     onto / inside" R ("take X from S to R", "bring X to R", "carry X over to R", "get X out of C"); hold (on
+     to) X / keep holding X / keep X
      in hand -> Pick; put / place / set / move / drop / store / stash / return / hang / toss / throw / lay /
-     pop / transfer X (away / back / down / over) on / in / into / onto / to / over to / inside R -> Put (a
+     pop / transfer / hide X (away / back / down / over) on / in / into / onto / to / over to / inside R -> Put (a
      Pick first when the hand does not hold X); "put X inside" / "put X in there" -> R is the last receptacle
      mentioned; keep X in R / leave X on R / leave X there -> Put; leave / keep C open -> C must be open
      (an ``Open`` unless the plan already opened it); open C -> Open; close / shut C -> Close; leave / keep C
@@ -44,17 +45,22 @@ What the grammar covers
      pot to the dining table" -> the same kind of Put; "the cup" after a Pick -> Pick.
 
 5. Inside a clause, the words after the verb (or a statement's subject and predicate) are cut into an object
-   phrase and prepositional phrases: target (on, onto, on top of, in, into, inside, to, over to, at), source
+   phrase and prepositional phrases: target (on, onto, on top of, in, into, inside, to, over to, at, and "where
+   ...", a place named by what is done there: "where I wash the dishes", read by the embedding), source
    (from, out of, off), landmark (next to, close to, near, beside, by, in front of, behind). A landmark
    attaches to the receptacle when it follows one (``near`` of a Put), otherwise to the object. A prepositional
    phrase that does not resolve to something that can hold objects is part of the object's description
    ("the thing I wear on my wrist", "something to make calls with"), not a receptacle. With pick verbs an
    "on / in" phrase is where the object is (source), not a target.
 6. Pronouns: "it / them / this / that" in an object slot -> the last pickupable thing mentioned; with open /
-   close / shut / "leave ... open" -> the last openable thing; "in it", "inside", "there", "in there" -> the last
+   close / shut / "leave ... open" -> the last openable thing, and so is "the lid" / "the door" of such a verb;
+   "in it", "inside", "there", "in there" -> the last
    receptacle mentioned other than the object; "itself" after a noun is emphasis. The head of a phrase is its
    first resolved noun unless another follows at once ("glass vase" -> vase).
-7. The parser keeps the hand state: "put X on R" emits Pick X first unless X is already in the hand, and a
+7. A receptacle named by a broad word ("table") with modifiers or a landmark after it is read with them ("the
+   little table by my bed" -> SideTable, "the low table in front of the couch" -> CoffeeTable;
+   ``lexicon.EmbeddingMatcher.refine``); "the table" alone stays the dining table.
+8. The parser keeps the hand state: "put X on R" emits Pick X first unless X is already in the hand, and a
    repeated "hold on to it" is not emitted twice. Where an object was said to be ("X from the shelf"), the Pick
    gets that ``source``.
 
@@ -85,10 +91,10 @@ _PICKING = (PICK, HOLD, REMOVE)
 
 _VERB_BASES = {
     PICK: "pick grab fetch lift collect retrieve",
-    TAKE: "take get bring carry",
+    TAKE: "take get bring carry hand pass give",
     HOLD: "hold",
     PLACE: "put place set move drop store stash return hang toss throw lay pop transfer relocate position tuck "
-           "stick",
+           "stick hide",
     KEEP: "keep",
     LEAVE: "leave",
     OPEN: "open",
@@ -161,7 +167,7 @@ _PREDICATES = _seqs("|".join(f"{m} {b}" for m in _MODALS for b in _PRED_BASES)
                     + "|goes|belongs|lives|stays|sits|rests|ends up|remains|is|are|is kept|are kept|goes back")
 _PREPS: list[tuple[tuple[str, ...], str]] = sorted(
     [(tuple(p.split()), kind) for kind, ps in (
-        ("target", "on top of|over to|onto|into|inside of|inside|in|on|to|at|upon|within"),
+        ("target", "on top of|over to|onto|into|inside of|inside|in|on|to|at|upon|within|where"),
         ("source", "out of|off of|from|off"),
         ("near", "next to|close to|in front of|beside|besides|near|nearby|by|alongside|behind"),
     ) for p in ps.split("|")], key=lambda x: len(x[0]), reverse=True)
@@ -170,6 +176,7 @@ _STATES = {"open": "open", "opened": "open", "closed": "closed", "shut": "closed
 _PARTICLES = {"up", "down", "away", "back", "over", "out", "around"}
 _PRONOUNS = {"it", "them", "this", "that", "one"}
 _PLACE_PRONOUNS = {"there", "here"}
+_PARTS = {"lid", "door", "doors", "flap", "cover"}  # "close the lid": a part of the last thing that opens
 _SPLIT_WORDS = _seqs("and|then|so|but|after that|finally|lastly|next|afterwards")
 _PUNCT = set(",.;:!?")
 _SUBORDINATE = {"when", "where", "because", "so", "if", "while", "since", "until", "whenever", "as"}
@@ -494,7 +501,7 @@ class RulePlanner:
         ent = _head(items, _is_openable)
         if ent is None:
             segs = _segments(items)
-            pron = next((x for x in segs[0].items if isinstance(x, str) and x in _PRONOUNS), None)
+            pron = next((x for x in segs[0].items if isinstance(x, str) and x in _PRONOUNS | _PARTS), None)
             text = _text(segs[0].items)
             obj = pron if pron is not None else self._embed(text, "openable")
             return Reading(act, obj=obj, obj_text=text)
@@ -558,8 +565,12 @@ class RulePlanner:
             pron = next((x for x in seg.items if isinstance(x, str) and x in _PRONOUNS | _PLACE_PRONOUNS), None)
             if kind in ("target", "source"):
                 res = None
-                if head is not None and _holds(head.cat):
-                    res = head
+                if seg.prep == ("where",):  # "where I wash the dishes": the place by what is done there
+                    res = self._embed(_text([*seg.prep, *seg.items]), "receptacle") if kind == "target" else None
+                    if res is not None:
+                        embedded[kind] = k
+                elif head is not None and _holds(head.cat):
+                    res = self._refine(head, seg, segs[k + 1] if k + 1 < len(segs) else None)
                 elif head is None and pron is not None:
                     res = "it-place"
                 elif head is None and not seg.items and seg.prep == ("inside",) and k == len(segs) - 1:
@@ -603,6 +614,14 @@ class RulePlanner:
             return None, None
         return Reading("put", obj=obj, obj_text=text, target=target, source=source, obj_near=obj_near,
                        target_near=target_near, others=others), None
+
+    def _refine(self, head: Ent, seg: _Seg, after: _Seg | None) -> Ent:
+        """A receptacle named by a generic word ("table"), read with its modifiers and a landmark after it ("the
+        little table by my bed" -> SideTable; ``lexicon.EmbeddingMatcher.refine``)."""
+        if not self.use_embeddings:
+            return head
+        words = [*seg.items, *((*after.prep, *after.items) if after is not None and after.kind == "near" else ())]
+        return self.matcher.refine(head, _text(words))
 
     def _embed(self, text: str, slot: str) -> Ent | None:
         if not self.use_embeddings or not text.strip():

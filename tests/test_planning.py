@@ -542,6 +542,15 @@ def test_llm_cache_option_on_the_cli(fake_llm, tmp_path, no_llm_env, monkeypatch
 HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.819, "vague": 0.361}
 
 
+def test_every_category_a_plan_can_name_says_what_it_is_for():
+    from hitmem_cli.planning.lexicon import BROAD, USES
+    from hitmem_cli.vocabulary import CATEGORIES
+
+    named = {c for c, i in CATEGORIES.items() if i.pickupable or i.receptacle}
+    assert set(USES) == named and all(USES[c] and all(u.strip() for u in USES[c]) for c in USES)
+    assert all(set(kinds) <= named for kinds in BROAD.values())
+
+
 @pytest.mark.parametrize("text, gold", [
     # what a user's wordings need that the task files' did not (issue 21); sentences of our own, not from wordings/
     ("Hand me the fork.", [["Pick", "Fork"]]),

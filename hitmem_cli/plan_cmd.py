@@ -84,7 +84,7 @@ def _heldout(tasks, planner, levels, folder) -> dict:
     folder = WORDINGS_DIR if folder is None else folder
     if not folder.is_dir():
         return {}
-    words = load_wordings(folder, [t.id for t in _load_tasks("dyna")])
+    words = load_wordings(folder, [path.stem for path in resolve_tasks("dyna")])
     if not {w.task for w in words} & {t.id for t in tasks}:
         return {}
     shown = folder.relative_to(ROOT) if folder.is_relative_to(ROOT) else folder

@@ -267,8 +267,8 @@ def rooms_table(rows: list[dict]) -> Table | None:
     def text(mine: list[dict]) -> str:
         if not mine:
             return "-"
-        sr, lo, hi = task_interval(mine)
-        return f"{sr:.1f} [{lo:.0f}, {hi:.0f}]"
+        value, lo, hi = task_interval(mine)
+        return f"{value:.1f} [{lo:.0f}, {hi:.0f}]"
 
     table = [[m, *(text([r for r in rows if r["method"] == m and r["rooms"] == n]) for n in counts),
               text([r for r in rows if r["method"] == m])] for m in methods]

@@ -20,7 +20,7 @@ import hashlib
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..planning import LEVELS, accuracy, plan_instruction
+from ..planning import LEVELS, score_instruction
 from ..planning.types import PlannerError
 from ..yamlio import read_yaml
 
@@ -83,11 +83,7 @@ def heldout_accuracy(planner, tasks, wordings: list[Wording], half: str, levels=
         exact, acc, misses = 0, 0.0, []
         for w in mine:
             task = by_id[w.task]
-            try:
-                pred = plan_instruction(planner, w.text, task=task).subgoals
-            except PlannerError:
-                pred = []
-            score = accuracy(pred, task.subgoals)
+            pred, _, score = score_instruction(planner, w.text, task)
             exact += score["exact"]
             acc += score["subgoal_acc"]
             if not score["exact"]:

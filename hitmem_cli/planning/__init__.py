@@ -79,6 +79,17 @@ def accuracy(pred: list[SubGoal], gold: list[list[str]]) -> dict:
     return {"exact": p == g, "subgoal_acc": lcs_length(p, g) / denom if denom else 1.0}
 
 
+def score_instruction(planner, text: str, task, repair: bool = True) -> tuple[list[SubGoal], str, dict]:
+    """Plan ``text`` for ``task`` and score it against the task's gold sub-goals: (predicted sub-goals, the
+    planner's or checker's error, :func:`accuracy`); a planner error counts as an empty plan."""
+    try:
+        plan = plan_instruction(planner, text, task=task, repair=repair)
+        pred, err = plan.subgoals, plan.error
+    except PlannerError as e:
+        pred, err = [], str(e)
+    return pred, err, accuracy(pred, task.subgoals)
+
+
 def parser_accuracy(tasks, planner, levels=LEVELS, repair: bool = True) -> dict:
     """Score a planner on the instructions of ``tasks`` (``TaskSpec``-like: ``id``, ``instructions``, ``subgoals``).
 
@@ -92,14 +103,9 @@ def parser_accuracy(tasks, planner, levels=LEVELS, repair: bool = True) -> dict:
         exact, acc, misses, errors = 0, 0.0, [], []
         for task in tasks:
             text = getattr(task.instructions, level)
-            try:
-                plan = plan_instruction(planner, text, task=task, repair=repair)
-                pred, err = plan.subgoals, plan.error
-            except PlannerError as e:
-                pred, err = [], str(e)
+            pred, err, score = score_instruction(planner, text, task, repair)
             if err:
                 errors.append((task.id, err))
-            score = accuracy(pred, task.subgoals)
             exact += score["exact"]
             acc += score["subgoal_acc"]
             if not score["exact"]:
@@ -111,4 +117,4 @@ def parser_accuracy(tasks, planner, levels=LEVELS, repair: bool = True) -> dict:
 
 
 __all__ = ["ARITY", "LEVELS", "PLANNERS", "VERBS", "Plan", "PlannerError", "SubGoal", "accuracy", "check_plan",
-           "lcs_length", "make_planner", "parser_accuracy", "plan_instruction", "validate"]
+           "lcs_length", "make_planner", "parser_accuracy", "plan_instruction", "score_instruction", "validate"]

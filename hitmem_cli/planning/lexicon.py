@@ -367,12 +367,9 @@ class EmbeddingMatcher:
         said = [w for w in words_of(phrase) if w not in _DETS and w.rstrip("s") not in BROAD]
         if not kinds or ent.cat not in kinds or not said:  # "the table" alone: the default
             return ent
-        texts = [f"{CATEGORIES[c].text}, {USES[c][0]}" for c in kinds]
-        with self._lock:
-            if kinds not in self._tables:
-                self._tables[kinds] = (self.encoder.encode(texts),)
-            table = self._tables[kinds][0]
-        s = table @ self.encoder.encode([phrase.strip()])[0]
+        _, uses, owner = self._table(kinds)
+        s = np.full(len(kinds), -1.0)
+        np.maximum.at(s, owner, uses @ self.encoder.encode([phrase.strip()])[0])
         k = int(np.argmax(s))
         if kinds[k] != ent.cat and s[k] >= s[kinds.index(ent.cat)] + REFINE_MARGIN:
             return Ent(kinds[k], phrase, "refined", float(s[k]))

@@ -289,12 +289,13 @@ class ReplyCache:
             text = self.path.read_text(encoding="utf-8")
         except (OSError, UnicodeDecodeError) as e:
             raise PlannerError(f"LLM cache {self.path}: cannot read it: {_one_line(e)}") from None
-        for n, line in enumerate(text.splitlines(), 1):
+        lines = text.splitlines()
+        for n, line in enumerate(lines, 1):
             try:
                 rec = json.loads(line)
                 key, content, model = rec["key"], rec["content"], rec["model"]
             except (ValueError, KeyError, TypeError):
-                if n == len(text.splitlines()) and not text.endswith("\n"):
+                if n == len(lines) and not text.endswith("\n"):
                     continue  # a torn last line: an answer that was being written when a run was killed
                 raise PlannerError(f"LLM cache {self.path}: line {n} is not a recorded answer") from None
             self._answers[key] = content

@@ -216,9 +216,10 @@ def tasks_draft(scene: SceneArg,
                 out: Annotated[Path, typer.Option(help="folder: the tasks go to OUT/<scene>/")] = Path("tasks-draft"),
                 seed: Annotated[int, typer.Option(min=0, help="drafting seed (same seed, same files)")] = 0,
                 n: Annotated[int, typer.Option("--n", min=1, max=20, help="tasks to draft")] = 5,
-                version: Annotated[int, typer.Option(help="benchmark_version: 3 (Dyna v2's properties), 4 (v2's "
-                                                          "with step budgets scaled with the house: the house "
-                                                          "set) or 1 (drafted as v1 was)")] = 3):
+                version: Annotated[int, typer.Option(help="benchmark_version: 3 (Dyna v2's properties), 5 (v2's "
+                                                          "with step budgets scaled with the house and every "
+                                                          "kind across houses: the house set), 4 (its first "
+                                                          "draft) or 1 (drafted as v1 was)")] = 3):
     """Draft a Dyna task set for a scene (yours too: --scenes DIR): patterns of 3-5 sub-goals, the human's
     displacements, the expert; each task composed, replayed and checked. Then run `hitmem tasks probe` on them."""
     from .bench.draft import draft_scene
@@ -440,15 +441,20 @@ def report_cmd(dirs: Annotated[list[Path], typer.Argument(help="run or suite fol
 def plan(instruction: Annotated[str, typer.Argument(help="the instruction, quoted")],
          planner: Annotated[str, typer.Option(help="rule, llm or oracle")] = "rule",
          task: Annotated[str | None, typer.Option(help="task id (the oracle needs one)")] = None,
-         as_json: Annotated[bool, typer.Option("--json", help="print JSON")] = False, llm_cache: LLMCache = None):
+         as_json: Annotated[bool, typer.Option("--json", help="print JSON")] = False, llm_cache: LLMCache = None,
+         explain: Annotated[bool, typer.Option("--explain", help="print how each clause and phrase was read, "
+                                                                  "with the embedding's scores (rule planner)")]
+         = False):
     """Turn an instruction into sub-goals (after the plan checker's repairs)."""
-    from .plan_cmd import plan_text
+    from .plan_cmd import explain_lines, plan_text
 
     _llm_cache(llm_cache)
-    r = plan_text(instruction, planner, task=task)
+    r = plan_text(instruction, planner, task=task, explain=explain)
     if as_json:
         typer.echo(json.dumps(r))
         return
+    for line in explain_lines(r) if explain else ():
+        typer.echo(line)
     for d, h in zip(r["described"], r["hints"], strict=True):
         typer.echo(d + (f"   ({', '.join(f'{k}: {v}' for k, v in h.items())})" if h else ""))
     for rep in r["repairs"]:

@@ -22,9 +22,12 @@ def _load_tasks(selector: str) -> list:
     return [load_task_file(p) for p in paths]
 
 
-def plan_text(instruction: str, planner="rule", *, task=None, repair: bool = True, **options) -> dict:
+def plan_text(instruction: str, planner="rule", *, task=None, repair: bool = True, explain: bool = False,
+              **options) -> dict:
     """Plan one instruction: ``{"instruction", "planner", "subgoals" (gold format), "described", "hints",
-    "repairs", "error"}``.
+    "repairs", "error"}``, and with ``explain`` (the rule planner only) ``"explain": {"clauses": [{"text",
+    "read"}], "phrases": [{"phrase", "category", "how", "score"}], "unresolved": [{"phrase", "slot", "best",
+    "score"}]}`` (``RulePlanner.explain``).
 
     ``planner``: a registered name (``rule``, ``llm``, ``oracle``) or a planner object; ``options`` go to its
     constructor (``base_url=``, ``model=``, ``fallback="rule"`` for ``llm``). ``task``: a ``TaskSpec`` or a task
@@ -36,8 +39,12 @@ def plan_text(instruction: str, planner="rule", *, task=None, repair: bool = Tru
         if len(found) != 1:
             raise PlannerError(f"--task: '{task}' selects {len(found)} tasks, expected one")
         task = found[0]
-    plan = plan_instruction(_planner(planner, options), instruction, task=task, repair=repair)
-    return {
+    p = _planner(planner, options)
+    if explain and not hasattr(p, "explain"):
+        raise PlannerError(f"--explain: the {getattr(p, 'name', planner)} planner does not explain its reading "
+                           "(the rule planner does)")
+    plan = plan_instruction(p, instruction, task=task, repair=repair)
+    out = {
         "instruction": instruction,
         "planner": plan.planner,
         "subgoals": [sg.gold() for sg in plan.subgoals],
@@ -46,6 +53,23 @@ def plan_text(instruction: str, planner="rule", *, task=None, repair: bool = Tru
         "repairs": list(plan.repairs),
         "error": plan.error,
     }
+    if explain:
+        ex = p.explain(instruction)
+        out["explain"] = {"clauses": ex["clauses"], "unresolved": ex["unresolved"],
+                          "phrases": [{"phrase": e.text, "category": e.cat, "how": e.how, "score": round(e.score, 3)}
+                                      for e in ex["phrases"]]}
+    return out
+
+
+def explain_lines(r: dict) -> list[str]:
+    """``hitmem plan --explain``'s lines: each clause and its reading, each phrase's resolution with its score,
+    each phrase the embedding turned down."""
+    ex = r["explain"]
+    lines = [f"clause '{c['text']}': {c['read'] or 'nothing'}" for c in ex["clauses"]]
+    lines += [f"  \"{f['phrase']}\" -> {f['category']} ({f['how']} {f['score']:.2f})" for f in ex["phrases"]]
+    lines += [f"  \"{u['phrase']}\" -> nothing as {u['slot']} (best {u['best']} {u['score']:.2f})"
+              for u in ex["unresolved"]]
+    return lines
 
 
 def parse_accuracy_report(selector: str = "dyna", planner="rule", *, levels=LEVELS, repair: bool = True,

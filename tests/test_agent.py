@@ -191,6 +191,20 @@ def test_an_empty_plan_is_a_plan_error_not_a_goal_not_reached(smoke, kitchen_env
     assert (row["failure"], row["method_info"]["planner_error"]) == ("plan error", "empty plan")
 
 
+def test_the_rule_planners_plan_error_names_the_phrase_it_could_not_resolve(smoke, kitchen_env):
+    from hitmem_cli.agent import Controller
+    from hitmem_cli.methods.hitmem import HitMem
+    from hitmem_cli.perception import get_encoder
+    from hitmem_cli.planning.rule import RulePlanner
+
+    task = smoke["smoke_kitchen"]
+    task = task.model_copy(update={"instructions": task.instructions.model_copy(
+        update={"clear": "Bring me the flurbish."})})
+    row = Controller(kitchen_env, task, HitMem(get_encoder()), RulePlanner(get_encoder())).run().to_json()
+    assert row["failure"] == "plan error" and not row["success"]
+    assert "could not resolve 'me the flurbish' as object" in row["method_info"]["planner_error"]
+
+
 def _stat(pid) -> list[str]:
     """Fields of /proc/PID/stat after the command name ([0] state, [1] parent pid); [] when it is gone."""
     try:

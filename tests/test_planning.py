@@ -205,6 +205,45 @@ def test_rule_planner_rejects_an_empty_instruction(rule):
         rule.plan("   ")
 
 
+def test_a_plan_the_rule_planner_cannot_make_says_which_phrase_failed(rule):
+    """No sub-goal is never a silent empty plan: the error names the phrase the embedding turned down, with its
+    best candidate, or the clauses that ask for nothing."""
+    plan = rule.plan("Fetch me the flurbish.")
+    assert plan.subgoals == [] and plan.error.startswith("rule planner: no sub-goal: could not resolve ")
+    assert "'me the flurbish' as object (best " in plan.error
+    plan = rule.plan("The weather is nice.")
+    assert plan.subgoals == [] and plan.error == "rule planner: no sub-goal: no action asked in 'the weather is nice'"
+    assert rule.plan("Put the mug in the sink.").error == ""
+
+
+def test_rule_planner_explains_each_phrase_with_its_score(rule):
+    ex = rule.explain("Grab something to spread butter with and leave it where I wash my hands.")
+    got = {e.text: (e.cat, e.how) for e in ex["phrases"]}
+    assert got == {"something to spread butter with": ("ButterKnife", "embedding"),
+                   "where i wash my hands": ("Sink", "embedding")}
+    assert all(0.5 < e.score < 1.0 for e in ex["phrases"])
+    assert [c["read"] for c in ex["clauses"]] == ["pick ButterKnife", "put it -> Sink"]
+
+
+def test_plan_explain_on_the_cli(capsys):
+    from hitmem_cli.cli import main
+
+    with pytest.raises(SystemExit) as e:
+        main(["plan", "--explain", "Put something to spread butter with on the plate."])
+    assert e.value.code == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[0] == "clause 'put something to spread butter with on the plate': put ButterKnife -> Plate"
+    assert any(line.startswith('  "something to spread butter with" -> ButterKnife (embedding 0.') for line in out)
+    assert '  "plate" -> Plate (lexicon 1.00)' in out and out[-1] == "<Put, ButterKnife, Plate>"
+    for argv in (["plan", "--explain", "--planner", "oracle", "--task", "smoke_kitchen", "x"],
+                 ["plan", "--explain", "Fetch me the flurbish."]):
+        with pytest.raises(SystemExit) as e:
+            main(argv)
+        assert e.value.code == 2
+    err = capsys.readouterr().err
+    assert "--explain: the oracle planner does not explain" in err and "could not resolve 'me the flurbish'" in err
+
+
 # ---- the checker -----------------------------------------------------------------------------------------------
 
 def test_every_gold_plan_passes_the_checker_unchanged(tasks):

@@ -76,11 +76,14 @@ instructions (not the generator's phrase tables), so its accuracy there is an op
 from __future__ import annotations
 
 import re
+import threading
 from dataclasses import dataclass, field
+
+import numpy as np
 
 from hitmem_cli.vocabulary import CATEGORIES, can_place
 
-from .lexicon import EmbeddingMatcher, Ent, candidates, match_at
+from .lexicon import EmbeddingMatcher, Ent, candidates, content_words, match_at
 from .types import Plan, PlannerError, SubGoal
 
 # ---- verbs -------------------------------------------------------------------------------------------------------
@@ -351,19 +354,40 @@ class RulePlanner:
     def __init__(self, encoder=None, *, use_embeddings: bool = True):
         self.use_embeddings = use_embeddings
         self.matcher = EmbeddingMatcher(encoder)
+        self._local = threading.local()  # the trace of the instruction being read (one per thread)
 
     # -- public ------------------------------------------------------------------------------------------------
 
     def plan(self, instruction: str, *, task=None) -> Plan:
-        """Parse ``instruction`` into sub-goals (unchecked; ``checker.check_plan`` places Opens and validates)."""
+        """Parse ``instruction`` into sub-goals (unchecked; ``checker.check_plan`` places Opens and validates).
+        No sub-goal at all is a plan with ``error`` set to why: the phrases that resolved to nothing."""
+        ex = self.explain(instruction)
+        plan = Plan(self._emit(ex["readings"]), planner=self.name,
+                    raw=" | ".join(self._describe(r) for r in ex["readings"]))
+        if not plan.subgoals:
+            plan.error = "rule planner: no sub-goal: " + unresolved_reason(ex)
+        return plan
+
+    def explain(self, instruction: str) -> dict:
+        """How ``instruction`` is read: ``{"readings": [Reading], "clauses": [{"text", "read"}] (each clause and
+        what it was read as, "" for nothing), "phrases": [Ent] (every noun phrase resolved, by the lexicon or the
+        embedding, with its cosine), "unresolved": [{"phrase", "slot", "best", "score"}] (each phrase the
+        embedding fallback turned down, with its best candidate)}``."""
         if not isinstance(instruction, str) or not instruction.strip():
             raise PlannerError("rule planner: empty instruction")
-        readings = self.readings(instruction)
-        return Plan(self._emit(readings), planner=self.name,
-                    raw=" | ".join(self._describe(r) for r in readings))
+        self._local.unresolved = unresolved = []
+        clauses: list[dict] = []
+        readings = self.readings(instruction, clauses)
+        phrases: list[Ent] = []
+        for r in readings:
+            for e in (r.obj, r.target, r.source, r.obj_near, r.target_near, *r.others):
+                if isinstance(e, Ent) and e not in phrases:
+                    phrases.append(e)
+        return {"readings": readings, "clauses": clauses, "phrases": phrases, "unresolved": unresolved}
 
-    def readings(self, instruction: str) -> list[Reading]:
-        """The clause-level reading of an instruction (what ``plan`` turns into sub-goals)."""
+    def readings(self, instruction: str, clauses: list | None = None) -> list[Reading]:
+        """The clause-level reading of an instruction (what ``plan`` turns into sub-goals); ``clauses``, when
+        given, gets each clause's text and what it was read as."""
         items = tag(normalize(instruction))
         items = _remove(items, _ROOM_PHRASES)
         items = _remove(items, _FILLERS)
@@ -374,6 +398,8 @@ class RulePlanner:
             clause = [x for k, x in enumerate(clause)  # "the box itself": emphasis
                       if not (x == "itself" and k and isinstance(clause[k - 1], Ent))]
             got = self._clause(clause, prev)
+            if clauses is not None and clause:
+                clauses.append({"text": _text(clause), "read": " ; ".join(self._describe(r) for r in got)})
             for r in got:
                 out.append(r)
                 if r.act != "mention":
@@ -626,7 +652,14 @@ class RulePlanner:
     def _embed(self, text: str, slot: str) -> Ent | None:
         if not self.use_embeddings or not text.strip():
             return None
-        return self.matcher.match(text, candidates(slot))
+        cands = candidates(slot)
+        ent = self.matcher.match(text, cands)
+        trace = getattr(self._local, "unresolved", None)
+        if ent is None and trace is not None and content_words(text):
+            scores = self.matcher.scores(text, cands)
+            k = int(np.argmax(scores))
+            trace.append({"phrase": text.strip(), "slot": slot, "best": cands[k], "score": round(float(scores[k]), 3)})
+        return ent
 
     # -- emission ----------------------------------------------------------------------------------------------
 
@@ -692,6 +725,8 @@ class RulePlanner:
 
     @staticmethod
     def _describe(f: Reading) -> str:
+        if f.act == "mention":
+            return "mention " + ", ".join(e.cat for e in f.others)
         def show(x):
             return x.cat if isinstance(x, Ent) else (x or "")
 
@@ -701,3 +736,15 @@ class RulePlanner:
         if f.source is not None:
             parts.append("from " + show(f.source))
         return " ".join(p for p in parts if p)
+
+
+def unresolved_reason(ex: dict) -> str:
+    """Why an explained instruction (``RulePlanner.explain``) gave no sub-goal, in one line: the phrases the
+    embedding turned down (with their best candidate), else the clauses read as nothing or as mentions only."""
+    if ex["unresolved"]:
+        return "; ".join(f"could not resolve '{u['phrase']}' as {u['slot']} (best {u['best']} {u['score']:.2f})"
+                         for u in ex["unresolved"])
+    idle = [c["text"] for c in ex["clauses"] if not c["read"] or c["read"].startswith("mention")]
+    if idle:
+        return "no action asked in " + "; ".join(f"'{t}'" for t in idle)
+    return "nothing to do"

@@ -36,6 +36,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 import time
 import zlib
@@ -52,7 +53,7 @@ from ..vocabulary import CATEGORIES, can_place
 from .episode import Episode
 from .expert import LOOKS, ExpertError, compose_expert, replay_expert
 from .protocol import scale_factor
-from .spec import DYNA_HOUSES, DYNA_V2, TASK_ROOT, TaskError, check_against_scene, load_task_file, parse_task
+from .spec import DYNA_HOUSES, DYNA_V2, HOUSES_V5, TASK_ROOT, TaskError, check_against_scene, load_task_file, parse_task
 
 SEED = 20240917
 TASKS = TASK_ROOT
@@ -1236,21 +1237,44 @@ def v2_accept(env: DynaEnv, task, res, *, out_of_sight: bool) -> str:
     return f"not perceivable: {low[0]} {views[low[0]]} px" if low else ""
 
 
+# version 5's kinds for a house's tasks 2 and 4 (1 and 3 carry something to another room), rotated over the houses so
+# that every kind of the schema is drafted: v4 drafted near_original and moved_receptacle in every house, never
+# other_carrier or closed_receptacle, and a look at the old place found the near_original object beside it in 10 of
+# the 15 houses (the stale oracle's 20% SR)
+V5_HOUSE_PAIRS = ((OC, CR), (NO, MR), (CR, OC), (MR, NO))
+SET_ROOMS = (2, 3, 4, 6, 8)  # the house set's room counts (scenes/houses/house_<N>r_<S>.yaml, S = 0, 1, 2)
+
+
+def house_kinds(name: str, n: int, version: int) -> list[str]:
+    """The planned displacement kind of each of a house's ``n`` tasks: other_room for the odd tasks (t1, t3, ...);
+    for the even ones version 4 takes v2's kinds in order (near_original, moved_receptacle), version 5 a pair of
+    :data:`V5_HOUSE_PAIRS` chosen by the house's place in the set (house_<N>r_<S>: 3 x the room count's index + S,
+    so the 15 houses use the pairs 4, 4, 4 and 3 times) or, for a house of another name, by its name's CRC-32."""
+    if version < HOUSES_V5:
+        return [OR if k % 2 == 0 else V2_KINDS[k % len(V2_KINDS)] for k in range(n)]
+    m = re.fullmatch(r"house_(\d+)r_(\d+)", name)
+    j = (3 * SET_ROOMS.index(int(m[1])) + int(m[2])) if m and int(m[1]) in SET_ROOMS else zlib.crc32(name.encode())
+    pair = V5_HOUSE_PAIRS[j % len(V5_HOUSE_PAIRS)]
+    return [OR if k % 2 == 0 else pair[(k // 2) % 2] for k in range(n)]
+
+
 def draft_scene(scene: str, out: Path, *, seed: int = 0, n: int = 5, version: int = DYNA_V2,
                 progress=print) -> list[Path]:
     """``hitmem tasks draft``: ``n`` tasks for ``scene`` (a name on the scene path, or a scene file) written to
     OUT/<scene>/ (``_common.yaml`` and ``<scene>_v3_t1..tn.yaml``; version 1: ``<scene>_t1..``), drawn from
     ``seed`` (same seed, same files). ``version``: the benchmark_version written, DYNA_V2 (3: Dyna v2's
     properties; 2 is the generalization set's), DYNA_HOUSES (4: v2's properties with the step budgets scaled
-    with the floor, ``bench.protocol``, and the expert's path allowed to grow as much) or 1 (drafted as v1 was).
+    with the floor, ``bench.protocol``, and the expert's path allowed to grow as much), HOUSES_V5 (5: version 4
+    with :func:`house_kinds` rotating every kind into a house's tasks and every move but a moved receptacle's out
+    of sight of the old place) or 1 (drafted as v1 was).
     Dyna v2 asks for 3-5 sub-goals, longer tasks, near_original to other furniture within 1.5 m, every picked
     target perceivable, and every other task's move out of sight of the old place; version 1 drafts as benchmark
     v1 did. Each task is composed, replayed and checked as ``hitmem validate`` checks it. Returns the files."""
     from ..errors import HitmemError
 
-    if version not in (1, DYNA_V2, DYNA_HOUSES):
-        raise HitmemError(f"--version: {version} is not a Dyna version (1, {DYNA_V2} for Dyna v2 or {DYNA_HOUSES} "
-                          "for the house set; 2 is the generalization set's)")
+    if version not in (1, DYNA_V2, DYNA_HOUSES, HOUSES_V5):
+        raise HitmemError(f"--version: {version} is not a Dyna version (1, {DYNA_V2} for Dyna v2, {HOUSES_V5} for "
+                          f"the house set or {DYNA_HOUSES} for its first draft; 2 is the generalization set's)")
     env = DynaEnv(scene, render_rgb=False)
     info = SceneInfo(env, house_wide=version >= DYNA_HOUSES)
     name = env.scene.name
@@ -1267,13 +1291,14 @@ def draft_scene(scene: str, out: Path, *, seed: int = 0, n: int = 5, version: in
         f"# Shared fields of the {name} tasks (pulled in by each task with include:), drafted by\n"
         f"# hitmem tasks draft {name} --seed {seed} --n {n} --version {version}\n"
         f"benchmark_version: {version}\nscene: {name}\ncategory: {env.scene.spec.category}\n")
-    kinds = [OR if info.house and k % 2 == 0 else V2_KINDS[k % len(V2_KINDS)] for k in range(n)]
+    kinds = house_kinds(name, n, version) if info.house else [V2_KINDS[k % len(V2_KINDS)] for k in range(n)]
     paths = []
     try:
         for k, kind in enumerate(kinds, start=1):
             trig = V2_TRIGGERS[(k - 1) % len(V2_TRIGGERS)]
             tid = f"{name}_t{k}" if version == 1 else f"{name}_v{version}_t{k}"  # unique beside v1's ids
-            accept = partial(v2_accept, out_of_sight=k % 2 == 1) if version >= DYNA_V2 else None
+            unseen = k % 2 == 1 or (version >= HOUSES_V5 and kind != MR)  # v5: all but a receptacle carried off
+            accept = partial(v2_accept, out_of_sight=unseen) if version >= DYNA_V2 else None
             progress(f"... drafting {tid} ({kind} @ {trig})")
             try:
                 data, draft, tries = draw_slot(env, info, drafters, tid, kind, trig, common=True, accept=accept,

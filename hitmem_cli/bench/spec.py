@@ -24,9 +24,10 @@ from ..vocabulary import CATEGORIES, can_place, suggest
 from ..yamlio import OneLineError, read_yaml, validate_model
 
 TASK_ROOT = Path(__file__).resolve().parents[2] / "tasks"
-BENCHMARK_VERSION = 4  # the newest task set this toolkit reads: 1 the Dyna tasks, 2 the generalization tasks,
+BENCHMARK_VERSION = 5  # the newest task set this toolkit reads: 1 the Dyna tasks, 2 the generalization tasks,
 DYNA_V2 = 3  # 3 the Dyna v2 properties (hitmem tasks draft writes them; the committed set: issue 19),
 DYNA_HOUSES = 4  # 4 the generated house set: v2's properties, step budgets scaled with the floor (bench.protocol)
+HOUSES_V5 = 5  # 5 the house set redrafted: v4's rules, every displacement kind across the houses, moves unseen
 LEVELS = ("clear", "medium", "vague")
 SUBGOAL_ARITY = {"Pick": 1, "Put": 2, "Open": 1, "Close": 1}
 AGENT_ACTIONS = ("GoToObject", "PickupObject", "PutObject", "OpenObject", "CloseObject")
@@ -295,8 +296,10 @@ def resolve_tasks(selector: str, root: Path = TASK_ROOT) -> list[Path]:
 
 # task-set names -> folders under tasks/: "dyna" is the current Dyna set (v2, benchmark_version 3, in tasks/dyna_v2/);
 # the frozen v1 set keeps its folder tasks/dyna/ and is selected as "dyna-v1", so old runs replay; "houses" is the
-# generated house set (benchmark_version 4, tasks/houses/), v1's six house tasks are "houses-v1" (tasks/houses_v1/)
-TASK_SET_ALIASES = {"dyna": "dyna_v2", "dyna-v2": "dyna_v2", "dyna-v1": "dyna", "houses-v1": "houses_v1"}
+# generated house set (benchmark_version 5, tasks/houses_v5/); its frozen first draft (version 4) keeps tasks/houses/
+# as "houses-v4"; v1's six house tasks are "houses-v1" (tasks/houses_v1/)
+TASK_SET_ALIASES = {"dyna": "dyna_v2", "dyna-v2": "dyna_v2", "dyna-v1": "dyna", "houses": "houses_v5",
+                    "houses-v5": "houses_v5", "houses-v4": "houses", "houses-v1": "houses_v1"}
 
 
 def _resolve_one(part: str, root: Path) -> list[Path]:

@@ -1,0 +1,5 @@
+# Shared fields of the house_4r_1 tasks (pulled in by each task with include:), drafted by
+# hitmem tasks draft house_4r_1 --seed 0 --n 4 --version 5
+benchmark_version: 5
+scene: house_4r_1
+category: house

@@ -1227,11 +1227,16 @@ V2_TRIGGERS = (BEFORE, AFTER, BEFORE, AT, AFTER, BEFORE)
 def v2_accept(env: DynaEnv, task, res, *, out_of_sight: bool) -> str:
     """Why a composed candidate misses v2's properties, "" when it has them: ``out_of_sight`` asks for a move
     that a look at the old place cannot see; every picked target must be perceivable where the expert comes for
-    it (``probes.target_views`` >= V2_MIN_PX, the same measure ``hitmem tasks probe`` explains failures with)."""
-    from .probes import target_views
+    it (``probes.target_views`` >= V2_MIN_PX, the same measure ``hitmem tasks probe`` explains failures with);
+    and the human's moves must not meet the goal by themselves (the ``nothing`` probe fails: a class goal, "the
+    mug on a counter top", is met by a mug the human carries to the bathroom's counter: house_6r_2_v5_t3 as first
+    drafted)."""
+    from .probes import run_nothing, target_views
 
     if out_of_sight and all(b["seen_from_source"] for b in res.bursts):
         return "in sight of the old place"
+    if run_nothing(env, task).success:
+        return "solved by doing nothing"
     views = target_views(env, task)
     low = sorted(o for o, px in views.items() if px < V2_MIN_PX)
     return f"not perceivable: {low[0]} {views[low[0]]} px" if low else ""

@@ -1,36 +1,31 @@
 include: [_common.yaml]
 id: house_6r_2_v5_t3
-ego: {position: [6.5, 0.75], heading_deg: 90}
-human: {position: [4.5, 7.5], heading_deg: 270}
+ego: {position: [5.5, 0.25], heading_deg: 180}
+human: {position: [4.5, 8.0], heading_deg: 90}
 instructions:
-  clear: "Open the cabinet next to the microwave in the kitchen and pick up the mug. Put it on the counter top next to the microwave in the kitchen, then close the cabinet."
-  medium: "Could you get my mug out of the cabinet next to the microwave in the kitchen, put it on the counter next to the microwave in the kitchen, and shut the cabinet again?"
-  vague: "I don't want my coffee mug in the cabinet next to the microwave in the kitchen any more; it should be on the counter next to the microwave in the kitchen. And don't leave the cabinet open."
+  clear: "Take the potato and place it on the plate. After that, pick up the lettuce and hold on to it."
+  medium: "Could you put the potato on the plate and then grab the lettuce for me?"
+  vague: "The potato for dinner should be on the plate. After that I'll need a head of salad, so please keep it in hand."
 subgoals:
-  - [Open, Cabinet]
-  - [Pick, Mug]
-  - [Put, Mug, CounterTop]
-  - [Close, Cabinet]
-targets: {Mug: mug_1, Cabinet: cabinet_2, CounterTop: countertop_1}
+  - [Pick, Potato]
+  - [Put, Potato, Plate]
+  - [Pick, Lettuce]
+targets: {Potato: potato_1, Plate: plate_1, Lettuce: lettuce_1}
 external_agent:
   - trigger: {before_start: true}
     kind: other_room
-    object: mug_1
-    actions: [[GoToObject, cabinet_2], [OpenObject, cabinet_2], [GoToObject, mug_1], [PickupObject, mug_1],
-              [GoToObject, cabinet_2], [CloseObject, cabinet_2], [GoToObject, countertop_4],
-              [PutObject, countertop_4]]
+    object: lettuce_1
+    actions: [[GoToObject, lettuce_1], [PickupObject, lettuce_1], [GoToObject, dresser_3], [PutObject, dresser_3]]
     seen_in_expert_run: false
 goal:
-  - {object: mug_1, "on": CounterTop}
-  - {object: cabinet_2, open: false}
+  - {object: potato_1, "on": plate_1}
+  - {object: lettuce_1, held: true}
 expert:  # one block per sub-goal
-  # [Open, Cabinet]
-  - [[GoToObject, cabinet_2], [OpenObject, cabinet_2]]
-  # [Pick, Mug]
-  - [[GoToObject, mug_1], [PickupObject, mug_1]]
-  # [Put, Mug, CounterTop]
-  - [[GoToObject, countertop_1], [PutObject, countertop_1]]
-  # [Close, Cabinet]
-  - [[GoToObject, cabinet_2], [CloseObject, cabinet_2]]
-expert_steps: 217
-notes: "Take out of a closed receptacle, close it (Open Cabinet; Pick Mug; Put Mug CounterTop; Close Cabinet); before the ego starts the human carries mug_1 from cabinet_2 in the kitchen to countertop_4 in the bathroom."
+  # [Pick, Potato]
+  - [[GoToObject, microwave_1], [OpenObject, microwave_1], [GoToObject, potato_1], [PickupObject, potato_1]]
+  # [Put, Potato, Plate]
+  - [[GoToObject, plate_1], [PutObject, plate_1]]
+  # [Pick, Lettuce]
+  - [[GoToObject, lettuce_1], [PickupObject, lettuce_1]]
+expert_steps: 159
+notes: "Place, then hold another (Pick Potato; Put Potato Plate; Pick Lettuce); before the ego starts the human carries lettuce_1 from countertop_1 in the kitchen to dresser_3 in the bedroom."

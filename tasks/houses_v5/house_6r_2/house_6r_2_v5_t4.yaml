@@ -1,32 +1,35 @@
 include: [_common.yaml]
 id: house_6r_2_v5_t4
-ego: {position: [6.25, 1.0], heading_deg: 180}
-human: {position: [4.0, 7.25], heading_deg: 180}
+ego: {position: [6.0, 0.75], heading_deg: 270}
+human: {position: [4.0, 7.25], heading_deg: 270}
 instructions:
-  clear: "Pick up the potato and put it on the plate, then pick up the lettuce and keep holding it."
-  medium: "Please set the potato on the plate; after that, I'd like you to hold the lettuce."
-  vague: "Once the potato for dinner is on the plate, could you hold on to a head of salad for me?"
+  clear: "Pick up the apple and put it on the desk next to the house plant in the bedroom, then pick up the pan and put it on the shelf next to the house plant in the bedroom."
+  medium: "Could you put the apple on the desk next to the house plant in the bedroom and the pan on the shelf next to the house plant in the bedroom?"
+  vague: "Things are all over the place in the kitchen. The fruit I bought should be on the desk next to the house plant in the bedroom, and I'd like the frying pan on the shelf next to the house plant in the bedroom too."
 subgoals:
-  - [Pick, Potato]
-  - [Put, Potato, Plate]
-  - [Pick, Lettuce]
-targets: {Potato: potato_1, Plate: plate_1, Lettuce: lettuce_1}
+  - [Pick, Apple]
+  - [Put, Apple, Desk]
+  - [Pick, Pan]
+  - [Put, Pan, Shelf]
+targets: {Apple: apple_1, Desk: desk_1, Pan: pan_1, Shelf: shelf_3}
 external_agent:
-  - trigger: {at_step: 29}
+  - trigger: {at_step: 14}
     kind: near_original
-    object: lettuce_1
-    actions: [[GoToObject, lettuce_1], [PickupObject, lettuce_1], [GoToObject, fridge_1], [OpenObject, fridge_1],
-              [PutObject, fridge_1], [CloseObject, fridge_1]]
+    object: pan_1
+    actions: [[GoToObject, pan_1], [PickupObject, pan_1], [GoToObject, cabinet_2], [OpenObject, cabinet_2],
+              [PutObject, cabinet_2], [CloseObject, cabinet_2]]
     seen_in_expert_run: false
 goal:
-  - {object: potato_1, "on": plate_1}
-  - {object: lettuce_1, held: true}
+  - {object: apple_1, "on": Desk}
+  - {object: pan_1, "on": Shelf}
 expert:  # one block per sub-goal
-  # [Pick, Potato]
-  - [[GoToObject, microwave_1], [OpenObject, microwave_1], [GoToObject, potato_1], [PickupObject, potato_1]]
-  # [Put, Potato, Plate]
-  - [[GoToObject, plate_1], [PutObject, plate_1]]
-  # [Pick, Lettuce]
-  - [[GoToObject, fridge_1], [OpenObject, fridge_1], [GoToObject, lettuce_1], [PickupObject, lettuce_1]]
-expert_steps: 91
-notes: "Place, then hold another (Pick Potato; Put Potato Plate; Pick Lettuce); at ego step 29 the human shifts lettuce_1 a short way, from countertop_1 to fridge_1."
+  # [Pick, Apple]
+  - [[GoToObject, apple_1], [PickupObject, apple_1]]
+  # [Put, Apple, Desk]
+  - [[GoToObject, desk_1], [PutObject, desk_1]]
+  # [Pick, Pan]
+  - [[GoToObject, cabinet_2], [OpenObject, cabinet_2], [GoToObject, pan_1], [PickupObject, pan_1]]
+  # [Put, Pan, Shelf]
+  - [[GoToObject, shelf_3], [PutObject, shelf_3]]
+expert_steps: 159
+notes: "Two placements (Pick Apple; Put Apple Desk; Pick Pan; Put Pan Shelf); at ego step 14 the human shifts pan_1 a short way, from stove_1 to cabinet_2."

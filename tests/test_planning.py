@@ -37,12 +37,12 @@ from hitmem_cli.planning.rule import RulePlanner
 PLANNING = Path(__file__).resolve().parent.parent / "hitmem_cli" / "planning"
 LEVELS = ("clear", "medium", "vague")
 
-# Measured with the rule planner after repair (exact, subgoal_acc) on all 242 task files (dyna v1 60, dyna v2 72,
-# smoke 4, houses-v1 6, generalization 40, the house set 60): clear 1.000 / 1.000, medium 0.996 / 0.998, vague
-# 0.909 / 0.958 (dyna v1 alone: vague 0.983 / 0.994; dyna v2 alone: 0.861 / 0.936, its vague wordings from the
-# drafter's phrase lists; before the embedding fallback compared descriptions with the categories' uses: vague
-# 0.901 / 0.956, v1 0.967 / 0.989).
-VAGUE_EXACT, VAGUE_SUBGOAL, MARGIN = 0.909, 0.958, 0.04
+# Measured with the rule planner after repair (exact, subgoal_acc) on all 302 task files (dyna v1 60, dyna v2 72,
+# smoke 4, houses-v1 6, generalization 40, the house set v4 60 and v5 60): clear 1.000 / 1.000, medium 1.000 /
+# 1.000, vague 0.940 / 0.975 (dyna v1 alone: vague 0.983 / 0.994; dyna v2 alone: 0.917 / 0.961, its vague wordings
+# from the drafter's phrase lists). On the 242 files before v5, with the grammar before the held-out dev half's
+# statement, pronoun and undone-placement rules: medium 0.996 / 0.998, vague 0.909 / 0.958 (dyna v2 0.861 / 0.936).
+VAGUE_EXACT, VAGUE_SUBGOAL, MARGIN = 0.940, 0.975, 0.04
 
 
 # ---- fixtures --------------------------------------------------------------------------------------------------
@@ -76,7 +76,7 @@ def _plan(rule, text):
 # ---- the rule parser on the task files -------------------------------------------------------------------------
 
 def test_every_task_file_is_scored(tasks, scores):
-    assert len(tasks) == 242  # dyna v1 60, dyna v2 72, smoke 4, houses-v1 6, generalization 40, house set 60
+    assert len(tasks) == 302  # dyna v1 60, dyna v2 72, smoke 4, houses-v1 6, generalization 40, house sets 60 + 60
     for level in LEVELS:
         assert scores[level]["n"] == len(tasks)
     print("\nrule planner, all task files:",
@@ -578,7 +578,7 @@ def test_llm_cache_option_on_the_cli(fake_llm, tmp_path, no_llm_env, monkeypatch
 
 # The rule planner on the held-out wordings (wordings/heldout/, written without the planner in view; README,
 # "Planning"): exact plans on the test half. A change of the planner that moves them updates README's figures too.
-HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.819, "vague": 0.361}
+HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.903, "vague": 0.5}
 
 
 def test_every_category_a_plan_can_name_says_what_it_is_for():
@@ -606,6 +606,22 @@ def test_every_category_a_plan_can_name_says_what_it_is_for():
                                                                  ["Put", "RemoteControl", "CoffeeTable"]]),
     ("Put the mug on the table.", [["Pick", "Mug"], ["Put", "Mug", "DiningTable"]]),  # a plain table stays one
     ("Bring me the thing I change channels with.", [["Pick", "RemoteControl"]]),
+    # a statement's subject names where the thing is, its predicate where it goes
+    ("The towel on the bathtub goes on the towel rail.", [["Pick", "Towel"], ["Put", "Towel", "TowelHolder"]]),
+    ("The spoon in the mug belongs in the sink.", [["Pick", "Spoon"], ["Put", "Spoon", "Sink"]]),
+    # "in there" is not where the object comes from
+    ("Open the microwave and put the bread from the plate in there.",
+     [["Open", "Microwave"], ["Pick", "Bread"], ["Put", "Bread", "Microwave"]]),
+    # a placement taken back at once said where the thing is
+    ("There is a pen in the drawer; take it out, put it on the desk and close the drawer.",
+     [["Open", "Drawer"], ["Pick", "Pen"], ["Put", "Pen", "Desk"], ["Close", "Drawer"]]),
+    ("Someone left the egg on the counter. Put it in the bowl.", [["Pick", "Egg"], ["Put", "Egg", "Bowl"]]),
+    # a relative "that" is not a reference; the speaker's own clause is no continuation
+    ("The thing that wakes me up goes on the shelf.", [["Pick", "AlarmClock"], ["Put", "AlarmClock", "Shelf"]]),
+    ("Put my laptop on the desk so I can charge it there.", [["Pick", "Laptop"], ["Put", "Laptop", "Desk"]]),
+    # "it" after a receptacle and its landmark is the receptacle
+    ("Put the cup in the cabinet next to the fridge and close it.",
+     [["Open", "Cabinet"], ["Pick", "Cup"], ["Put", "Cup", "Cabinet"], ["Close", "Cabinet"]]),
 ])
 def test_rule_planner_reads_what_users_say(rule, text, gold):
     assert plan_instruction(rule, text).gold() == gold

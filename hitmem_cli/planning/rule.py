@@ -178,6 +178,8 @@ _IN_HAND = _seqs("in hand|in your hand|in your hands|in hands|in my hand|in the 
 _STATES = {"open": "open", "opened": "open", "closed": "closed", "shut": "closed"}
 _PARTICLES = {"up", "down", "away", "back", "over", "out", "around"}
 _PRONOUNS = {"it", "them", "this", "that", "one"}
+_SPEAKERS = {"i", "we"}
+_RELATIVE = {"that", "one"}  # after another word: "the thing that wakes me up", "the plain one", not a reference
 _PLACE_PRONOUNS = {"there", "here"}
 _PARTS = {"lid", "door", "doors", "flap", "cover"}  # "close the lid": a part of the last thing that opens
 _SPLIT_WORDS = _seqs("and|then|so|but|after that|finally|lastly|next|afterwards")
@@ -445,6 +447,8 @@ class RulePlanner:
                 sub = self._imperative(VERBS[c[k + 1]], c[k + 2:])
                 if sub:
                     return sub
+        if first in _SPEAKERS:  # "(so) I can charge it there": the speaker's remark, not a continuation
+            return self._mention(c)
         return self._verbless(c, prev)
 
     def _imperative(self, cls: str, rest: list) -> list[Reading]:
@@ -487,7 +491,8 @@ class RulePlanner:
             segs = _segments(pred)
             if (not segs[0].items or all(isinstance(x, str) and x in _PLACE_PRONOUNS for x in segs[0].items)) \
                     and (len(segs) > 1 or segs[0].items):
-                return self._roles(PLACE, subject + pred)
+                # the subject's "on / in" phrase is where the thing is now: "the rag in the hamper goes on the shelf"
+                return self._roles(PLACE, subject + pred, subject_segs=len(_segments(subject)))
         return None
 
     def _verbless(self, c: list, prev: str | None) -> list[Reading]:
@@ -534,12 +539,13 @@ class RulePlanner:
         return Reading(act, obj=ent)
 
     def _roles(self, cls: str, items: list, *, hold_if_no_target: bool = False, only_if_target: bool = False,
-               embed_object: bool = True) -> list[Reading]:
+               embed_object: bool = True, subject_segs: int = 0) -> list[Reading]:
         """Read object / target / source / landmarks from a clause's words (see the module docstring, point 5).
 
         A receptacle or source found only by the embedding must be able to hold the object; when it cannot
         ("the thing I wear on my wrist" -> wrist ~ Mug), that phrase is re-read as part of the object's
-        description and the clause is read again.
+        description and the clause is read again. The first ``subject_segs`` segments are a statement's subject:
+        a place named there is a source, not a target.
         """
         items = list(items)
         hold = False
@@ -554,7 +560,7 @@ class RulePlanner:
         segs = _segments(items)
         describe: set[int] = set()
         while True:
-            r, doubtful = self._read_roles(cls, segs, describe, place_pron, embed_object)
+            r, doubtful = self._read_roles(cls, segs, describe, place_pron, embed_object, subject_segs)
             if doubtful is None:
                 break
             describe.add(doubtful)
@@ -575,7 +581,7 @@ class RulePlanner:
         return [r]
 
     def _read_roles(self, cls: str, segs: list[_Seg], describe: set[int], place_pron: str | None,
-                    embed_object: bool) -> tuple[Reading | None, int | None]:
+                    embed_object: bool, subject_segs: int = 0) -> tuple[Reading | None, int | None]:
         """One reading: (Reading, or None without an object; index of a doubtful embedded role, or None)."""
         obj_items = list(segs[0].items)
         target = source = obj_near = target_near = None
@@ -583,7 +589,8 @@ class RulePlanner:
         last_role = "object"
         for k, seg in enumerate(segs[1:], start=1):
             kind = seg.kind
-            if kind == "target" and (cls in _PICKING or (cls == TAKE and seg.prep in (("in",), ("on",), ("at",)))):
+            if kind == "target" and (cls in _PICKING or (cls == TAKE and seg.prep in (("in",), ("on",), ("at",)))
+                                     or k < subject_segs and seg.prep != ("where",)):
                 kind = "source"
             if k in describe:
                 kind = "describe"
@@ -628,8 +635,9 @@ class RulePlanner:
         obj: Ent | str | None = _head(obj_items, _is_pickupable)
         others = [x for x in obj_items if isinstance(x, Ent) and x is not obj]
         text = _text(obj_items)
-        if obj is None:
-            obj = next((x for x in obj_items if isinstance(x, str) and x in _PRONOUNS), None)
+        if obj is None:  # "put it on ...", "that one"; not the relative "that" of "the thing that wakes me up"
+            obj = next((x for k, x in enumerate(obj_items) if isinstance(x, str) and x in _PRONOUNS
+                        and (k == 0 or x not in _RELATIVE)), None)
         if obj is None and embed_object:
             obj = self._embed(text, "object")
         for role, res in (("target", target), ("source", source)):
@@ -670,12 +678,28 @@ class RulePlanner:
         state = {"hand": None}
         opened: set[str] = set()
 
-        def last(ok, exclude=None) -> str | None:
-            return next((m for m in reversed(mentions) if ok(m) and m != exclude), None)
+        def last(ok, exclude=()) -> str | None:
+            return next((m for m in reversed(mentions) if ok(m) and m not in exclude), None)
+
+        def undone(obj: str) -> str | None:
+            """A placement of ``obj`` taken back at once (only opening and closing between) said where it is:
+            "there's a CD in the box; open the drawer and put it inside". Drops it; returns its receptacle."""
+            k = len(plan) - 1
+            while k >= 0 and plan[k].verb in ("Open", "Close"):
+                k -= 1
+            if k < 0 or plan[k].verb != "Put" or plan[k].obj != obj:
+                return None
+            rec = plan.pop(k).receptacle
+            if k and plan[k - 1].verb == "Pick" and plan[k - 1].obj == obj:
+                plan.pop(k - 1)
+            return rec
 
         def pick(obj: str, source: str | None, near: str | None) -> None:
             if state["hand"] == obj:
                 return
+            was = undone(obj)
+            if was:
+                sources[obj] = source = was
             plan.append(SubGoal("Pick", obj, source=source or sources.get(obj), near=near))
             state["hand"] = obj
 
@@ -704,22 +728,20 @@ class RulePlanner:
             # the clause's object is its last mention: "take the apple from the bowl and put it on the table" puts
             # the apple, not the bowl it came from (nor a landmark named beside it)
             mentions.extend([*(e.cat for e in f.others), *([src] if src else []), obj])
+            pick(obj, src, f.obj_near.cat if f.obj_near else None)
             if f.act == "pick":
-                pick(obj, src, f.obj_near.cat if f.obj_near else None)
                 continue
             if isinstance(f.target, Ent):
                 rec = f.target.cat
-            elif f.target == "it-place":
-                rec = last(_holds, exclude=obj)
+            elif f.target == "it-place":  # "put the cup from the counter in there": not where it comes from
+                rec = last(_holds, exclude={obj, sources.get(obj)})
             else:
                 rec = None
-            pick(obj, src, f.obj_near.cat if f.obj_near else None)
             if rec is None:
                 continue
-            mentions.append(rec)
+            # the receptacle after its landmark: "in the cabinet next to the fridge and close it" closes the cabinet
+            mentions.extend([*([f.target_near.cat] if f.target_near else []), rec])
             plan.append(SubGoal("Put", obj, rec, near=f.target_near.cat if f.target_near else None))
-            if f.target_near:
-                mentions.append(f.target_near.cat)
             state["hand"] = None
         return plan
 

@@ -211,8 +211,8 @@ def test_a_plan_the_rule_planner_cannot_make_says_which_phrase_failed(rule):
     plan = rule.plan("Fetch me the flurbish.")
     assert plan.subgoals == [] and plan.error.startswith("rule planner: no sub-goal: could not resolve ")
     assert "'me the flurbish' as object (best " in plan.error
-    plan = rule.plan("The weather is nice.")
-    assert plan.subgoals == [] and plan.error == "rule planner: no sub-goal: no action asked in 'the weather is nice'"
+    plan = rule.plan("The mug is pretty.")
+    assert plan.subgoals == [] and plan.error == "rule planner: no sub-goal: no action asked in 'the mug is pretty'"
     assert rule.plan("Put the mug in the sink.").error == ""
 
 
@@ -578,7 +578,7 @@ def test_llm_cache_option_on_the_cli(fake_llm, tmp_path, no_llm_env, monkeypatch
 
 # The rule planner on the held-out wordings (wordings/heldout/, written without the planner in view; README,
 # "Planning"): exact plans on the test half. A change of the planner that moves them updates README's figures too.
-HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.903, "vague": 0.5}
+HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.903, "vague": 0.542}
 
 
 def test_every_category_a_plan_can_name_says_what_it_is_for():
@@ -619,6 +619,14 @@ def test_every_category_a_plan_can_name_says_what_it_is_for():
     # a relative "that" is not a reference; the speaker's own clause is no continuation
     ("The thing that wakes me up goes on the shelf.", [["Pick", "AlarmClock"], ["Put", "AlarmClock", "Shelf"]]),
     ("Put my laptop on the desk so I can charge it there.", [["Pick", "Laptop"], ["Put", "Laptop", "Desk"]]),
+    # "that" before more words is a determiner; "stand" is read with its words; dish soap comes in a bottle
+    ("Put that little stone figure on the dresser.", [["Pick", "Statue"], ["Put", "Statue", "Dresser"]]),
+    ("Leave the remote on the stand under the television.", [["Pick", "RemoteControl"],
+                                                            ["Put", "RemoteControl", "TVStand"]]),
+    ("Put the dish soap on the counter.", [["Pick", "SoapBottle"], ["Put", "SoapBottle", "CounterTop"]]),
+    # a description in a clause that asks for nothing is what a later "it" means
+    ("Put the apple in the bowl; the thing I stir my tea with is sticky, so leave it in the sink.",
+     [["Pick", "Apple"], ["Put", "Apple", "Bowl"], ["Pick", "Spoon"], ["Put", "Spoon", "Sink"]]),
     # "it" after a receptacle and its landmark is the receptacle
     ("Put the cup in the cabinet next to the fridge and close it.",
      [["Open", "Cabinet"], ["Pick", "Cup"], ["Put", "Cup", "Cabinet"], ["Close", "Cabinet"]]),

@@ -148,7 +148,7 @@ SYNONYMS: dict[str, tuple[str, ...]] = {
     "StoveBurner": ("stove", "burner", "stovetop", "stove top", "cooktop", "hob", "cooker"),
     "Shelf": ("bookshelf", "bookcase", "shelving", "shelving unit", "book shelf"),
     "SideTable": ("end table", "nightstand", "night stand", "bedside table", "night table"),
-    "TVStand": ("television stand", "tv cabinet", "tv unit", "media console", "tv table"),
+    "TVStand": ("television stand", "tv cabinet", "tv unit", "media console", "tv table", "stand"),
     "Sofa": ("couch", "settee", "loveseat"),
     "ArmChair": ("arm chair", "easy chair", "recliner"),
     "Ottoman": ("footstool", "pouf", "footrest", "foot stool"),
@@ -195,7 +195,8 @@ SYNONYMS: dict[str, tuple[str, ...]] = {
     "BaseballBat": ("bat",),
     "ToiletPaper": ("toilet roll", "loo roll", "toilet tissue", "bathroom tissue"),
     "SoapBar": ("soap", "bar of soap"),
-    "SoapBottle": ("liquid soap", "hand soap", "soap dispenser"),
+    "SoapBottle": ("liquid soap", "hand soap", "soap dispenser", "dish soap", "washing up liquid", "dish liquid",
+                   "dishwashing liquid", "pump soap", "soap pump", "hand wash"),
     "Towel": ("bath towel",),
     "SprayBottle": ("spray", "spray cleaner"),
     "Candle": ("tea light", "tealight"),
@@ -247,7 +248,8 @@ def words_of(text: str) -> tuple[str, ...]:
 
 # a word that names several kinds of thing, read as its default unless the words around it say which: "the little
 # table by my bed" is a side table, "the low table in front of the couch" a coffee table (EmbeddingMatcher.refine)
-BROAD: dict[str, tuple[str, ...]] = {"table": ("DiningTable", "SideTable", "CoffeeTable", "Desk")}
+BROAD: dict[str, tuple[str, ...]] = {"table": ("DiningTable", "SideTable", "CoffeeTable", "Desk"),
+                                     "stand": ("TVStand", "SideTable")}
 REFINE_MARGIN = 0.05
 
 

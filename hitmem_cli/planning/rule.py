@@ -311,6 +311,11 @@ def _head(items: list, ok=None) -> Ent | None:
     return None
 
 
+def _determiner(items: list, k: int) -> bool:
+    """"that" / "this" before more words of the phrase: "that little stone figure", not "put that there"."""
+    return items[k] in ("that", "this") and any(x not in ("one", *_PUNCT) for x in items[k + 1:])
+
+
 def _cut_subordinate(items: list) -> list:
     for k, x in enumerate(items):
         if isinstance(x, str) and x in _SUBORDINATE and k:
@@ -505,7 +510,9 @@ class RulePlanner:
             ent = _head(c, _is_pickupable)
             if ent is not None and len([x for x in c if isinstance(x, Ent)]) == 1:
                 return [Reading("pick", obj=ent)]
-        return self._mention(c)
+        # a description that is no request is still a mention a later "it" refers to: "kids keep stealing the
+        # thing I change channels with, so open the box and hide it in there"
+        return self._mention(_cut_subordinate(c), embed=True)
 
     def _mention(self, items: list, embed: bool = False) -> list[Reading]:
         items = [x for x in items if not (isinstance(x, str) and x in _PUNCT)]
@@ -637,7 +644,7 @@ class RulePlanner:
         text = _text(obj_items)
         if obj is None:  # "put it on ...", "that one"; not the relative "that" of "the thing that wakes me up"
             obj = next((x for k, x in enumerate(obj_items) if isinstance(x, str) and x in _PRONOUNS
-                        and (k == 0 or x not in _RELATIVE)), None)
+                        and (k == 0 or x not in _RELATIVE) and not _determiner(obj_items, k)), None)
         if obj is None and embed_object:
             obj = self._embed(text, "object")
         for role, res in (("target", target), ("source", source)):

@@ -51,6 +51,10 @@ CASES = [
     ("an unknown task", ["run", "--tasks", "kitchen_9_t1"], {}),
     ("an unknown suite", ["ablate", "component"], {}),
     ("--resume with a corrupt config.json", ["run", "--out", "CORRUPT", "--resume"], {}),
+    ("plan --explain with a planner that cannot explain", ["plan", "--explain", "--planner", "oracle", "--task",
+                                                           "smoke_kitchen", "x"], {}),
+    ("tasks draft --version not a Dyna version", ["tasks", "draft", "kitchen_1", "--out", "d", "--version", "6"],
+     {}),
 ]
 
 

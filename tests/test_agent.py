@@ -202,7 +202,7 @@ def test_the_rule_planners_plan_error_names_the_phrase_it_could_not_resolve(smok
         update={"clear": "Bring me the flurbish."})})
     row = Controller(kitchen_env, task, HitMem(get_encoder()), RulePlanner(get_encoder())).run().to_json()
     assert row["failure"] == "plan error" and not row["success"]
-    assert "could not resolve 'me the flurbish' as object" in row["method_info"]["planner_error"]
+    assert "could not resolve 'the flurbish' as object" in row["method_info"]["planner_error"]
 
 
 def _stat(pid) -> list[str]:

@@ -210,7 +210,7 @@ def test_a_plan_the_rule_planner_cannot_make_says_which_phrase_failed(rule):
     best candidate, or the clauses that ask for nothing."""
     plan = rule.plan("Fetch me the flurbish.")
     assert plan.subgoals == [] and plan.error.startswith("rule planner: no sub-goal: could not resolve ")
-    assert "'me the flurbish' as object (best " in plan.error
+    assert "'the flurbish' as object (best " in plan.error  # "fetch me X": the thing is X
     plan = rule.plan("The mug is pretty.")
     assert plan.subgoals == [] and plan.error == "rule planner: no sub-goal: no action asked in 'the mug is pretty'"
     assert rule.plan("Put the mug in the sink.").error == ""
@@ -241,7 +241,7 @@ def test_plan_explain_on_the_cli(capsys):
             main(argv)
         assert e.value.code == 2
     err = capsys.readouterr().err
-    assert "--explain: the oracle planner does not explain" in err and "could not resolve 'me the flurbish'" in err
+    assert "--explain: the oracle planner does not explain" in err and "could not resolve 'the flurbish'" in err
 
 
 # ---- the checker -----------------------------------------------------------------------------------------------
@@ -627,6 +627,14 @@ def test_every_category_a_plan_can_name_says_what_it_is_for():
     # a description in a clause that asks for nothing is what a later "it" means
     ("Put the apple in the bowl; the thing I stir my tea with is sticky, so leave it in the sink.",
      [["Pick", "Apple"], ["Put", "Apple", "Bowl"], ["Pick", "Spoon"], ["Put", "Spoon", "Sink"]]),
+    # "pull X out of C" takes it from C; "pull it open" / "push it shut" open and close; "hide it in there" does not
+    # hide the container in itself
+    ("Pull the towel out of the hamper, put it on the towel rail, and close the hamper.",
+     [["Open", "LaundryHamper"], ["Pick", "Towel"], ["Put", "Towel", "TowelHolder"], ["Close", "LaundryHamper"]]),
+    ("The spatula is in the drawer. Pull it open, lay the spatula on the counter and push the drawer shut.",
+     [["Open", "Drawer"], ["Pick", "Spatula"], ["Put", "Spatula", "CounterTop"], ["Close", "Drawer"]]),
+    ("My cat keeps batting the thing I write with, so open the box, hide it in there and close it.",
+     [["Open", "Box"], ["Pick", "Pen"], ["Put", "Pen", "Box"], ["Close", "Box"]]),
     # "it" after a receptacle and its landmark is the receptacle
     ("Put the cup in the cabinet next to the fridge and close it.",
      [["Open", "Cabinet"], ["Pick", "Cup"], ["Put", "Cup", "Cabinet"], ["Close", "Cabinet"]]),

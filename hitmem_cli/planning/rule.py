@@ -94,7 +94,7 @@ _PICKING = (PICK, HOLD, REMOVE)
 
 _VERB_BASES = {
     PICK: "pick grab fetch lift collect retrieve",
-    TAKE: "take get bring carry hand pass give",
+    TAKE: "take get bring carry hand pass give pull",
     HOLD: "hold",
     PLACE: "put place set move drop store stash return hang toss throw lay pop transfer relocate position tuck "
            "stick hide",
@@ -179,6 +179,8 @@ _STATES = {"open": "open", "opened": "open", "closed": "closed", "shut": "closed
 _PARTICLES = {"up", "down", "away", "back", "over", "out", "around"}
 _PRONOUNS = {"it", "them", "this", "that", "one"}
 _SPEAKERS = {"i", "we"}
+_NUDGES = {"pull", "pulls", "push", "pushes"}
+_OPENERS = {"the", "my", "our", "your", "a", "an", "something", "some"}  # where a noun phrase may begin
 _RELATIVE = {"that", "one"}  # after another word: "the thing that wakes me up", "the plain one", not a reference
 _PLACE_PRONOUNS = {"there", "here"}
 _PARTS = {"lid", "door", "doors", "flap", "cover"}  # "close the lid": a part of the last thing that opens
@@ -419,6 +421,8 @@ class RulePlanner:
         if not c:
             return []
         first = c[0] if isinstance(c[0], str) else None
+        if first in _NUDGES and self._state_of(c[1:]) is not None:  # "pull it open", "push the drawer shut"
+            return [self._state_reading(OPEN if self._state_of(c[1:]) == "open" else CLOSE, c[1:])]
         if first in VERBS:
             return self._imperative(VERBS[first], c[1:])
         if _starts(c, 0, ("do", "not")) or first in ("never", "not"):
@@ -457,6 +461,8 @@ class RulePlanner:
         return self._verbless(c, prev)
 
     def _imperative(self, cls: str, rest: list) -> list[Reading]:
+        if rest and rest[0] in ("me", "us") and len(rest) > 1:  # "find me the block", "bring us the cups"
+            rest = rest[1:]
         if cls == KEEP and rest and rest[0] in ("holding", "hold"):
             cls, rest = HOLD, rest[1:]
         if cls == HOLD:
@@ -511,8 +517,14 @@ class RulePlanner:
             if ent is not None and len([x for x in c if isinstance(x, Ent)]) == 1:
                 return [Reading("pick", obj=ent)]
         # a description that is no request is still a mention a later "it" refers to: "kids keep stealing the
-        # thing I change channels with, so open the box and hide it in there"
-        return self._mention(_cut_subordinate(c), embed=True)
+        # thing I change channels with, so open the box and hide it in there" (from where its phrase begins)
+        c = _cut_subordinate(c)
+        starts = [k for k, x in enumerate(c) if k and x in _OPENERS]
+        for k in starts:
+            got = self._mention(c[k:], embed=True)
+            if got:
+                return got
+        return self._mention(c, embed=True)
 
     def _mention(self, items: list, embed: bool = False) -> list[Reading]:
         items = [x for x in items if not (isinstance(x, str) and x in _PUNCT)]
@@ -726,7 +738,9 @@ class RulePlanner:
                     plan.append(SubGoal("Open", cat))
                     opened.add(cat)
                 continue
-            obj = f.obj.cat if isinstance(f.obj, Ent) else last(_is_pickupable)
+            into = last(_holds) if f.act == "put" and f.target == "it-place" and not isinstance(f.obj, Ent) else None
+            # "hide it in there": "it" is not the container it goes into
+            obj = f.obj.cat if isinstance(f.obj, Ent) else last(_is_pickupable, exclude={into})
             if obj is None:
                 continue
             src = f.source.cat if isinstance(f.source, Ent) else None

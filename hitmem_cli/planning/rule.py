@@ -63,6 +63,16 @@ What the grammar covers
 8. The parser keeps the hand state: "put X on R" emits Pick X first unless X is already in the hand, and a
    repeated "hold on to it" is not emitted twice. Where an object was said to be ("X from the shelf"), the Pick
    gets that ``source``.
+9. Read with the clauses around them (from the held-out wordings' development half, ``bench.heldout``): a
+   statement's subject names where the thing is, its predicate where it goes ("the rag in the hamper goes on the
+   shelf"); a placement taken back at once said where the thing is ("there's a CD in the box; open the drawer
+   and put it inside": Pick CD from Box); "in there" is never where the object comes from, nor "it" the
+   container it goes into ("hide it in there"); "that" before more words is a determiner and after a noun a
+   relative ("the thing that wakes me up"); a clause whose subject is the speaker is a remark ("so I can charge
+   it there"); a description in a clause that asks for nothing is still a mention a later "it" refers to; "pull
+   it open" / "push it shut" open and close; after "the cabinet next to the fridge", "it" is the cabinet.
+   ``RulePlanner.explain`` shows each clause's reading and each phrase's resolution; a plan with no sub-goal
+   carries why (``unresolved_reason``).
 
 Not covered: quantities and plurals as sets ("put all the apples away"), conditionals, self-corrections ("on
 the desk... no, on the bed"), ordering words that contradict clause order ("before you put X, open C": the
@@ -519,8 +529,7 @@ class RulePlanner:
         # a description that is no request is still a mention a later "it" refers to: "kids keep stealing the
         # thing I change channels with, so open the box and hide it in there" (from where its phrase begins)
         c = _cut_subordinate(c)
-        starts = [k for k, x in enumerate(c) if k and x in _OPENERS]
-        for k in starts:
+        for k in (k for k, x in enumerate(c) if k and x in _OPENERS):
             got = self._mention(c[k:], embed=True)
             if got:
                 return got

@@ -351,7 +351,8 @@ def replay(run_dir: Annotated[Path, typer.Argument(help="a run folder (config.js
 
 
 @app.command("ablate")
-def ablate(suite: Annotated[str, typer.Argument(help="components, tracking, decay-scale, descriptions, or a YAML")],
+def ablate(suite: Annotated[str, typer.Argument(help="components, tracking, decay-scale, descriptions, "
+                                                     "descriptions-heldout, generalization, or a YAML")],
            tasks: Annotated[str | None, typer.Option(help="replace the suite's task selector")] = None,
            seeds: Annotated[int, typer.Option(min=1, help="seeds per task (3: the paired intervals need them)")]
            = 3,

@@ -688,6 +688,43 @@ def test_heldout_wordings_bad_files(tmp_path, rule, tasks):
         heldout_accuracy(rule, tasks, [], "train")
 
 
+def test_heldout_halves_as_task_selectors_and_wordings_in_a_suite(tmp_path, monkeypatch, tasks):
+    """``--tasks heldout-test`` (and ``heldout-dev``) selects one half's Dyna v2 tasks; an ablation variant with
+    ``wordings: author_a`` runs those tasks with that author's wording at its level, the rest of the task as it is."""
+    from hitmem_cli.bench import suites
+    from hitmem_cli.bench.heldout import load_wordings, with_wordings
+    from hitmem_cli.bench.runner import load_tasks
+
+    test, dev = load_tasks("heldout-test"), load_tasks("heldout-dev")
+    v2 = {t.id for t in tasks if t.benchmark_version == 3}
+    assert len(test) == len(dev) == 36 and {t.id for t in test} | {t.id for t in dev} == v2
+    assert not {t.id for t in test} & {t.id for t in dev}
+    words = {w.task: w.text for w in load_wordings() if (w.author, w.level) == ("author_b", "vague")}
+    got = with_wordings(test[:3], "author_b", "vague")
+    assert [t.instructions.vague for t in got] == [words[t.id] for t in test[:3]]
+    assert [(t.id, t.instructions.clear, t.subgoals) for t in got] == [(t.id, t.instructions.clear, t.subgoals)
+                                                                        for t in test[:3]]
+    with pytest.raises(PlannerError, match="no author 'author_z'"):
+        with_wordings(test, "author_z", "vague")
+    with pytest.raises(PlannerError, match="wrote no vague wording for task 'smoke_kitchen'"):
+        with_wordings(load_tasks("smoke_kitchen"), "author_a", "vague")
+
+    seen = {}
+    monkeypatch.setattr("hitmem_cli.bench.runner.run",
+                        lambda method, ts, out, **kw: seen.setdefault(Path(out).name, [t.instructions.medium
+                                                                                      for t in ts]))
+    monkeypatch.setattr(suites, "suite_table", lambda root: type("T", (), {"markdown": lambda self, **k: ""})())
+    suite = suites.load_suite("descriptions-heldout")
+    suites.run_suite(suite, tmp_path, tasks="bedroom_1_v3_t1")
+    medium_a = next(w.text for w in load_wordings() if (w.task, w.author, w.level) ==
+                    ("bedroom_1_v3_t1", "author_a", "medium"))
+    assert seen["rule_medium_author_a"] == [medium_a] != seen["rule_medium"]
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\nvariants:\n  - {name: a, instructions: vague, wordings: author_z}\n")
+    with pytest.raises(HitmemError, match=r"bad.yaml: variants\[0\].wordings: no author 'author_z'"):
+        suites.load_suite(str(bad))
+
+
 def test_plan_accuracy_prints_the_dev_half_misses_never_the_test_half(tmp_path, capsys):
     from hitmem_cli.bench.heldout import split
     from hitmem_cli.cli import main

@@ -68,6 +68,31 @@ def split(task_ids) -> dict[str, str]:
     return {t: "dev" if k < len(ids) // 2 else "test" for k, t in enumerate(ids)}
 
 
+def half_ids(half: str, folder: Path = WORDINGS_DIR) -> list[str]:
+    """The task ids of one half (sorted): what the ``heldout-dev`` / ``heldout-test`` task selectors name."""
+    if half not in HALVES:
+        raise PlannerError(f"held-out half '{half}' is not one of {', '.join(HALVES)}")
+    return sorted(t for t, h in split(w.task for w in load_wordings(folder)).items() if h == half)
+
+
+def authors(folder: Path = WORDINGS_DIR) -> list[str]:
+    return sorted(p.stem for p in Path(folder).glob("*.yaml"))
+
+
+def with_wordings(tasks, author: str, level: str, folder: Path = WORDINGS_DIR) -> list:
+    """``tasks`` with their ``level`` instruction replaced by ``author``'s held-out wording (an ablation variant's
+    ``wordings``); a task the author wrote nothing for is a one-line error."""
+    if author not in authors(folder):
+        raise PlannerError(f"wordings: no author '{author}' in {folder} (known: {', '.join(authors(folder))})")
+    words = {w.task: w.text for w in load_wordings(folder) if w.author == author and w.level == level}
+    missing = next((t.id for t in tasks if t.id not in words), None)
+    if missing is not None:
+        raise PlannerError(f"wordings: {author} wrote no {level} wording for task '{missing}' (held-out wordings "
+                           "cover Dyna v2's tasks)")
+    return [t.model_copy(update={"instructions": t.instructions.model_copy(update={level: words[t.id]})})
+            for t in tasks]
+
+
 def heldout_accuracy(planner, tasks, wordings: list[Wording], half: str, levels=LEVELS) -> dict:
     """Exact-plan and sub-goal accuracy of ``planner`` on the wordings of one half whose task is in ``tasks``, per
     level: ``{level: {"exact", "subgoal_acc", "n", "tasks", "misses": [(task, author, text, predicted, gold)]}}``;

@@ -305,6 +305,11 @@ TASK_SET_ALIASES = {"dyna": "dyna_v2", "dyna-v2": "dyna_v2", "dyna-v1": "dyna", 
 def _resolve_one(part: str, root: Path) -> list[Path]:
     if part == "all":
         return list(task_files(root).values())
+    if part in ("heldout-dev", "heldout-test"):  # the Dyna v2 tasks of one half of the held-out wordings
+        from .heldout import half_ids
+
+        files = task_files(root)
+        return [files[t] for t in half_ids(part.split("-")[1])]
     folder = root / TASK_SET_ALIASES.get(part, part)
     if folder.is_dir():
         return list(task_files(folder).values())

@@ -13,6 +13,7 @@ A suite file::
       - {name: rule / vague, planner: rule, instructions: vague}
       - {name: llm / clear, planner: llm, needs: llm}   # skipped unless the LLM endpoint is configured
       - {name: DovSG, method: dovsg}   # a variant may run another method (the generalization suite compares three)
+      - {name: rule / vague (author_a), instructions: vague, wordings: author_a}  # held-out wordings (bench.heldout)
 
 Each variant runs as one ``hitmem run`` into ``OUT/<suite>/<variant slug>/`` (resumable); ``OUT/<suite>/suite.json``
 records the suite and its folders, and the suite table (rows: variants) is rebuilt from the folders' rows alone,
@@ -48,6 +49,8 @@ class Variant(_Strict):
     noise: Literal["default", "none"] = "default"
     needs: Literal["llm"] | None = Field(None, description="skip unless this backend is configured")
     method: str | None = Field(None, description="the method this variant runs; the suite's method if absent")
+    wordings: str | None = Field(None, description="an author of wordings/heldout/ (author_a): each task's "
+                                                   "instruction at this level is that author's held-out wording")
 
     @property
     def slug(self) -> str:
@@ -102,7 +105,17 @@ def load_suite(name_or_path: str) -> Suite:
     if dup:
         raise HitmemError(f"{p}: variants: two variants share the folder name '{dup}'")
     _check_methods(suite, p)
+    _check_wordings(suite, p)
     return suite
+
+
+def _check_wordings(suite: Suite, path: Path) -> None:
+    from .heldout import authors
+
+    for i, v in enumerate(suite.variants):
+        if v.wordings is not None and v.wordings not in authors():
+            raise HitmemError(f"{path}: variants[{i}].wordings: no author '{v.wordings}' in wordings/heldout/ "
+                              f"(known: {', '.join(authors())})")
 
 
 def _check_methods(suite: Suite, path: Path) -> None:
@@ -146,7 +159,16 @@ def run_suite(suite: Suite, out: Path, *, tasks: str | None = None, seeds: int =
     write_atomic(root / "suite.json", json.dumps(record, indent=2))
     for i, v in enumerate(variants, 1):
         progress(f"--- [{i}/{len(variants)}] {v.name} -> {root / v.slug}")
-        run(v.method_of(suite), selected, root / v.slug, seeds=seeds, levels=(v.instructions,), overwrite=overwrite,
+        if v.wordings is not None:
+            from .heldout import with_wordings
+
+            try:
+                these = with_wordings(selected, v.wordings, v.instructions)
+            except HitmemError as e:
+                raise HitmemError(f"{v.name}: {e}") from None
+        else:
+            these = selected
+        run(v.method_of(suite), these, root / v.slug, seeds=seeds, levels=(v.instructions,), overwrite=overwrite,
             resume=resume, workers=workers, executor=executor, address=address, progress=progress,
             options=v.options())
     table = suite_table(root).markdown(with_title=True)

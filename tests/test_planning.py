@@ -578,7 +578,7 @@ def test_llm_cache_option_on_the_cli(fake_llm, tmp_path, no_llm_env, monkeypatch
 
 # The rule planner on the held-out wordings (wordings/heldout/, written without the planner in view; README,
 # "Planning"): exact plans on the test half. A change of the planner that moves them updates README's figures too.
-HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.903, "vague": 0.542}
+HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.958, "vague": 0.542}
 
 
 def test_every_category_a_plan_can_name_says_what_it_is_for():
@@ -635,6 +635,14 @@ def test_every_category_a_plan_can_name_says_what_it_is_for():
      [["Open", "Drawer"], ["Pick", "Spatula"], ["Put", "Spatula", "CounterTop"], ["Close", "Drawer"]]),
     ("My cat keeps batting the thing I write with, so open the box, hide it in there and close it.",
      [["Open", "Box"], ["Pick", "Pen"], ["Put", "Pen", "Box"], ["Close", "Box"]]),
+    # "along" a surface is on it; a relative "that's on X" before another place says where it is; a generic head
+    # is described, and a noun in its description does not name it
+    ("Move the kettle along the counter.", [["Pick", "Kettle"], ["Put", "Kettle", "CounterTop"]]),
+    ("Move the vase that's on the shelf over to the coffee table.", [["Pick", "Vase"],
+                                                                   ["Put", "Vase", "CoffeeTable"]]),
+    ("Leave the mug that's on the desk by the sink.", [["Pick", "Mug"], ["Put", "Mug", "Desk"]]),  # no 2nd place
+    ("Put the scrubby thing I wash the plates with on the shelf.", [["Pick", "DishSponge"],
+                                                                    ["Put", "DishSponge", "Shelf"]]),
     # "it" after a receptacle and its landmark is the receptacle
     ("Put the cup in the cabinet next to the fridge and close it.",
      [["Open", "Cabinet"], ["Pick", "Cup"], ["Put", "Cup", "Cabinet"], ["Close", "Cabinet"]]),

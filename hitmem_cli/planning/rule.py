@@ -180,7 +180,7 @@ _PREDICATES = _seqs("|".join(f"{m} {b}" for m in _MODALS for b in _PRED_BASES)
                     + "|goes|belongs|lives|stays|sits|rests|ends up|remains|is|are|is kept|are kept|goes back")
 _PREPS: list[tuple[tuple[str, ...], str]] = sorted(
     [(tuple(p.split()), kind) for kind, ps in (
-        ("target", "on top of|over to|onto|into|inside of|inside|in|on|to|at|upon|within|where"),
+        ("target", "on top of|over to|onto|into|inside of|inside|in|on|to|at|upon|within|where|along"),
         ("source", "out of|off of|from|off"),
         ("near", "next to|close to|in front of|beside|besides|near|nearby|by|alongside|behind"),
     ) for p in ps.split("|")], key=lambda x: len(x[0]), reverse=True)
@@ -189,6 +189,9 @@ _STATES = {"open": "open", "opened": "open", "closed": "closed", "shut": "closed
 _PARTICLES = {"up", "down", "away", "back", "over", "out", "around"}
 _PRONOUNS = {"it", "them", "this", "that", "one"}
 _SPEAKERS = {"i", "we"}
+_GENERIC = {"thing", "things", "something", "stuff", "anything"}
+_LOCATIVE = _seqs("that is|which is|that are|which are|that is sitting|that is lying|sitting|lying|that sits|"
+                  "that lies|that was|which was")
 _NUDGES = {"pull", "pulls", "push", "pushes"}
 _OPENERS = {"the", "my", "our", "your", "a", "an", "something", "some"}  # where a noun phrase may begin
 _RELATIVE = {"that", "one"}  # after another word: "the thing that wakes me up", "the plain one", not a reference
@@ -326,6 +329,30 @@ def _head(items: list, ok=None) -> Ent | None:
 def _determiner(items: list, k: int) -> bool:
     """"that" / "this" before more words of the phrase: "that little stone figure", not "put that there"."""
     return items[k] in ("that", "this") and any(x not in ("one", *_PUNCT) for x in items[k + 1:])
+
+
+def _pronoun(items: list, extra=frozenset()) -> str | None:
+    """The phrase's pronoun ("put it on ...", "that one"), not the relative "that" of "the thing that wakes me up"
+    nor the determiner of "that little figure"; ``extra``: more words that count ("the lid")."""
+    return next((x for k, x in enumerate(items) if isinstance(x, str) and (x in _PRONOUNS or x in extra)
+                 and (k == 0 or x not in _RELATIVE) and not _determiner(items, k)), None)
+
+
+def _located(items: list) -> bool:
+    """The object phrase ends by saying where the thing is, so the next place is its source: "the statue that's
+    on the dresser (up on the shelf)", "the cup sitting on the table"."""
+    return any(_starts(items, len(items) - len(s), s) for s in _LOCATIVE if len(items) >= len(s))
+
+
+def _generic_head(items: list) -> bool:
+    """A generic noun ("thing", "something") comes before the first named one: "the scrubby thing I wash the pans
+    with" is described, and the pans only describe it."""
+    for x in items:
+        if isinstance(x, Ent):
+            return False
+        if x in _GENERIC:
+            return True
+    return False
 
 
 def _cut_subordinate(items: list) -> list:
@@ -560,7 +587,7 @@ class RulePlanner:
         ent = _head(items, _is_openable)
         if ent is None:
             segs = _segments(items)
-            pron = next((x for x in segs[0].items if isinstance(x, str) and x in _PRONOUNS | _PARTS), None)
+            pron = _pronoun(segs[0].items, _PARTS)
             text = _text(segs[0].items)
             obj = pron if pron is not None else self._embed(text, "openable")
             return Reading(act, obj=obj, obj_text=text)
@@ -618,7 +645,8 @@ class RulePlanner:
         for k, seg in enumerate(segs[1:], start=1):
             kind = seg.kind
             if kind == "target" and (cls in _PICKING or (cls == TAKE and seg.prep in (("in",), ("on",), ("at",)))
-                                     or k < subject_segs and seg.prep != ("where",)):
+                                     or k < subject_segs and seg.prep != ("where",)
+                                     or k == 1 and _located(obj_items) and any(g.kind == "target" for g in segs[2:])):
                 kind = "source"
             if k in describe:
                 kind = "describe"
@@ -663,9 +691,10 @@ class RulePlanner:
         obj: Ent | str | None = _head(obj_items, _is_pickupable)
         others = [x for x in obj_items if isinstance(x, Ent) and x is not obj]
         text = _text(obj_items)
-        if obj is None:  # "put it on ...", "that one"; not the relative "that" of "the thing that wakes me up"
-            obj = next((x for k, x in enumerate(obj_items) if isinstance(x, str) and x in _PRONOUNS
-                        and (k == 0 or x not in _RELATIVE) and not _determiner(obj_items, k)), None)
+        if isinstance(obj, Ent) and embed_object and _generic_head(obj_items):
+            obj = self._embed(text, "object") or obj
+        if obj is None:
+            obj = _pronoun(obj_items)
         if obj is None and embed_object:
             obj = self._embed(text, "object")
         for role, res in (("target", target), ("source", source)):

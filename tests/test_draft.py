@@ -36,3 +36,24 @@ def test_draft_bad_input_is_one_line(capsys, tmp_path, argv, field):
         main([*argv, "--out", str(tmp_path)])
     err = capsys.readouterr().err.strip()
     assert e.value.code == 2 and len(err.splitlines()) == 1 and field in err, err
+
+
+def test_the_drafter_refuses_a_task_the_nothing_probe_solves():
+    """house_6r_2_v5_t3 as first drafted: the human's own move met the goal, so doing nothing succeeded; Dyna v2's
+    acceptance (``draft.v2_accept``) now refuses it, and the redrafted task is not solved by doing nothing."""
+    from pathlib import Path
+
+    from hitmem_cli.bench.draft import v2_accept
+    from hitmem_cli.bench.probes import run_nothing
+    from hitmem_cli.sim.env import DynaEnv
+
+    bad = load_task_file(Path(__file__).parent / "data" / "tasks" / "nothing_solved" /
+                         "house_6r_2_nothing_solved.yaml")
+    env = DynaEnv("house_6r_2", render_rgb=False)
+    try:
+        assert run_nothing(env, bad).success
+        assert v2_accept(env, bad, None, out_of_sight=False) == "solved by doing nothing"
+        assert not run_nothing(env, load_task_file(TASK_ROOT / "houses_v5" / "house_6r_2" /
+                                                   "house_6r_2_v5_t3.yaml")).success
+    finally:
+        env.close()

@@ -2,7 +2,8 @@
 # HitMem's scale-adaptive rate (lambda_base / eta, eta = max(1, mapped area / 20 m2): the paper's method).
 # The paper's figure is not in its source (an empty \includegraphics), so its lambda values are unknown; these
 # span 0.02-0.3 around the paper's lambda_base of 0.1. The fixed rates switch eta off (scale_decay: false).
-# The one-room points are Dyna v2's 60 room tasks, the others the generated house set (tasks/houses/, 2-8 rooms);
+# The one-room points are Dyna v2's 60 room tasks, the others the generated house set (tasks/houses_v5/, 2-8 rooms;
+# its first draft, --tasks houses-v4, made results/houses/ablate/);
 # rows group by the scene's room count (corridors not counted).
 name: decay-scale
 title: "Decay rate and scale (paper Fig. 5)"

@@ -223,12 +223,10 @@ def plot_suite(root: Path, path: Path) -> Path:
 
 
 def suite_pairs(suite, rows_by: dict[str, list[dict]]) -> list:
-    """Every variant with episodes against the suite's reference (``compare_to``, else the first) over their
-    shared episodes; with a ``group_by``, also within each of its values ("lambda 0.3 [rooms 8]")."""
-    ref = suite.reference
-    if not rows_by.get(ref):
-        return []
-    others = [n for n in rows_by if n != ref and rows_by[n]]
+    """Every variant with episodes against its reference (its own ``compare_to``, else the suite's, else the first
+    variant) over their shared episodes; with a ``group_by``, also within each of its values ("lambda 0.3 [rooms
+    8]")."""
+    others = [(n, ref) for n in rows_by if (ref := suite.reference_of(n)) != n and rows_by[n] and rows_by.get(ref)]
     g = suite.group_by
     groups = [None] + (sorted({r[g] for rows in rows_by.values() for r in rows if g in r}) if g else [])
     out = []
@@ -237,7 +235,8 @@ def suite_pairs(suite, rows_by: dict[str, list[dict]]) -> list:
             return rows if x is None else [r for r in rows if r.get(g) == x]
 
         tag = "" if x is None else f" [{g} {x}]"
-        out += [p for n in others if (p := paired(n + tag, of(rows_by[n]), ref + tag, of(rows_by[ref]))) is not None]
+        out += [p for n, ref in others
+                if (p := paired(n + tag, of(rows_by[n]), ref + tag, of(rows_by[ref]))) is not None]
     return out
 
 
@@ -324,7 +323,8 @@ def report(dirs: list[Path], out: Path, formats=FORMATS, notes: list[str] | None
         written += _write(suite_table(root), out, suite.name, formats)
         notes += [f"warning: {root}: variant '{n}' has no episodes (hitmem ablate {suite.name} --resume runs it)"
                   for n, rows in rows_by.items() if not rows]
-        ref = suite.reference
+        own = any(v.compare_to for v in suite.variants)
+        ref = f"its reference ({suite.reference} unless the suite names another)" if own else suite.reference
         pairs = suite_pairs(suite, rows_by)
         if pairs:
             written += _write(paired_table(f"{suite.title or suite.name}: each variant against {ref}"

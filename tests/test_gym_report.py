@@ -83,6 +83,28 @@ def test_report_bad_input(tmp_path):
         report([runs], tmp_path / "out", formats=("pdf",))
 
 
+def test_a_variant_is_paired_with_its_own_reference():
+    """``compare_to`` on a variant pairs it with that variant (the held-out vague wording with the task files' vague
+    wording: the same task, seed and level), the others with the suite's reference."""
+    from hitmem_cli.bench.suites import Suite
+    from hitmem_cli.report import suite_pairs
+
+    suite = Suite.model_validate({"name": "s", "variants": [
+        {"name": "clear"}, {"name": "vague", "instructions": "vague"},
+        {"name": "vague b", "instructions": "vague", "compare_to": "vague"}, {"name": "oracle", "planner": "oracle"}]})
+    assert [suite.reference_of(v.name) for v in suite.variants] == ["clear", "clear", "vague", "clear"]
+
+    def rows(level, wins):
+        return [{"task": f"t{i}", "seed": 0, "instruction_level": level, "success": w, "spl": 0.5 * w,
+                 "goal_met": int(w), "goal_total": 1} for i, w in enumerate(wins)]
+
+    got = suite_pairs(suite, {"clear": rows("clear", [1, 1, 1, 0]), "vague": rows("vague", [1, 1, 0, 0]),
+                              "vague b": rows("vague", [0, 0, 0, 0]), "oracle": rows("clear", [1, 1, 1, 1])})
+    assert [(p.a, p.b, p.keys, p.b_only) for p in got] == [("vague b", "vague", 4, 2), ("oracle", "clear", 4, 0)]
+    with pytest.raises(ValueError, match=r"variants\[1\].compare_to: 'nope' is not a variant"):
+        Suite.model_validate({"name": "s", "variants": [{"name": "a"}, {"name": "b", "compare_to": "nope"}]})
+
+
 def test_suites_load_and_reject_bad_files(tmp_path):
     from hitmem_cli.bench.suites import load_suite, suite_names
 

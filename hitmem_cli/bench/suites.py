@@ -51,6 +51,8 @@ class Variant(_Strict):
     method: str | None = Field(None, description="the method this variant runs; the suite's method if absent")
     wordings: str | None = Field(None, description="an author of wordings/heldout/ (author_a): each task's "
                                                    "instruction at this level is that author's held-out wording")
+    compare_to: str | None = Field(None, description="the variant this one is paired with, when not the suite's "
+                                                     "(paired episodes share task, seed and level)")
 
     @property
     def slug(self) -> str:
@@ -76,13 +78,20 @@ class Suite(_Strict):
     @model_validator(mode="after")
     def _known_reference(self) -> Suite:
         names = [v.name for v in self.variants]
-        if self.compare_to is not None and self.compare_to not in names:
-            raise ValueError(f"compare_to: '{self.compare_to}' is not a variant (one of {', '.join(names)})")
+        for where, ref in [("compare_to", self.compare_to)] + [(f"variants[{i}].compare_to", v.compare_to)
+                                                               for i, v in enumerate(self.variants)]:
+            if ref is not None and ref not in names:
+                raise ValueError(f"{where}: '{ref}' is not a variant (one of {', '.join(names)})")
         return self
 
     @property
     def reference(self) -> str:
         return self.compare_to or self.variants[0].name
+
+    def reference_of(self, name: str) -> str:
+        """The variant ``name`` is paired with: its own ``compare_to``, else the suite's reference."""
+        v = next((v for v in self.variants if v.name == name), None)
+        return (v.compare_to if v is not None else None) or self.reference
 
 
 def suite_names() -> list[str]:

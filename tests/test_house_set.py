@@ -82,3 +82,8 @@ def test_the_committed_probe_run_measured_these_tasks(house_set):
     assert {k: tg["met"] for k, tg in again["targets"].items()} == \
         {k: tg["met"] for k, tg in committed["overall"]["targets"].items()}
     assert again["other_room_moves"] >= 30 and 0 < again["other_room_moves_seen"] < again["other_room_moves"]
+    if house_set[0] == HOUSES_V5:  # what the unmet stale target is made of: near_original, which the body's look
+        # at the old place recovers without memory; every other kind within the target
+        by_kind = again["stale_sr_by_kind"]
+        assert by_kind["near_original"] == {"sr": 100.0, "tasks": 7}
+        assert all(v["sr"] <= 15.0 for k, v in by_kind.items() if k != "near_original"), by_kind

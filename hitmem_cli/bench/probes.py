@@ -346,6 +346,15 @@ def _overall(per_task: list[dict], bursts: list[dict], rows: dict[str, list[dict
     out["other_room_moves_seen"] = sum(bool(b["other_room"]) and (b.get("human_seen") or b["put_seen"])
                                        for b in moves)
     out["explore_steps_per_m2_median"] = round(float(np.median(per_m2)), 3) if per_m2 else None
+    # the stale oracle's SR per displacement kind (a task counts under each kind it has): what a memory that never
+    # updates gets for free, kind by kind (near_original moves that the body's look at the old place finds)
+    kinds: dict[str, list[float]] = {}
+    for t in per_task:
+        sr = (t.get("stale-oracle") or {}).get("sr")
+        for k in {b["kind"] for b in t["bursts"]} if sr is not None else ():
+            kinds.setdefault(k, []).append(sr)
+    out["stale_sr_by_kind"] = {k: {"sr": round(float(np.mean(v)), 2), "tasks": len(v)}
+                               for k, v in sorted(kinds.items())}
     return out
 
 
@@ -389,6 +398,9 @@ def format_summary(summary: dict) -> list[str]:
                  f"{_fmt(o['explore_steps_per_m2_median'])}")
     lines.append(f"fresh-oracle failures: {o['fresh_failures']} tasks, {o['fresh_failures_unperceivable']} of them "
                  "with a target no standing pose shows with enough pixels (the task's; the rest are the body's)")
+    if o.get("stale_sr_by_kind"):
+        lines.append("stale-oracle SR by displacement kind: " + ", ".join(
+            f"{k} {_fmt(v['sr'])} ({v['tasks']} tasks)" for k, v in o["stale_sr_by_kind"].items()))
     for tg in o["targets"].values():
         verdict = {True: "met", False: "NOT MET", None: "n/a"}[tg["met"]]
         lines.append(f"  {verdict:<8}{tg['what']}: {_fmt(tg['value'])} (target {tg['op']} {tg['bound']:g})")

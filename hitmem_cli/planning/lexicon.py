@@ -379,15 +379,19 @@ class EmbeddingMatcher:
 
     def match(self, phrase: str, cands: tuple[str, ...]) -> Ent | None:
         """The best candidate for ``phrase`` when it passes the acceptance rule, else None."""
+        return self.best(phrase, cands)[0]
+
+    def best(self, phrase: str, cands: tuple[str, ...]) -> tuple[Ent | None, str | None, float]:
+        """(what :meth:`match` returns, the best candidate whether accepted or not, its score); (None, None, 0.0)
+        when there is nothing to compare."""
         if not cands or not content_words(phrase):
-            return None
+            return None, None, 0.0
         s = self.scores(phrase, cands)
         k = int(np.argmax(s))
         std = float(s.std())
         z = (float(s[k]) - float(s.mean())) / std if std > 0 else 0.0
-        if s[k] >= MIN_COS and z >= MIN_Z:
-            return Ent(cands[k], phrase, "embedding", float(s[k]))
-        return None
+        ent = Ent(cands[k], phrase, "embedding", float(s[k])) if s[k] >= MIN_COS and z >= MIN_Z else None
+        return ent, cands[k], float(s[k])
 
 
 def candidates(slot: str) -> tuple[str, ...]:

@@ -89,11 +89,9 @@ import re
 import threading
 from dataclasses import dataclass, field
 
-import numpy as np
-
 from hitmem_cli.vocabulary import CATEGORIES, can_place
 
-from .lexicon import EmbeddingMatcher, Ent, candidates, content_words, match_at
+from .lexicon import EmbeddingMatcher, Ent, candidates, match_at
 from .types import Plan, PlannerError, SubGoal
 
 # ---- verbs -------------------------------------------------------------------------------------------------------
@@ -458,8 +456,8 @@ class RulePlanner:
         if not c:
             return []
         first = c[0] if isinstance(c[0], str) else None
-        if first in _NUDGES and self._state_of(c[1:]) is not None:  # "pull it open", "push the drawer shut"
-            return [self._state_reading(OPEN if self._state_of(c[1:]) == "open" else CLOSE, c[1:])]
+        if first in _NUDGES and (state := self._state_of(c[1:])) is not None:  # "pull it open", "push it shut"
+            return [self._state_reading(OPEN if state == "open" else CLOSE, c[1:])]
         if first in VERBS:
             return self._imperative(VERBS[first], c[1:])
         if _starts(c, 0, ("do", "not")) or first in ("never", "not"):
@@ -717,13 +715,10 @@ class RulePlanner:
     def _embed(self, text: str, slot: str) -> Ent | None:
         if not self.use_embeddings or not text.strip():
             return None
-        cands = candidates(slot)
-        ent = self.matcher.match(text, cands)
+        ent, best, score = self.matcher.best(text, candidates(slot))
         trace = getattr(self._local, "unresolved", None)
-        if ent is None and trace is not None and content_words(text):
-            scores = self.matcher.scores(text, cands)
-            k = int(np.argmax(scores))
-            trace.append({"phrase": text.strip(), "slot": slot, "best": cands[k], "score": round(float(scores[k]), 3)})
+        if ent is None and best is not None and trace is not None:
+            trace.append({"phrase": text.strip(), "slot": slot, "best": best, "score": round(score, 3)})
         return ent
 
     # -- emission ----------------------------------------------------------------------------------------------

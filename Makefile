@@ -22,10 +22,11 @@ demo: setup
 	$(VENV)/bin/hitmem run --method expert --tasks smoke --out $(OUT)/expert --overwrite
 	$(VENV)/bin/hitmem run --method hitmem --tasks smoke --out $(OUT)/hitmem --overwrite
 
-bench: setup  # every figure of BENCHMARKS.md, in one run (about 22 minutes on 2 cores)
+bench: setup  # every figure of BENCHMARKS.md, in one run (about 35 minutes on 2 cores)
 	mkdir -p $(BENCH)
 	$(PY) benchmarks/bench_sim.py --json $(BENCH)/sim.json
-	$(PY) benchmarks/bench_scale.py --json $(BENCH)/scale.json
+	$(PY) benchmarks/bench_run.py --methods hitmem --tasks houses --no-speedup --workers 2 --json $(BENCH)/houses.json
+	$(PY) benchmarks/bench_scale.py --sizes-from $(BENCH)/houses.json --json $(BENCH)/scale.json
 	@echo "--- perception + memory per frame during pre-exploration (kitchen_1, default noise)"
 	$(VENV)/bin/hitmem explore kitchen_1 --noise default
 	$(PY) benchmarks/bench_explore.py --json $(BENCH)/explore.json

@@ -15,6 +15,10 @@ In order, each in a fresh temporary run folder:
    ``/proc`` every second while they run: the pool workers, and the encoder service (the one process of a run
    with torch mapped; ``bench.executors``). ``getrusage(RUSAGE_CHILDREN)`` gives the largest of all, as a check.
 
+Each run also reports the memory's node count at the end of its episodes per room count (``memory_nodes`` of the
+rows' ``method_info``, for a method that reports it), which ``bench_scale.py --sizes-from`` measures HitMem at:
+``make bench`` runs HitMem on the house set with ``--no-speedup`` for the 8-room count and the house suite's wall.
+
 Prints the figures and, with ``--json``, writes them for ``benchmarks/report.py``.
 """
 
@@ -25,6 +29,7 @@ import json
 import os
 import resource
 import shutil
+import statistics
 import tempfile
 import threading
 import time
@@ -93,7 +98,19 @@ def timed_run(method: str, tasks, workers: int) -> dict:
     wall = time.perf_counter() - t0
     errors = sum(bool(r["error"]) for r in rows)
     return {"method": method, "episodes": len(rows), "workers": workers, "wall_s": round(wall, 1),
-            "sr": round(100 * sum(r["success"] for r in rows) / len(rows), 2), "errors": errors, "out": str(out)}
+            "sr": round(100 * sum(r["success"] for r in rows) / len(rows), 2), "errors": errors, "out": str(out),
+            "memory_nodes": nodes_by_rooms(rows)}
+
+
+def nodes_by_rooms(rows: list[dict]) -> dict[str, dict[str, float]]:
+    """The memory's node count at the end of the episodes, per room count: median and largest (``{}`` for a
+    method whose rows do not report it)."""
+    by: dict[int, list[int]] = {}
+    for r in rows:
+        n = (r.get("method_info") or {}).get("memory_nodes")
+        if n is not None:
+            by.setdefault(r.get("rooms") or 1, []).append(n)
+    return {str(k): {"episodes": len(v), "median": statistics.median(v), "max": max(v)} for k, v in sorted(by.items())}
 
 
 def main() -> None:
@@ -102,6 +119,7 @@ def main() -> None:
     ap.add_argument("--tasks", default="dyna")
     ap.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1))
     ap.add_argument("--speedup-tasks", default="", help="task selector for the 1-vs-N comparison (default: --tasks)")
+    ap.add_argument("--no-speedup", action="store_true", help="only the full runs (no 1-vs-N comparison)")
     ap.add_argument("--json", type=Path, help="also write the figures here")
     a = ap.parse_args()
     methods = list(MEMORY_METHODS) if a.methods == "all" else a.methods.split(",")
@@ -109,12 +127,13 @@ def main() -> None:
     sub = load_tasks(a.speedup_tasks) if a.speedup_tasks else tasks
     out: dict = {"tasks": a.tasks, "workers": a.workers}
 
-    one_cache = tempfile.mkdtemp(prefix="hitmem_bench_cache1_")
-    os.environ["HITMEM_CACHE_DIR"] = one_cache
-    one = timed_run("hitmem", sub, 1)
-    shutil.rmtree(one_cache, ignore_errors=True)  # a few GB of explorations, read by no one else
-    print(f"[speed-up] hitmem, {len(sub)} episodes, 1 worker, fresh exploration cache: {one['wall_s']:.0f} s",
-          flush=True)
+    if not a.no_speedup:
+        one_cache = tempfile.mkdtemp(prefix="hitmem_bench_cache1_")
+        os.environ["HITMEM_CACHE_DIR"] = one_cache
+        one = timed_run("hitmem", sub, 1)
+        shutil.rmtree(one_cache, ignore_errors=True)  # a few GB of explorations, read by no one else
+        print(f"[speed-up] hitmem, {len(sub)} episodes, 1 worker, fresh exploration cache: {one['wall_s']:.0f} s",
+              flush=True)
 
     os.environ["HITMEM_CACHE_DIR"] = tempfile.mkdtemp(prefix="hitmem_bench_cache_")
     out["runs"] = []
@@ -126,14 +145,18 @@ def main() -> None:
         print(f"[run] {m} on {a.tasks}: {r['episodes']} episodes, {a.workers} workers, wall {r['wall_s'] / 60:.1f} min "
               f"({r['episodes'] / r['wall_s'] * 60:.1f} episodes/min), SR {r['sr']:.1f}%, {r['errors']} errors "
               f"-> {r['out']}", flush=True)
-    many = out["runs"][0] if methods[0] == "hitmem" and [t.id for t in sub] == [t.id for t in tasks] else None
-    if many is None:  # not the first full run: the same work with N workers and a fresh cache of its own
-        os.environ["HITMEM_CACHE_DIR"] = tempfile.mkdtemp(prefix="hitmem_bench_cache_")
-        many = timed_run("hitmem", sub, a.workers)
-    out["speedup"] = {"episodes": len(sub), "one_worker_s": one["wall_s"], "n_workers_s": many["wall_s"],
-                      "speedup": round(one["wall_s"] / many["wall_s"], 2)}
-    print(f"[speed-up] hitmem, {len(sub)} episodes, fresh exploration cache: 1 worker {one['wall_s']:.0f} s, "
-          f"{a.workers} workers {many['wall_s']:.0f} s -> {out['speedup']['speedup']:.2f}x", flush=True)
+        for rooms, nodes in r["memory_nodes"].items():
+            print(f"[run] {m}, {rooms}-room episodes: memory nodes at the end median {nodes['median']:g}, "
+                  f"max {nodes['max']}", flush=True)
+    if not a.no_speedup:
+        many = out["runs"][0] if methods[0] == "hitmem" and [t.id for t in sub] == [t.id for t in tasks] else None
+        if many is None:  # not the first full run: the same work with N workers and a fresh cache of its own
+            os.environ["HITMEM_CACHE_DIR"] = tempfile.mkdtemp(prefix="hitmem_bench_cache_")
+            many = timed_run("hitmem", sub, a.workers)
+        out["speedup"] = {"episodes": len(sub), "one_worker_s": one["wall_s"], "n_workers_s": many["wall_s"],
+                          "speedup": round(one["wall_s"] / many["wall_s"], 2)}
+        print(f"[speed-up] hitmem, {len(sub)} episodes, fresh exploration cache: 1 worker {one['wall_s']:.0f} s, "
+              f"{a.workers} workers {many['wall_s']:.0f} s -> {out['speedup']['speedup']:.2f}x", flush=True)
     total = sum(r["wall_s"] for r in out["runs"])
     out["total_wall_s"] = round(total, 1)
     out["peak_rss_mb"] = {k: max(r["peak_rss_mb"][k] for r in out["runs"]) for k in ("worker", "encoder")}

@@ -12,11 +12,13 @@ Two measurements, medians over repeats, nothing asserted, both with a pool worke
 * ``scale``: HitMem's memory update (a 10-detection frame of a small scene, re-observed) and retrieval (the first
   candidate of a search for an object in that scene, right after the update, so it pays for any cache the
   update invalidated) with 50 / 200 / 1000 / 5000 other nodes in memory, built from real text embeddings of
-  carrier and object categories on a lattice far from the scene. The four memories take turns, 10 frames each
-  per round (``--repeats`` rounds), so the machine's slow spells fall on every size alike.
+  carrier and object categories on a lattice far from the scene. The memories take turns, 10 frames each
+  per round (``--repeats`` rounds), so the machine's slow spells fall on every size alike. ``--sizes-from
+  FILE`` (a ``bench_run.py`` JSON of a house-set run) adds the median and largest node counts its episodes with
+  the most rooms ended with, so the targets at the 8-room count are measured at a real run's counts.
 
 Usage: python benchmarks/bench_scale.py [pipeline|scale|all] [--repeats 5] [--frames 40] [--scenes a,b] [--sizes 50,200]
-       [--json FILE]
+       [--sizes-from RUN.json] [--json FILE]
 """
 
 from __future__ import annotations
@@ -168,6 +170,17 @@ def scale(sizes: tuple[int, ...], repeats: int, frames: int = 10) -> dict[int, d
     return {n: case.figures() for n, case in cases.items()}
 
 
+def run_nodes(path: Path, ap: argparse.ArgumentParser) -> dict:
+    """The node counts HitMem's memory ended with in the episodes with the most rooms of a ``bench_run.py`` JSON."""
+    try:
+        d = json.loads(path.read_text())
+        r = next(r for r in d["runs"] if r["method"] == "hitmem" and r.get("memory_nodes"))
+    except (OSError, ValueError, KeyError, TypeError, StopIteration):
+        ap.error(f"--sizes-from: {path} is not a bench_run.py JSON with a HitMem run that reports memory nodes")
+    rooms = max(r["memory_nodes"], key=int)
+    return {"tasks": d.get("tasks", ""), "rooms": int(rooms), **r["memory_nodes"][rooms]}
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("part", nargs="?", default="all", choices=["pipeline", "scale", "all"])
@@ -177,6 +190,8 @@ def main() -> None:
     ap.add_argument("--sizes", default=",".join(map(str, SIZES)),
                     help="other-node counts of the scale part, comma-separated (an 8-room house run ends with about "
                          "200: README, the house set's runs)")
+    ap.add_argument("--sizes-from", type=Path, help="a bench_run.py JSON: also measure at the node counts of its "
+                    "episodes with the most rooms (median and largest)")
     ap.add_argument("--json", type=Path, help="also write the figures here")
     a = ap.parse_args()
     try:
@@ -184,6 +199,9 @@ def main() -> None:
     except ValueError:
         ap.error(f"--sizes: '{a.sizes}' is not a list of node counts")
     out: dict = {}
+    if a.sizes_from:
+        out["run_nodes"] = run_nodes(a.sizes_from, ap)
+        sizes = tuple(sorted({*sizes, int(out["run_nodes"]["median"]), out["run_nodes"]["max"]}))
     if a.part in ("pipeline", "all"):
         print(f"--- ego step pipeline (depth+seg render + perception + HitMem update), median of {a.repeats} x "
               f"{a.frames} steps")

@@ -2,7 +2,7 @@
 with the machine's description and the issues' targets beside the measured values.
 
 Usage: python benchmarks/report.py DIR [--out BENCHMARKS.md]   (DIR holds sim.json, scale.json, run.json,
-explore.json)
+explore.json, houses.json)
 """
 
 from __future__ import annotations
@@ -42,8 +42,8 @@ def _table(header: list[str], rows: list[list[str]]) -> list[str]:
 
 
 def render(d: Path, cmd: str) -> str:
-    sim, scale, runs, expl = (json.loads((d / f).read_text()) if (d / f).exists() else None
-                              for f in ("sim.json", "scale.json", "run.json", "explore.json"))
+    sim, scale, runs, expl, houses = (json.loads((d / f).read_text()) if (d / f).exists() else None
+                                      for f in ("sim.json", "scale.json", "run.json", "explore.json", "houses.json"))
     lines = ["# Benchmarks", "", f"Made by `{cmd}` (written by `benchmarks/report.py`); medians over repeats, "
              "measured in one run on a shared machine, so compare figures within this file.", "", "## Machine", "",
              *machine(), ""]
@@ -65,18 +65,20 @@ def render(d: Path, cmd: str) -> str:
                          for s, r in scale["pipeline"].items()])
         lines.append("")
     if scale and "scale" in scale:
-        base = next(iter(scale["scale"].values()))
+        first, base = next(iter(scale["scale"].items()))
         lines += ["## HitMem at scale (targets at 1000 nodes: update <= 5 ms, retrieval <= 1 ms)", "",
                   "A 10-detection frame re-observed, then a search for one of its objects, with N other nodes; the "
-                  "four memories take turns, 10 frames each per round, so a slow spell of the machine falls on "
+                  "memories take turns, 10 frames each per round, so a slow spell of the machine falls on "
                   "every size alike.", ""]
-        lines += _table(["other nodes", "update ms", "x 50-node", "retrieval ms", "x 50-node"],
+        lines += _table(["other nodes", "update ms", f"x {first}-node", "retrieval ms", f"x {first}-node"],
                         [[n, f"{r['update_ms']:.2f}", f"{r['update_ms'] / base['update_ms']:.2f}",
                           f"{r['retrieval_ms']:.3f}", f"{r['retrieval_ms'] / base['retrieval_ms']:.2f}"]
                          for n, r in scale["scale"].items()])
         lines.append("")
     if expl:
         lines += explore_section(expl)
+    if houses and scale:
+        lines += house_scale_section(houses, scale)
     if runs:
         sp = runs["speedup"]
         lines += ["## Benchmark runs (targets: 5 methods x 60 tasks <= 20 min on 2 workers; 2 workers >= 1.8x one; "
@@ -124,6 +126,36 @@ def explore_section(expl: dict) -> list[str]:
         lines += ["", f"- one-room scenes: median {expl['rooms_median_steps']:g} steps, "
                   f"{expl['rooms_median_steps_per_m2']:.2f} steps per m2, lowest recall {expl['rooms_min_recall']:.2f}"]
     return lines + [""]
+
+
+def house_scale_section(houses: dict, scale: dict) -> list[str]:
+    """Issue 20's speed targets at house scale: the ego pipeline in the 8-room house, HitMem's update and retrieval
+    at the node counts a real house-set run's 8-room episodes ended with, the house suite's wall time."""
+    run = next(r for r in houses["runs"] if r["method"] == "hitmem")
+    nodes = scale.get("run_nodes")
+    lines = ["## At house scale (targets at the 8-room node count: update <= 5 ms, retrieval <= 1 ms; ego pipeline "
+             ">= 30 steps/s in the 8-room house)", "",
+             f"HitMem on the house set (`--tasks {houses['tasks']}`, 1 seed, {run['workers']} workers, a fresh "
+             f"exploration cache): {run['episodes']} episodes in {run['wall_s'] / 60:.1f} min, SR {run['sr']:.2f}, "
+             f"{run['errors']} errors. The memory's node count at the end of its episodes, by room count:", ""]
+    lines += _table(["rooms", "episodes", "median nodes", "largest"],
+                    [[k, str(v["episodes"]), f"{v['median']:g}", str(v["max"])]
+                     for k, v in run["memory_nodes"].items()])
+    lines.append("")
+    verdicts = []
+    pipe = {s: r for s, r in scale.get("pipeline", {}).items() if s.startswith("house_")}
+    for s, r in pipe.items():
+        verdicts.append(f"ego pipeline in {s}: {r['steps_per_s']:.1f} steps/s (target 30: "
+                        f"{'met' if r['steps_per_s'] >= 30 else 'not met'}), {r['memory_nodes']} nodes after the walk")
+    if nodes:
+        for label, n in (("median", int(nodes["median"])), ("largest", nodes["max"])):
+            r = scale["scale"].get(str(n))
+            if r:
+                met = r["update_ms"] <= 5 and r["retrieval_ms"] <= 1
+                verdicts.append(f"at the {nodes['rooms']}-room {label} count, {n} other nodes: update "
+                                f"{r['update_ms']:.2f} ms, retrieval {r['retrieval_ms']:.3f} ms (targets 5 and 1: "
+                                f"{'met' if met else 'not met'})")
+    return lines + [f"- {v}" for v in verdicts] + [""]
 
 
 def main() -> None:

@@ -380,6 +380,39 @@ def ablate(suite: Annotated[str, typer.Argument(help="components, tracking, deca
     typer.echo(table, nl=False)
 
 
+@app.command("reproduce")
+def reproduce_cmd(out: Annotated[Path, typer.Option(help="the reproduction: a folder per part, report/ with "
+                                                         "claims.md")] = Path("runs/reproduce"),
+                  seeds: Annotated[int, typer.Option(min=1, help="seeds per task")] = 3,
+                  only: Annotated[str | None, typer.Option(help="comma list of parts: table2, components, tracking, "
+                                                                "generalization, descriptions, descriptions-heldout, "
+                                                                "decay-scale, probes (default: all)")] = None,
+                  tasks: Annotated[str | None, typer.Option(help="replace every part's task selector (smoke: a "
+                                                                 "quick end-to-end check)")] = None,
+                  workers: Workers = 0, executor: ExecutorName = "auto", address: RayAddress = None,
+                  resume: Annotated[bool, typer.Option(help="keep every finished episode, run the rest")] = False,
+                  overwrite: Annotated[bool, typer.Option(help="run every episode again")] = False,
+                  cache_dir: CacheDir = None, no_cache: NoCache = False, llm_cache: LLMCache = None):
+    """The paper's suites in one command (Table 2, Tables 3-6, Fig. 5, the probes), each episode run once and
+    shared by every table it belongs to; resumable; ends with the report and claims.md."""
+    from .agent.cache import set_cache_dir
+    from .bench.progress import RunDisplay
+    from .bench.reproduce import parse_only, reproduce
+    from .outputs import check_out_dir
+
+    parts = parse_only(only)
+    with RunDisplay(typer.echo) as display:
+        display.phase("checking the parts, options and tasks")
+        check_out_dir(out)
+        set_cache_dir(cache_dir, no_cache)
+        _llm_cache(llm_cache)
+        files = reproduce(out, parts=parts, tasks=tasks, seeds=seeds, workers=workers, executor=executor,
+                          address=address, resume=resume, overwrite=overwrite, progress=display)
+    typer.echo("")
+    typer.echo(files[0].read_text(), nl=False)
+    typer.echo(f"{len(files)} files -> {out / 'report'}")
+
+
 def _cache_folder(cache_dir: Path | None) -> Path | None:
     """The on-disk cache folder (after ``--cache-dir``); None, said aloud, when it is off."""
     from .agent.cache import cache_dir as folder_now

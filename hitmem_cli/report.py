@@ -41,7 +41,8 @@ FORMATS = ("md", "csv", "tex")
 
 
 def find_runs(dirs: list[Path]) -> tuple[list[Path], list[Path]]:
-    """(plain run folders, suite folders) under ``dirs``; a suite's variant folders belong to the suite."""
+    """(plain run folders, suite folders) under ``dirs``; a suite's variant folders belong to the suite; a folder
+    whose name starts with "." is no run (``hitmem reproduce`` keeps its shared episodes in ``.episodes/``)."""
     runs, suites = set(), set()
     for d in dirs:
         d = Path(d)
@@ -52,7 +53,8 @@ def find_runs(dirs: list[Path]) -> tuple[list[Path], list[Path]]:
         if (d / "suite.json").exists():
             suites.add(d)
         for e in [*d.rglob("episodes.jsonl")]:
-            if not any(s in e.parents for s in suites):
+            hidden = any(part.startswith(".") for part in e.relative_to(d).parts[:-1])  # hitmem reproduce's store
+            if not hidden and not any(s in e.parents for s in suites):
                 runs.add(e.parent)
     if not runs and not suites:
         raise HitmemError(f"{', '.join(map(str, dirs))}: no episodes.jsonl found")

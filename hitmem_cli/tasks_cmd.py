@@ -142,11 +142,9 @@ def probe(selector: str, out: Path, *, seeds: int = 1, workers: int = 0, executo
     """``hitmem tasks probe``: run the three probes (``bench.probes``) on the tasks, each in OUT/<probe>, and
     summarize what the task set demands; returns the summary (``bench.probes.summarize``)."""
     from .agent import noise_config
-    from .bench.probes import PROBES, summarize, target_views
+    from .bench.probes import PROBES
     from .bench.runner import load_tasks
     from .bench.runner import run as run_method
-    from .sim.env import DynaEnv
-    from .sim.scene import load_scene
 
     noise_config(noise, {})
     tasks = load_tasks(selector)
@@ -156,6 +154,16 @@ def probe(selector: str, out: Path, *, seeds: int = 1, workers: int = 0, executo
         rows[name] = run_method(name, tasks, out / name, seeds=seeds, overwrite=overwrite, resume=resume,
                                 workers=workers, executor=executor, progress=progress,
                                 options={"noise": noise})[0]
+    return probe_summary(tasks, rows, seeds=seeds, noise=noise, progress=progress)
+
+
+def probe_summary(tasks, rows: dict[str, list[dict]], *, seeds: int, noise: str, progress=print) -> dict:
+    """The probe summary (``bench.probes.summarize``) of the probes' ``rows`` by probe name on ``tasks``, with
+    where each picked target can be seen from (ground-truth renders)."""
+    from .bench.probes import summarize, target_views
+    from .sim.env import DynaEnv
+    from .sim.scene import load_scene
+
     scenes = {s: load_scene(s) for s in sorted({t.scene for t in tasks})}
     views = {}
     progress("... measuring where each picked target can be seen from (ground truth renders)")

@@ -76,6 +76,13 @@ class MemoryMethod(abc.ABC):
     def stats(self) -> dict[str, Any]:
         """Memory size and method-specific figures for the episode row (deterministic: no timings)."""
 
+    @classmethod
+    def canonical_params(cls, params: dict[str, Any]) -> dict[str, Any]:
+        """``--set`` overrides with those that change nothing left out, so that two runs of the same configuration
+        written differently are known to be the same episodes (``hitmem reproduce`` runs them once). Default: the
+        overrides as given (a method that cannot tell says nothing is a no-op)."""
+        return dict(params)
+
     def timing(self) -> dict[str, float]:
         """Wall-clock figures (milliseconds), kept apart in the row: they differ between runs."""
         return {}

@@ -125,6 +125,17 @@ class HitMem(MemoryMethod):
 
     name = "hitmem"
 
+    @classmethod
+    def canonical_params(cls, params: dict[str, Any]) -> dict[str, Any]:
+        """The overrides that differ from HitMem's defaults (the config dataclasses' fields, theta_sem the encoder's
+        calibrated ``THETA_SEM``), typed as ``split_params`` types them: Fig. 5's ``lambda_base: 0.1`` is the
+        default HitMem of Table 2."""
+        mem, ret, other = split_params(dict(params))
+        defaults = {f.name: f.default for cfg in (MemoryConfig, RetrievalConfig) for f in dataclasses.fields(cfg)}
+        defaults["theta_sem"] = THETA_SEM
+        missing = object()
+        return {k: v for k, v in {**mem, **ret, **other}.items() if defaults.get(k, missing) != v}
+
     def __init__(self, encoder, params: dict[str, Any] | None = None):
         mem, ret, _ = split_params(dict(params or {}))
         self.encoder = encoder

@@ -15,6 +15,12 @@ In order, each in a fresh temporary run folder:
    ``/proc`` every second while they run: the pool workers, and the encoder service (the one process of a run
    with torch mapped; ``bench.executors``). ``getrusage(RUSAGE_CHILDREN)`` gives the largest of all, as a check.
 
+Each run also reports its frames against the physical limit: the frames its episodes rendered (``timing.frames``
+of the rows: ticks of the ego and of the human that drew a depth + segmentation frame; a replayed cached
+pre-exploration draws none), the seconds they took inside the episodes (``timing.render_s``), and the ratio of the
+episodes' wall time to those frames drawn by raw ``mujoco.Renderer`` (a depth and a segmentation pass per frame,
+timed per scene here: ``bench_sim.raw_depth_seg_s``); 1.0 would be an episode that does nothing but render.
+
 Each run also reports the memory's node count at the end of its episodes per room count (``memory_nodes`` of the
 rows' ``method_info``, for a method that reports it), which ``bench_scale.py --sizes-from`` measures HitMem at:
 ``make bench`` runs HitMem on the house set with ``--no-speedup`` for the 8-room count and the house suite's wall.
@@ -30,6 +36,7 @@ import os
 import resource
 import shutil
 import statistics
+import sys
 import tempfile
 import threading
 import time
@@ -38,6 +45,9 @@ from pathlib import Path
 from hitmem_cli.bench.executors import worker_init
 
 worker_init()  # as `hitmem run` (cli.main): the one-worker run is serial, in this process, on one thread
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from bench_sim import raw_depth_seg_s  # noqa: E402
 
 from hitmem_cli.bench.methods import MEMORY_METHODS  # noqa: E402
 from hitmem_cli.bench.runner import load_tasks, run  # noqa: E402
@@ -99,7 +109,30 @@ def timed_run(method: str, tasks, workers: int) -> dict:
     errors = sum(bool(r["error"]) for r in rows)
     return {"method": method, "episodes": len(rows), "workers": workers, "wall_s": round(wall, 1),
             "sr": round(100 * sum(r["success"] for r in rows) / len(rows), 2), "errors": errors, "out": str(out),
-            "memory_nodes": nodes_by_rooms(rows)}
+            "memory_nodes": nodes_by_rooms(rows), "frames": frame_figures(rows)}
+
+
+_RAW_S: dict[str, float] = {}
+
+
+def frame_figures(rows: list[dict]) -> dict[str, float]:
+    """The rows' rendered frames against the physical limit (module docstring); {} when no row reports them (the
+    expert's and the probes' episodes)."""
+    from hitmem_cli.sim.env import DynaEnv
+
+    rows = [r for r in rows if "frames" in (r.get("timing") or {})]
+    if not rows:
+        return {}
+    for scene in sorted({r["scene"] for r in rows} - _RAW_S.keys()):
+        with DynaEnv(scene, render_rgb=False) as env:
+            env.reset()
+            _RAW_S[scene] = raw_depth_seg_s(env, 20, 3)
+    frames = sum(r["timing"]["frames"] for r in rows)
+    wall = sum(r["wall_s"] for r in rows)
+    raw = sum(r["timing"]["frames"] * _RAW_S[r["scene"]] for r in rows)
+    return {"frames_per_episode": round(frames / len(rows), 1), "episode_wall_s": round(wall, 1),
+            "render_s": round(sum(r["timing"]["render_s"] for r in rows), 1), "raw_frames_s": round(raw, 1),
+            "wall_over_raw_frames": round(wall / raw, 2) if raw else None}
 
 
 def nodes_by_rooms(rows: list[dict]) -> dict[str, dict[str, float]]:
@@ -145,6 +178,11 @@ def main() -> None:
         print(f"[run] {m} on {a.tasks}: {r['episodes']} episodes, {a.workers} workers, wall {r['wall_s'] / 60:.1f} min "
               f"({r['episodes'] / r['wall_s'] * 60:.1f} episodes/min), SR {r['sr']:.1f}%, {r['errors']} errors "
               f"-> {r['out']}", flush=True)
+        if r["frames"]:
+            f = r["frames"]
+            print(f"[run] {m}: {f['frames_per_episode']:g} frames per episode; the episodes' wall "
+                  f"{f['episode_wall_s']:.0f} s, {f['render_s']:.0f} s of it rendering, {f['raw_frames_s']:.0f} s for "
+                  f"raw mujoco to draw the same frames: {f['wall_over_raw_frames']}x", flush=True)
         for rooms, nodes in r["memory_nodes"].items():
             print(f"[run] {m}, {rooms}-room episodes: memory nodes at the end median {nodes['median']:g}, "
                   f"max {nodes['max']}", flush=True)

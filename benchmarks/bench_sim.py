@@ -63,6 +63,17 @@ def _render_pass(raw: mujoco.Renderer, depth: bool = False, seg: bool = False):
 def raw_all3_fps(env, frames: int, repeats: int) -> float:
     """Raw ``mujoco.Renderer`` fps for RGB, depth and segmentation as three passes, cycling the ego through the
     four headings at its current cell (restored after)."""
+    return _raw_fps(env, ((False, False), (True, False), (False, True)), frames, repeats)
+
+
+def raw_depth_seg_s(env, frames: int, repeats: int) -> float:
+    """Seconds per frame of what an episode's tick needs from raw ``mujoco.Renderer``: a depth pass and a
+    segmentation pass (two passes: it draws one at a time), over the same four headings: the physical limit an
+    episode's rendered frames are measured against (``bench_run.py``)."""
+    return 1.0 / _raw_fps(env, ((True, False), (False, True)), frames, repeats)
+
+
+def _raw_fps(env, passes, frames: int, repeats: int) -> float:
     m, d = env.world.model, env.world.data
     ego = env.world.agents["ego"]
     cell, heading = ego.cell, ego.heading
@@ -71,12 +82,12 @@ def raw_all3_fps(env, frames: int, repeats: int) -> float:
         env.world.set_agent("ego", cell, 90 * ((k + 1) % 4))
 
     with mujoco.Renderer(m, 400, 400) as raw:
-        def all_three():
+        def frame():
             raw.update_scene(d, EGO_CAMERA)
-            for depth, seg in ((False, False), (True, False), (False, True)):
+            for depth, seg in passes:
                 _render_pass(raw, depth, seg)
 
-        fps = _rate(all_three, frames, repeats, turn)
+        fps = _rate(frame, frames, repeats, turn)
     env.world.set_agent("ego", cell, heading)
     return fps
 

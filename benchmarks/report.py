@@ -87,10 +87,10 @@ def render(d: Path, cmd: str) -> str:
         if not isinstance(rss, dict):  # a run.json of before the per-kind sampler
             rss = {"worker": rss, "encoder": 0.0}
         lines += _table(["method", "episodes", "workers", "wall (min)", "SR %", "errors", "peak RSS worker / "
-                         "encoder (MB)"],
+                         "encoder (MB)", "frames / episode", "rendering share", "wall / raw frames"],
                         [[r["method"], str(r["episodes"]), str(r["workers"]), f"{r['wall_s'] / 60:.1f}",
                           f"{r['sr']:.2f}", str(r["errors"]),
-                          "/".join(f"{v:.0f}" for v in r.get("peak_rss_mb", {}).values()) or "-"]
+                          "/".join(f"{v:.0f}" for v in r.get("peak_rss_mb", {}).values()) or "-", *_frames(r)]
                          for r in runs["runs"]])
         lines += ["", f"- all methods: {runs['total_wall_s'] / 60:.1f} min on {runs['workers']} workers (the first "
                   "method pays for the pre-explorations, the others replay them from the exploration cache)",
@@ -98,7 +98,12 @@ def render(d: Path, cmd: str) -> str:
                   f"pre-exploration paid): 1 worker {sp['one_worker_s']:.0f} s, {runs['workers']} workers "
                   f"{sp['n_workers_s']:.0f} s: {sp['speedup']:.2f}x",
                   f"- peak RSS of a worker process: {rss['worker']:.0f} MB; of the encoder service (the one "
-                  f"process of a run that loads torch and MiniLM): {rss['encoder']:.0f} MB", ""]
+                  f"process of a run that loads torch and MiniLM): {rss['encoder']:.0f} MB",
+                  "- frames: the depth + segmentation frames an episode rendered (its ticks; a cached "
+                  "pre-exploration replays without rendering); rendering share: the seconds they took inside the "
+                  "episodes over the episodes' wall time; wall / raw frames: the episodes' wall time over the time "
+                  "raw `mujoco.Renderer` takes to draw the same frames (a depth and a segmentation pass each, timed "
+                  "per scene; issue 22's target <= 1.5)", ""]
     return "\n".join(lines)
 
 
@@ -128,6 +133,14 @@ def explore_section(expl: dict) -> list[str]:
     return lines + [""]
 
 
+def _frames(run: dict) -> list[str]:
+    f = run.get("frames") or {}
+    if not f:
+        return ["-", "-", "-"]
+    return [f"{f['frames_per_episode']:g}", f"{f['render_s'] / f['episode_wall_s']:.2f}",
+            f"{f['wall_over_raw_frames']:.2f}"]
+
+
 def house_scale_section(houses: dict, scale: dict) -> list[str]:
     """Issue 20's speed targets at house scale: the ego pipeline in the 8-room house, HitMem's update and retrieval
     at the node counts a real house-set run's 8-room episodes ended with, the house suite's wall time."""
@@ -137,7 +150,9 @@ def house_scale_section(houses: dict, scale: dict) -> list[str]:
              ">= 30 steps/s in the 8-room house)", "",
              f"HitMem on the house set (`--tasks {houses['tasks']}`, 1 seed, {run['workers']} workers, a fresh "
              f"exploration cache): {run['episodes']} episodes in {run['wall_s'] / 60:.1f} min, SR {run['sr']:.2f}, "
-             f"{run['errors']} errors. The memory's node count at the end of its episodes, by room count:", ""]
+             f"{run['errors']} errors" + (f"; {f['frames_per_episode']:g} frames per episode, wall / raw frames "
+                                          f"{f['wall_over_raw_frames']:.2f}" if (f := run.get("frames")) else "")
+             + ". The memory's node count at the end of its episodes, by room count:", ""]
     lines += _table(["rooms", "episodes", "median nodes", "largest"],
                     [[k, str(v["episodes"]), f"{v['median']:g}", str(v["max"])]
                      for k, v in run["memory_nodes"].items()])

@@ -36,3 +36,8 @@ def test_method_runs_a_smoke_episode_deterministically(name, living_room):
         return {k: v for k, v in r.items() if k not in ("wall_s", "timing")}
 
     assert same(again) == same(first)
+    # the frames each rendered: every tick after the pre-exploration (the human's ticks render too), which the
+    # second replayed from the cache without rendering (the first may have found it on disk)
+    executed = again["steps"] - again["exploration_steps"]
+    assert first["timing"]["frames"] >= again["timing"]["frames"] >= executed > 0
+    assert again["timing"]["render_s"] > 0

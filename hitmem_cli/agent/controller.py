@@ -156,6 +156,7 @@ class Controller:
 
     def run(self) -> EpisodeResult:
         clock = Stopwatch()
+        frames0, render0 = self.env.rendered, self.env.render_s
         ep = self.ep = Episode(self.env, self.task, start=False, on_frame=self._on_frame, max_steps=self.max_steps)
         self.obs = ep.obs
         phase("pre-exploration")
@@ -191,7 +192,9 @@ class Controller:
                 "ghost_visits": self.rec.ghost_visits, "relocations": self.rec.relocations,
                 "relocations_found": self.rec.relocations_found, **self.method.stats()}
         return ep.finish(self.method.name, self.seed, self.level, exploration_steps=explore_steps,
-                         wall_s=clock.seconds, failure=failure, method_info=info, timing=self.method.timing())
+                         wall_s=clock.seconds, failure=failure, method_info=info,
+                         timing={**self.method.timing(), "frames": self.env.rendered - frames0,
+                                 "render_s": round(self.env.render_s - render0, 3)})
 
     def _pre_explore(self) -> int:
         """Run (or replay from the cache) the pre-exploration; returns its ego steps."""

@@ -75,7 +75,8 @@ class EpisodeResult:
     bursts: list[dict] = field(default_factory=list)
     wrong_picks: int = 0  # successful PickupObject of an object that is not one of the task's targets
     method_info: dict = field(default_factory=dict)  # per-method records (phases, planner, relocation, ...)
-    timing: dict = field(default_factory=dict)  # wall-clock figures besides wall_s (differ from run to run)
+    timing: dict = field(default_factory=dict)  # wall-clock figures besides wall_s (differ from run to run), and
+    # the frames the episode rendered (frames, render_s: the controller's; bench_run.py measures them)
 
     def to_json(self) -> dict:
         return asdict(self)

@@ -10,6 +10,7 @@ a Grounded-SAM detector); ``perception/`` must turn these into detections withou
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -74,6 +75,7 @@ class DynaEnv:
         self._labels = tuple(e.category for e in (self.scene.catalog[i] for i in self.scene.catalog.ids))
         self.log = StepLog()
         self._last: Observation | None = None
+        self.rendered, self.render_s = 0, 0.0  # frames rendered by ticks and their seconds, over the env's life
 
     # ---- gym API --------------------------------------------------------------------------------------------
 
@@ -263,7 +265,9 @@ class DynaEnv:
 
     def _observe(self, name: str, result: ActionResult) -> Observation:
         if self.frames:
+            t0 = time.perf_counter()
             view = self._renderer.render(self.world.data, rgb=self.render_rgb, seg_map=self.scene.catalog.geom_object)
+            self.rendered, self.render_s = self.rendered + 1, self.render_s + time.perf_counter() - t0
         else:
             view = self._renderer.blank(self.world.data)
         seg = view.geom_ids  # object indices: seg_map folded them in

@@ -392,15 +392,22 @@ def reproduce_cmd(out: Annotated[Path, typer.Option(help="the reproduction: a fo
                   workers: Workers = 0, executor: ExecutorName = "auto", address: RayAddress = None,
                   resume: Annotated[bool, typer.Option(help="keep every finished episode, run the rest")] = False,
                   overwrite: Annotated[bool, typer.Option(help="run every episode again")] = False,
+                  dry_run: Annotated[bool, typer.Option(help="print the configurations, the runs each feeds and "
+                                                             "their episodes (done / to run); run nothing")]
+                  = False,
                   cache_dir: CacheDir = None, no_cache: NoCache = False, llm_cache: LLMCache = None):
     """The paper's suites in one command (Table 2, Tables 3-6, Fig. 5, the probes), each episode run once and
     shared by every table it belongs to; resumable; ends with the report and claims.md."""
     from .agent.cache import set_cache_dir
     from .bench.progress import RunDisplay
-    from .bench.reproduce import parse_only, reproduce
+    from .bench.reproduce import parse_only, plan, plan_lines, reproduce
     from .outputs import check_out_dir
 
     parts = parse_only(only)
+    if dry_run:
+        for line in plan_lines(out, plan(parts, tasks, typer.echo)[0], seeds):
+            typer.echo(line)
+        return
     with RunDisplay(typer.echo) as display:
         display.phase("checking the parts, options and tasks")
         check_out_dir(out)

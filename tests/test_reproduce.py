@@ -13,7 +13,7 @@ import time
 import pytest
 
 from hitmem_cli.bench.claims import MARGIN, Claim, claims_markdown, judge
-from hitmem_cli.bench.reproduce import PARTS, parse_only, plan, shared_runs
+from hitmem_cli.bench.reproduce import PARTS, parse_only, plan, plan_lines, shared_runs
 from hitmem_cli.bench.runner import read_rows
 from hitmem_cli.errors import HitmemError
 from hitmem_cli.methods.hitmem import HitMem
@@ -125,6 +125,16 @@ def test_the_part_folders_read_as_hitmem_ablate_and_run_wrote_them(killed_and_cl
     assert "| table2 | hitmem > dynamem (Table 2 ordering) |" in claims
     assert "| tracking | class affinity helps (Table 4) | full vs trajectory only | 51.67 vs 40.00 | not run |" \
         in claims
+
+
+def test_a_dry_run_counts_what_is_done_and_what_is_left(killed_and_clean):
+    killed, _, _ = killed_and_clean
+    jobs, _ = plan(("table2", "components"), tasks="smoke", progress=lambda s: None)
+    assert plan_lines(killed, jobs, seeds=1)[-1] == ("9 runs asking for 36 episodes: 32 distinct in 8 "
+                                                      "configurations, 32 of them done, 0 to run")
+    lines = plan_lines(killed, jobs, seeds=2)  # a second seed: the first is kept
+    assert lines[-1].endswith("64 distinct in 8 configurations, 32 of them done, 32 to run")
+    assert any(line.endswith("for table2/hitmem, components/full") for line in lines)
 
 
 def _row(task: str, seed: int, ok: bool, rooms: int = 1) -> dict:

@@ -194,6 +194,25 @@ class _Overall:
             update(n, self.total, self.base_ok + ok, eta)
 
 
+def plan_lines(out: Path, jobs: list[Job], seeds: int) -> list[str]:
+    """What a reproduction would run (``--dry-run``): each configuration, the runs it feeds, its episodes and
+    how many of them ``out`` already holds."""
+    from .runner import episode_key, read_rows
+
+    lines = []
+    total = kept = 0
+    for name, js in shared_runs(jobs).items():
+        wanted = {(t.id, s, js[0].level) for t in _union(js) for s in range(seeds)}
+        path = Path(out) / STORE / name / "episodes.jsonl"
+        have = len(wanted & {episode_key(r) for r in read_rows(path, warn=lambda s: None)}) if path.exists() else 0
+        total, kept = total + len(wanted), kept + have
+        lines.append(f"{name}: {len(wanted)} episodes ({have} done) for {', '.join(j.folder for j in js)}")
+    asked = sum(len(j.tasks) for j in jobs) * seeds
+    lines.append(f"{len(jobs)} runs asking for {asked} episodes: {total} distinct in {len(lines)} configurations, "
+                 f"{kept} of them done, {total - kept} to run")
+    return lines
+
+
 def reproduce(out: Path, *, parts: tuple[str, ...] = PARTS, tasks: str | None = None, seeds: int = 3,
               workers: int = 1, executor: str = "auto", address: str | None = None, resume: bool = False,
               overwrite: bool = False, progress=print) -> list[Path]:
@@ -287,4 +306,4 @@ def write_report(out: Path, parts: tuple[str, ...]) -> list[Path]:
     return [claims, *files]
 
 
-__all__ = ["PARTS", "Job", "parse_only", "plan", "reproduce", "shared_runs", "write_report"]
+__all__ = ["PARTS", "Job", "parse_only", "plan", "plan_lines", "reproduce", "shared_runs", "write_report"]

@@ -137,6 +137,21 @@ def test_a_dry_run_counts_what_is_done_and_what_is_left(killed_and_clean):
     assert any(line.endswith("for table2/hitmem, components/full") for line in lines)
 
 
+def test_a_narrower_resume_keeps_the_rows_of_what_it_leaves_out(killed_and_clean):
+    """``--only table2 --tasks smoke_kitchen`` over the reproduction: nothing runs, the configuration folders keep
+    their four tasks, the part folders are rewritten with the one asked for."""
+    _, clean, _ = killed_and_clean
+    before = {p.parent.name: p.read_text() for p in (clean / ".episodes").glob("*/episodes.jsonl")}
+    exe = [a if a != "smoke" else "smoke_kitchen" for a in EXE]
+    exe[exe.index("table2,components")] = "table2"
+    done = subprocess.run([*exe, "--out", str(clean), "--resume"], capture_output=True, text=True,
+                          env={**os.environ, "HITMEM_CACHE_DIR": str(clean.parent / "cache")})
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert "resuming: 4 of 4 episodes already done" in done.stdout and "starting" not in done.stdout
+    assert {p.parent.name: p.read_text() for p in (clean / ".episodes").glob("*/episodes.jsonl")} == before
+    assert [r["task"] for r in read_rows(clean / "table2" / "hitmem" / "episodes.jsonl")] == ["smoke_kitchen"]
+
+
 def _row(task: str, seed: int, ok: bool, rooms: int = 1) -> dict:
     return {"task": task, "seed": seed, "instruction_level": "clear", "success": ok, "spl": 0.5 * ok,
             "goal_met": int(ok), "goal_total": 1, "rooms": rooms, "method": "m", "category": "kitchen"}

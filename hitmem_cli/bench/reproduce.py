@@ -13,10 +13,11 @@ Fig. 5's ``lambda_base: 0.1`` is HitMem's default), level and wordings are equal
 on the tasks they share: Table 2's HitMem rows are Table 3's and Table 4's ``full``, Table 6's ``rule / clear``,
 Table 5's HitMem rows and Fig. 5's adaptive rate on the room tasks. Each distinct configuration runs once, over
 the union of the tasks its runs ask for, into ``DIR/.episodes/<method>-<level>-<digest>/`` (a plain resumable
-run folder); every run of every part is then written from those rows into the folder ``hitmem run`` or
-``hitmem ablate`` would have made (``DIR/table2/<method>/``, ``DIR/<suite>/<variant>/`` with its
-``suite.json``, ``DIR/probes/<probe>/`` with ``probe.json``), its ``config.json`` naming the shared folder, so
-``hitmem report`` reads them as it reads any other. Hidden folders are never runs to ``hitmem report``.
+run folder, which only grows: a narrower ``--only`` or ``--tasks`` later keeps the tasks it has); every run of
+every part is then written from those rows into the folder ``hitmem run`` or ``hitmem ablate`` would have made
+(``DIR/table2/<method>/``, ``DIR/<suite>/<variant>/`` with its ``suite.json``, ``DIR/probes/<probe>/`` with
+``probe.json``), its ``config.json`` naming the shared folder, so ``hitmem report`` reads them as it reads any
+other. Hidden folders are never runs to ``hitmem report``.
 
 One display for the whole reproduction: episodes done of all (the distinct episodes), successes, one ETA from the
 rate of this invocation's episodes; a line per episode naming its configuration; after each configuration, each
@@ -229,15 +230,17 @@ def reproduce(out: Path, *, parts: tuple[str, ...] = PARTS, tasks: str | None = 
     if existing and not (resume or overwrite):
         raise HitmemError(f"{out}: a reproduction is there ({len(existing)} configurations with episodes); pass "
                           "--resume to keep its episodes or --overwrite to run them again")
-    total = sum(len(_union(js)) * seeds for js in groups.values())
-    shared = sum(len(j.tasks) for j in jobs) * seeds - total
+    tasks_of = {name: sorted(_union(js) + (_kept_tasks(store / name, js) if resume else []), key=lambda t: t.id)
+                for name, js in groups.items()}
+    total = sum(len(ts) * seeds for ts in tasks_of.values())
+    shared = (sum(len(j.tasks) for j in jobs) - sum(len(_union(js)) for js in groups.values())) * seeds
     progress(f"reproduce: {len(jobs)} runs of {', '.join(parts)}; {len(groups)} distinct configurations, {total} "
              f"episodes ({shared} more are shared between runs, run once) -> {out}")
     display = _Overall(progress, total)
     for k, (name, js) in enumerate(groups.items(), 1):
         display.start(f"({k}/{len(groups)} {js[0].method} {js[0].level})")
         progress(f"--- [{k}/{len(groups)}] {name}: " + ", ".join(j.folder for j in js))
-        rows, _ = run(js[0].method, _union(js), store / name, seeds=seeds, levels=(js[0].level,),
+        rows, _ = run(js[0].method, tasks_of[name], store / name, seeds=seeds, levels=(js[0].level,),
                       overwrite=overwrite, resume=resume, workers=workers, executor=executor, address=address,
                       progress=display, options=js[0].options)
         display.end()
@@ -253,6 +256,24 @@ def reproduce(out: Path, *, parts: tuple[str, ...] = PARTS, tasks: str | None = 
                       {j.name: read_rows(out / j.folder / "episodes.jsonl") for j in jobs if j.part == "probes"},
                       seeds, progress)
     return write_report(out, parts)
+
+
+def _kept_tasks(folder: Path, jobs: list[Job]) -> list[TaskSpec]:
+    """The tasks a configuration's folder holds that none of ``jobs`` asks for (a narrower ``--only`` or ``--tasks``
+    than the run before): they stay in the run, so that resuming never drops their rows (the runner keeps only the
+    rows of the tasks it is given)."""
+    from .runner import load_tasks, read_config
+
+    asked = {t.id for j in jobs for t in j.tasks}
+    extra = sorted(set(read_config(folder).get("tasks") or ()) - asked)
+    if not extra:
+        return []
+    kept = load_tasks(",".join(extra))
+    if jobs[0].wordings is not None:
+        from .heldout import with_wordings
+
+        kept = with_wordings(kept, jobs[0].wordings, jobs[0].level)
+    return kept
 
 
 def _write_view(out: Path, job: Job, rows: list[dict], seeds: int, source: Path) -> list[dict]:

@@ -174,6 +174,10 @@ def test_a_claim_is_reproduced_refuted_or_not_separable_from_the_paired_statisti
     few = _runs([True] * 3 + [False] * 17, [False] * 20)  # a 15-point loss whose interval straddles the margin
     ours, verdict = judge(robust, few)
     assert verdict == "not separable at this n" and MARGIN == 5.0, ours
+    close = Claim("p", "differ little", "", "A", "B", "close")
+    assert judge(close, _runs([True] * 40, [True] * 40))[1] == "reproduced"
+    assert judge(close, _runs([False] * 40, [True] * 40))[1] == "refuted"  # a 100-point gain is no "little"
+    assert judge(robust, _runs([False] * 40, [True] * 40))[1] == "reproduced"  # but it is no loss
 
 
 def test_the_trend_claim_compares_one_room_with_the_most_rooms():

@@ -11,6 +11,9 @@ both runs have):
   must stay within ``MARGIN`` SR points: **reproduced** when the whole interval lies below ``MARGIN``, **refuted**
   when it lies above, else not separable at this n. The margin is this project's choice (the paper gives none):
   three times the paper's own 1.67-point dropout loss, rounded;
+- ``close`` (Fig. 5's "variations across decay rates remain relatively minor" in one room): A - B within
+  ``MARGIN`` either way: **reproduced** when the interval lies inside (-MARGIN, MARGIN), **refuted** when it lies
+  wholly outside, else not separable at this n;
 - ``trend`` (Fig. 5's downward trend with scale): run A's SR on one room against its SR at the most rooms, on
   different tasks, so unpaired: the two 95% task-bootstrap intervals (``metrics.task_interval``) apart.
 
@@ -38,7 +41,7 @@ class Claim:
     paper: str
     a: str
     b: str
-    kind: str = "greater"  # greater, robust, trend
+    kind: str = "greater"  # greater, robust, close, trend
     rooms: str | None = None  # "1" or "2+": only the rows of that many rooms (Fig. 5)
 
 
@@ -68,7 +71,7 @@ CLAIMS = (
     *(Claim("descriptions-heldout", f"clear > vague on wordings the planner was not written against, {a} (Table 6)",
             "GPT-4o 51.67 vs 28.33", "rule / clear", f"rule / vague ({a})") for a in ("author_a", "author_b")),
     Claim("decay-scale", "decay rates differ little in one room (Fig. 5)", "no numbers", "adaptive (0.1 / eta)",
-          "lambda 0.3", "robust", "1"),
+          "lambda 0.3", "close", "1"),
     Claim("decay-scale", "a large lambda falls sharply at multi-room scale (Fig. 5)", "no numbers",
           "adaptive (0.1 / eta)", "lambda 0.3", rooms="2+"),
     Claim("decay-scale", "a smaller lambda helps at multi-room scale (Fig. 5)", "no numbers", "lambda 0.02",
@@ -117,6 +120,9 @@ def judge(claim: Claim, runs: dict[str, list[dict]]) -> tuple[str, str]:
             f"McNemar p {p.p_mcnemar:.2g}, {p.keys} episodes")
     if claim.kind == "robust":
         verdict = "reproduced" if d.high < MARGIN else "refuted" if d.low > MARGIN else "not separable at this n"
+    elif claim.kind == "close":
+        verdict = "reproduced" if -MARGIN < d.low and d.high < MARGIN else \
+            "refuted" if d.low > MARGIN or d.high < -MARGIN else "not separable at this n"
     elif not p.sr_separable:
         verdict = "not separable at this n"
     else:
@@ -131,7 +137,8 @@ def claims_markdown(out: Path) -> str:
     lines = ["# The paper's claims against this reproduction", "",
              "A: the first run named, B: the second; ours: SR (95% interval over seeds) of each, A - B with its 95% "
              "paired bootstrap interval over tasks, the episodes only A / only B solved and the exact McNemar p "
-             f"(`bench.claims`: a robustness claim must keep the loss below {MARGIN:g} SR points).", "",
+             f"(`bench.claims`: a robustness claim must keep the loss below {MARGIN:g} SR points, a \"differ little\" "
+             f"claim the difference within {MARGIN:g} either way).", "",
              "| part | claim | A vs B | paper | ours | verdict |", "|---|---|---|---|---|---|"]
     counts: dict[str, int] = {}
     for c in CLAIMS:
@@ -140,7 +147,7 @@ def claims_markdown(out: Path) -> str:
         ours, verdict = judge(c, cache[c.part])
         counts[verdict] = counts.get(verdict, 0) + 1
         where = f"{c.a} vs {c.b}" if c.b else c.a
-        rooms = f" ({c.rooms} rooms)" if c.rooms else ""
+        rooms = f" ({c.rooms} room{'' if c.rooms == '1' else 's'})" if c.rooms else ""
         lines.append(f"| {c.part} | {c.text} | {where}{rooms} | {c.paper} | {ours} | **{verdict}** |")
     lines += ["", "Verdicts: " + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())) + "."]
     probe = out / "probes" / "probe.json"

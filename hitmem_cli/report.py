@@ -201,12 +201,12 @@ def plot_suite(root: Path, path: Path) -> Path:
             ax.axhline(cell(base, "SR").value, color="0.6", linestyle="--", linewidth=1,
                        label=f"no decay at {xs[0]} room(s)")
         ticks = [x if isinstance(x, int | float) else j for j, x in enumerate(xs)]
-        ax.set_xticks(ticks, [f"{x}\n{'/'.join(map(str, n_x[x]))} task(s)" for x in xs])
+        ax.set_xticks(ticks, [f"{x}\n({'/'.join(map(str, n_x[x]))})" for x in xs])
         ax.set_xlabel(g)
         caption = (f"SR against {g}: mean over seeds; bars: 95% bootstrap interval over the point's tasks (a task's "
                    f"seeds drawn together); variants offset sideways around each {g} so equal values stay "
-                   f"visible. Tasks per point under each {g}: few tasks make a point that cannot separate the "
-                   f"variants; which differences are separable is in the suite's _paired table. "
+                   f"visible. In parentheses under each {g}: the tasks behind its point; few make a point that cannot "
+                   f"separate the variants; which differences are separable is in the suite's _paired table. "
                    f"{_seeds_text(every, over_tasks=True)}.")
     else:
         names = list(rows_by)
@@ -220,7 +220,7 @@ def plot_suite(root: Path, path: Path) -> Path:
     ax.set_ylim(0, 100)
     ax.set_title(suite.title or suite.name, fontsize=9)
     if g:
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=6, loc="lower left", ncol=2)
     return _save(fig, path, caption)
 
 

@@ -371,7 +371,7 @@ def test_a_grouped_suite_figure_names_the_tasks_behind_each_point(tmp_path, monk
     monkeypatch.setattr(rep, "_save", lambda fig, path, caption="": captions.setdefault(Path(path).name, caption))
     notes = []
     rep.report([tmp_path / "abl"], tmp_path / "rep", notes=notes)
-    assert "Tasks per point under each rooms" in captions["scale.png"]
+    assert "In parentheses under each rooms: the tasks behind its point" in captions["scale.png"]
     assert not [n for n in notes if n.startswith("warning")]
     table = (tmp_path / "rep" / "scale.md").read_text()
     assert "n (episodes per cell, every row): rooms 1 12, rooms 2 4" in table

@@ -152,6 +152,7 @@ def house_scale_section(houses: dict, scale: dict) -> list[str]:
              f"exploration cache): {run['episodes']} episodes in {run['wall_s'] / 60:.1f} min, SR {run['sr']:.2f}, "
              f"{run['errors']} errors" + (f"; {f['frames_per_episode']:g} frames per episode, wall / raw frames "
                                           f"{f['wall_over_raw_frames']:.2f}" if (f := run.get("frames")) else "")
+             + (f"; peak RSS of a worker {rss:.0f} MB" if (rss := run.get("peak_rss_mb", {}).get("worker")) else "")
              + ". The memory's node count at the end of its episodes, by room count:", ""]
     lines += _table(["rooms", "episodes", "median nodes", "largest"],
                     [[k, str(v["episodes"]), f"{v['median']:g}", str(v["max"])]

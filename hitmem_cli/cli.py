@@ -245,16 +245,13 @@ def tasks_probe(selector: Annotated[str, typer.Argument(help="dyna, smoke, house
     OUT/probe.txt and OUT/probe.json)."""
     import json
 
-    from .bench.probes import format_summary
     from .outputs import check_out_dir
-    from .tasks_cmd import probe
+    from .tasks_cmd import probe, write_probe_summary
 
     check_out_dir(out)
     summary = probe(selector, out, seeds=seeds, workers=workers, executor=executor, resume=resume,
                     overwrite=overwrite, noise=noise, progress=lambda m: typer.echo(m, err=True))
-    text = "\n".join(format_summary(summary)) + "\n"
-    (out / "probe.json").write_text(json.dumps(summary, indent=1) + "\n")
-    (out / "probe.txt").write_text(text)
+    text = write_probe_summary(out, summary)
     typer.echo(json.dumps(summary, indent=1) if as_json else text.rstrip("\n"))
 
 

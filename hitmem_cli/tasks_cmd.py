@@ -157,6 +157,19 @@ def probe(selector: str, out: Path, *, seeds: int = 1, workers: int = 0, executo
     return probe_summary(tasks, rows, seeds=seeds, noise=noise, progress=progress)
 
 
+def write_probe_summary(out: Path, summary: dict) -> str:
+    """``out/probe.json`` and ``out/probe.txt`` (``bench.probes.format_summary``); returns the text."""
+    import json
+
+    from .bench.probes import format_summary
+    from .outputs import write_atomic
+
+    text = "\n".join(format_summary(summary)) + "\n"
+    write_atomic(out / "probe.json", json.dumps(summary, indent=1) + "\n")
+    write_atomic(out / "probe.txt", text)
+    return text
+
+
 def probe_summary(tasks, rows: dict[str, list[dict]], *, seeds: int, noise: str, progress=print) -> dict:
     """The probe summary (``bench.probes.summarize``) of the probes' ``rows`` by probe name on ``tasks``, with
     where each picked target can be seen from (ground-truth renders)."""

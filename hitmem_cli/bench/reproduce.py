@@ -99,8 +99,8 @@ def plan(parts: tuple[str, ...], tasks: str | None = None, progress=print) -> tu
     one line), and the suites they come from by part name. ``tasks`` replaces every part's task selector."""
     from .methods import MEMORY_METHODS
     from .probes import PROBES
-    from .runner import check_method_options, check_planner, load_tasks
-    from .suites import _available, load_suite
+    from .runner import load_tasks
+    from .suites import checked_variants, load_suite, variant_tasks
 
     loaded: dict[str, list[TaskSpec]] = {}
 
@@ -120,20 +120,11 @@ def plan(parts: tuple[str, ...], tasks: str | None = None, progress=print) -> tu
                      for p in PROBES]
         else:
             suite = suites[part] = load_suite(part)
-            for v in suite.variants:
-                if not _available(v):
-                    progress(f"skipping {part} '{v.name}': set HITMEM_LLM_BASE_URL and HITMEM_LLM_MODEL to run it")
-                    continue
-                check_planner(v.planner)
-                check_method_options(v.method_of(suite), v.options())
-                these = tasks_of(suite.tasks)
-                if v.wordings is not None:
-                    from .heldout import with_wordings
-
-                    try:
-                        these = tuple(with_wordings(these, v.wordings, v.instructions))
-                    except HitmemError as e:
-                        raise HitmemError(f"{part}: {v.name}: {e}") from None
+            for v in checked_variants(suite, progress, where=f"{part} "):
+                try:
+                    these = tuple(variant_tasks(v, tasks_of(suite.tasks)))
+                except HitmemError as e:
+                    raise HitmemError(f"{part}: {e}") from None
                 jobs.append(Job(part, v.name, f"{part}/{v.slug}", v.method_of(suite), v.options(), v.instructions,
                                 v.wordings, these))
     return jobs, suites
@@ -279,7 +270,7 @@ def _kept_tasks(folder: Path, jobs: list[Job]) -> list[TaskSpec]:
 def _write_view(out: Path, job: Job, rows: list[dict], seeds: int, source: Path) -> list[dict]:
     """The folder ``hitmem run`` would have made for ``job``, from its configuration's rows (key order kept)."""
     from .metrics import write_summary
-    from .runner import _config
+    from .runner import _config, _write_rows
 
     ids = {t.id for t in job.tasks}
     mine = [r for r in rows if r["task"] in ids]
@@ -288,31 +279,27 @@ def _write_view(out: Path, job: Job, rows: list[dict], seeds: int, source: Path)
     config = _config(job.method, list(job.tasks), seeds, (job.level,), job.options)
     write_atomic(folder / "config.json", json.dumps({**config, "command": sys.argv,
                                                      "rows_from": str(source.relative_to(out))}, indent=2))
-    write_atomic(folder / "episodes.jsonl", "".join(json.dumps(r, sort_keys=True) + "\n" for r in mine),
-                 fsync=True)
+    _write_rows(folder / "episodes.jsonl", mine)
     write_summary(mine, folder)
     return mine
 
 
 def _write_suite(out: Path, part: str, suite, jobs: list[Job], tasks: str | None, seeds: int) -> None:
     """``suite.json`` and the suite table, as ``hitmem ablate`` writes them."""
-    from .suites import suite_table
+    from .suites import write_suite_record, write_suite_table
 
-    root = out / part
-    record = {"suite": suite.model_dump(), "tasks": suite.tasks if tasks is None else tasks, "seeds": seeds,
-              "variants": [{"name": j.name, "folder": Path(j.folder).name} for j in jobs]}
-    write_atomic(root / "suite.json", json.dumps(record, indent=2))
-    write_atomic(root / "table.md", suite_table(root).markdown(with_title=True))
+    ran = {j.name for j in jobs}
+    write_suite_record(out / part, suite, suite.tasks if tasks is None else tasks, seeds,
+                       [v for v in suite.variants if v.name in ran])
+    write_suite_table(out / part)
 
 
 def _write_probes(root: Path, jobs: list[Job], rows: dict[str, list[dict]], seeds: int, progress) -> None:
     """``probe.json`` and ``probe.txt``, as ``hitmem tasks probe`` writes them."""
-    from ..tasks_cmd import probe_summary
-    from .probes import format_summary
+    from ..tasks_cmd import probe_summary, write_probe_summary
 
-    summary = probe_summary(list(jobs[0].tasks), rows, seeds=seeds, noise="default", progress=progress)
-    write_atomic(root / "probe.json", json.dumps(summary, indent=1) + "\n")
-    write_atomic(root / "probe.txt", "\n".join(format_summary(summary)) + "\n")
+    write_probe_summary(root, probe_summary(list(jobs[0].tasks), rows, seeds=seeds, noise="default",
+                                            progress=progress))
 
 
 def write_report(out: Path, parts: tuple[str, ...]) -> list[Path]:

@@ -146,43 +146,65 @@ def _available(v: Variant) -> bool:
     return v.needs != "llm" or llm_configured()
 
 
-def run_suite(suite: Suite, out: Path, *, tasks: str | None = None, seeds: int = 1, workers: int = 1,
-              resume: bool = False, overwrite: bool = False, progress=print, executor: str = "auto",
-              address: str | None = None) -> str:
-    """Run every available variant; returns the suite table (markdown)."""
-    from .runner import check_method_options, check_planner, load_tasks, run
+def checked_variants(suite: Suite, progress=print, where: str = "") -> list[Variant]:
+    """The variants that can run here (an LLM variant needs its endpoint: the others are said to be skipped, after
+    ``where``), each checked (planner, method, parameters) before anything runs."""
+    from .runner import check_method_options, check_planner
 
     variants = [v for v in suite.variants if _available(v)]
     for v in suite.variants:
         if not _available(v):
-            progress(f"skipping '{v.name}': set HITMEM_LLM_BASE_URL and HITMEM_LLM_MODEL to run it")
+            progress(f"skipping {where}'{v.name}': set HITMEM_LLM_BASE_URL and HITMEM_LLM_MODEL to run it")
     for v in variants:
         check_planner(v.planner)
         check_method_options(v.method_of(suite), v.options())
+    return variants
+
+
+def variant_tasks(v: Variant, tasks: list) -> list:
+    """``tasks`` as variant ``v`` runs them: with its held-out ``wordings`` at its level when it names an author."""
+    if v.wordings is None:
+        return list(tasks)
+    from .heldout import with_wordings
+
+    try:
+        return with_wordings(tasks, v.wordings, v.instructions)
+    except HitmemError as e:
+        raise HitmemError(f"{v.name}: {e}") from None
+
+
+def write_suite_record(root: Path, suite: Suite, tasks: str, seeds: int, variants: list[Variant]) -> None:
+    """``root/suite.json``: the suite, its task selector and seeds, and each variant's folder."""
+    record = {"suite": suite.model_dump(), "tasks": tasks, "seeds": seeds,
+              "variants": [{"name": v.name, "folder": v.slug} for v in variants]}
+    write_atomic(root / "suite.json", json.dumps(record, indent=2))
+
+
+def write_suite_table(root: Path) -> str:
+    """``root/table.md`` from the variants' rows; returns it."""
+    table = suite_table(root).markdown(with_title=True)
+    write_atomic(root / "table.md", table)
+    return table
+
+
+def run_suite(suite: Suite, out: Path, *, tasks: str | None = None, seeds: int = 1, workers: int = 1,
+              resume: bool = False, overwrite: bool = False, progress=print, executor: str = "auto",
+              address: str | None = None) -> str:
+    """Run every available variant; returns the suite table (markdown)."""
+    from .runner import load_tasks, run
+
+    variants = checked_variants(suite, progress)
     tasks = suite.tasks if tasks is None else tasks  # an empty --tasks selects nothing, as in ``hitmem run``
     selected = load_tasks(tasks)
     root = Path(out) / suite.name
     root.mkdir(parents=True, exist_ok=True)
-    record = {"suite": suite.model_dump(), "tasks": tasks, "seeds": seeds,
-              "variants": [{"name": v.name, "folder": v.slug} for v in variants]}
-    write_atomic(root / "suite.json", json.dumps(record, indent=2))
+    write_suite_record(root, suite, tasks, seeds, variants)
     for i, v in enumerate(variants, 1):
         progress(f"--- [{i}/{len(variants)}] {v.name} -> {root / v.slug}")
-        if v.wordings is not None:
-            from .heldout import with_wordings
-
-            try:
-                these = with_wordings(selected, v.wordings, v.instructions)
-            except HitmemError as e:
-                raise HitmemError(f"{v.name}: {e}") from None
-        else:
-            these = selected
-        run(v.method_of(suite), these, root / v.slug, seeds=seeds, levels=(v.instructions,), overwrite=overwrite,
-            resume=resume, workers=workers, executor=executor, address=address, progress=progress,
-            options=v.options())
-    table = suite_table(root).markdown(with_title=True)
-    write_atomic(root / "table.md", table)
-    return table
+        run(v.method_of(suite), variant_tasks(v, selected), root / v.slug, seeds=seeds, levels=(v.instructions,),
+            overwrite=overwrite, resume=resume, workers=workers, executor=executor, address=address,
+            progress=progress, options=v.options())
+    return write_suite_table(root)
 
 
 def suite_rows(root: Path) -> tuple[Suite, dict[str, list[dict]]]:

@@ -116,6 +116,8 @@ def test_the_part_folders_read_as_hitmem_ablate_and_run_wrote_them(killed_and_cl
     assert [v["folder"] for v in suite["variants"]][0] == "full"
     config = json.loads((killed / "components" / "full" / "config.json").read_text())
     assert config["rows_from"].startswith(".episodes/hitmem-clear-")
+    store = json.loads((killed / config["rows_from"] / "config.json").read_text())
+    assert config["commits"] == store["commits"] and len(store["commits"]) == 1  # killed and resumed by one code
     assert config["tasks"] == ["smoke_bathroom", "smoke_bedroom", "smoke_kitchen", "smoke_living_room"]
     report = killed / "report"
     assert {"claims.md", "table2.md", "components.md", "components_paired.md"} <= {p.name for p in report.iterdir()}
@@ -123,6 +125,7 @@ def test_the_part_folders_read_as_hitmem_ablate_and_run_wrote_them(killed_and_cl
     assert "hitmem" in table2 and "stale-oracle" not in table2  # the store's folders are not runs of Table 2
     claims = (report / "claims.md").read_text()
     assert "| table2 | hitmem > dynamem (Table 2 ordering) |" in claims
+    assert f"Rows written by the code at {store['commits'][0]} (8 configurations)." in claims
     assert "| tracking | class affinity helps (Table 4) | full vs trajectory only | 51.67 vs 40.00 | not run |" \
         in claims
 
@@ -192,3 +195,14 @@ def test_claims_of_parts_not_run_say_so(tmp_path):
     text = claims_markdown(tmp_path)
     assert text.count("**not run**") == text.count("\n| ") - 1  # every claim row (the header row aside)
     assert "Verdicts: not run" in text
+
+
+def test_a_run_records_the_commits_that_wrote_its_rows(monkeypatch):
+    from hitmem_cli.bench import runner
+
+    monkeypatch.setattr(runner, "source_commit", lambda: "bbb")
+    assert runner._commits(None, todo=True) == ["bbb"]  # a new run
+    assert runner._commits(["aaa"], todo=True) == ["aaa", "bbb"]  # resumed by other code: both on record
+    assert runner._commits(["aaa", "bbb"], todo=True) == ["aaa", "bbb"]
+    assert runner._commits(["aaa"], todo=False) == ["aaa"]  # nothing ran: nothing written by this code
+    assert runner._commits("garbage", todo=True) == ["unknown", "bbb"]  # made before runs recorded it

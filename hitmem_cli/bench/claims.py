@@ -130,6 +130,21 @@ def judge(claim: Claim, runs: dict[str, list[dict]]) -> tuple[str, str]:
     return ours, verdict
 
 
+def row_commits(out: Path) -> str:
+    """The commits that wrote a reproduction's rows (each configuration's ``config.json``), with how many of its
+    configurations each wrote to: one commit is the honest case; more say the rows were resumed across code."""
+    from .reproduce import STORE
+    from .runner import read_config
+
+    seen: dict[str, int] = {}
+    for folder in sorted((Path(out) / STORE).glob("*/")):
+        for c in read_config(folder).get("commits", ["unknown"]):
+            seen[c] = seen.get(c, 0) + 1
+    if not seen:
+        return "no commit on record"
+    return ", ".join(f"{c} ({n} configuration{'s' if n > 1 else ''})" for c, n in seen.items())
+
+
 def claims_markdown(out: Path) -> str:
     """``claims.md`` for the reproduction folder ``out``: a table of the claims, then the probes' targets."""
     out = Path(out)
@@ -149,7 +164,8 @@ def claims_markdown(out: Path) -> str:
         where = f"{c.a} vs {c.b}" if c.b else c.a
         rooms = f" ({c.rooms} room{'' if c.rooms == '1' else 's'})" if c.rooms else ""
         lines.append(f"| {c.part} | {c.text} | {where}{rooms} | {c.paper} | {ours} | **{verdict}** |")
-    lines += ["", "Verdicts: " + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())) + "."]
+    lines += ["", "Verdicts: " + ", ".join(f"{k} {v}" for k, v in sorted(counts.items())) + ".", "",
+              "Rows written by the code at " + row_commits(out) + "."]
     probe = out / "probes" / "probe.json"
     if probe.exists():
         targets = json.loads(probe.read_text())["overall"]["targets"]
@@ -160,4 +176,4 @@ def claims_markdown(out: Path) -> str:
     return "\n".join(lines) + "\n"
 
 
-__all__ = ["CLAIMS", "Claim", "MARGIN", "claims_markdown", "judge", "part_rows"]
+__all__ = ["CLAIMS", "Claim", "MARGIN", "claims_markdown", "judge", "part_rows", "row_commits"]

@@ -270,7 +270,7 @@ def _kept_tasks(folder: Path, jobs: list[Job]) -> list[TaskSpec]:
 def _write_view(out: Path, job: Job, rows: list[dict], seeds: int, source: Path) -> list[dict]:
     """The folder ``hitmem run`` would have made for ``job``, from its configuration's rows (key order kept)."""
     from .metrics import write_summary
-    from .runner import _config, _write_rows
+    from .runner import _config, _write_rows, read_config
 
     ids = {t.id for t in job.tasks}
     mine = [r for r in rows if r["task"] in ids]
@@ -278,6 +278,7 @@ def _write_view(out: Path, job: Job, rows: list[dict], seeds: int, source: Path)
     folder.mkdir(parents=True, exist_ok=True)
     config = _config(job.method, list(job.tasks), seeds, (job.level,), job.options)
     write_atomic(folder / "config.json", json.dumps({**config, "command": sys.argv,
+                                                     "commits": read_config(source).get("commits", ["unknown"]),
                                                      "rows_from": str(source.relative_to(out))}, indent=2))
     _write_rows(folder / "episodes.jsonl", mine)
     write_summary(mine, folder)

@@ -182,6 +182,7 @@ def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels
     out = Path(out)
     path = out / "episodes.jsonl"
     config = _config(method, tasks, seeds, levels, options)
+    commits = None  # a new run's
     episode_options = options if record is None else {**options, "record": Path(record).absolute()}
     done: dict[tuple, dict] = {}
     if path.exists() and resume:
@@ -194,10 +195,12 @@ def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels
                               f"{old.get(diff[0])!r}, this one asks for {config[diff[0]]!r}; "
                               f"resume with the same options or choose another --out")
         done = {episode_key(r): r for r in read_rows(path, warn=progress)}
+        commits = old.get("commits", ["unknown"])
     elif path.exists() and not overwrite:
         raise HitmemError(f"{path}: exists; choose another --out, pass --resume or --overwrite")
     try:
-        rows = _run_rows(method, tasks, out, path, config, done, seeds, levels, episode_options, runs_on, progress)
+        rows = _run_rows(method, tasks, out, path, config, done, seeds, levels, episode_options, runs_on, progress,
+                         commits)
     except OSError as e:  # a full disk or a folder that stopped taking writes: the rows on disk stay
         if not is_disk_error(e):
             raise
@@ -232,16 +235,49 @@ def read_config(out: Path) -> dict:
     return config
 
 
-def _run_rows(method, tasks, out, path, config, done, seeds, levels, episode_options, runs_on, progress):
-    """The body of :func:`run` from the config onwards: returns every row, in key order."""
-    out.mkdir(parents=True, exist_ok=True)
-    write_atomic(out / "config.json", json.dumps({**config, "command": sys.argv}, indent=2), fsync=True)
+def source_commit() -> str:
+    """The commit of the code that runs, for a run's ``config.json``: ``git rev-parse`` of this package's checkout,
+    with ``+dirty`` when tracked files differ from it; ``unknown`` outside a git checkout (an installed wheel)."""
+    import subprocess
 
+    here = Path(__file__).resolve().parent
+    try:
+        rev = subprocess.run(["git", "-C", str(here), "rev-parse", "--short=12", "HEAD"], capture_output=True,
+                             text=True, timeout=10)
+        if rev.returncode != 0:
+            return "unknown"
+        dirty = subprocess.run(["git", "-C", str(here), "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, timeout=10).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return rev.stdout.strip() + ("+dirty" if dirty else "")
+
+
+def _commits(old, todo: bool) -> list[str]:
+    """``config.json``'s ``commits``: the commits of the code that wrote the run's rows, in order. A new run has
+    this one; a resumed run with episodes to run adds this one if it is not the last (so rows written by more than
+    one commit show in the record); a resumed run with nothing to run keeps the old list (``unknown`` when the run
+    was made before runs recorded it)."""
+    kept = [c for c in old if isinstance(c, str)] if isinstance(old, list) else ["unknown"]
+    if old is not None and not todo:
+        return kept
+    now = source_commit()
+    if old is None:
+        return [now]
+    return kept if kept and kept[-1] == now else [*kept, now]
+
+
+def _run_rows(method, tasks, out, path, config, done, seeds, levels, episode_options, runs_on, progress, commits):
+    """The body of :func:`run` from the config onwards: returns every row, in key order. ``config.json`` gets
+    the command and :func:`_commits` (``commits``: the old run's list when resumed, else None)."""
     keys = [(t.id, s, lv) for t in tasks for s in range(seeds) for lv in levels]
     by_id = {t.id: t for t in tasks}
     wanted = set(keys)
     done = {k: r for k, r in done.items() if k in wanted}
     todo = [k for k in keys if k not in done]
+    out.mkdir(parents=True, exist_ok=True)
+    write_atomic(out / "config.json", json.dumps({**config, "command": sys.argv,
+                                                  "commits": _commits(commits, bool(todo))}, indent=2), fsync=True)
     ticker = Ticker(len(keys), len(done), progress)
     for r in done.values():
         ticker.count(r)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -73,17 +74,36 @@ def render_scene(scene: str, out: Path, pose: tuple[float, ...] | None = None, *
 
 
 def export_scene(scene: str, out: Path) -> Path:
-    """Write the compiled scene as plain MJCF (meshes inline), checked by re-loading it."""
+    """Write the composed scene as MJCF that MuJoCo's own loader and viewer open: ``out`` (an ``.xml`` file) and
+    its meshes in ``<stem>_assets/`` beside it (the model's ``compiler assetdir``). Checked by loading it before
+    anything at ``out`` is replaced."""
+    import shutil
+    import tempfile
+
     import mujoco
 
-    from .outputs import atomic_path
     from .sim.scene import load_scene
 
-    xml = load_scene(scene).to_xml()
     out = Path(out)
-    with atomic_path(out) as tmp:  # checked before it replaces anything
-        tmp.write_text(xml)
-        mujoco.MjModel.from_xml_path(str(tmp))
+    if out.suffix.lower() != ".xml":
+        raise UserError(f"--out: {out}: an MJCF file's name ends in .xml")
+    root = load_scene(scene).mjcf_model
+    folder = f"{out.stem}_assets"
+    # dm_control writes asset files by their names in its virtual file system and no asset folder: add one
+    xml = root.to_xml_string().replace("<compiler ", f'<compiler assetdir="{folder}" ', 1)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.stem}."))
+    try:
+        (tmp / folder).mkdir()
+        for name, data in root.get_assets().items():
+            (tmp / folder / name).write_bytes(data)
+        (tmp / out.name).write_text(xml)
+        mujoco.MjModel.from_xml_path(str(tmp / out.name))
+        shutil.rmtree(out.parent / folder, ignore_errors=True)
+        os.replace(tmp / folder, out.parent / folder)
+        os.replace(tmp / out.name, out)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
     return out
 
 

@@ -78,3 +78,60 @@ def test_export_round_trips_through_mjcf(scene, tmp_path):
     path = export_scene(scene.spec.source, tmp_path / "scene.xml")
     model = mujoco.MjModel.from_xml_path(str(path))
     assert model.ngeom == scene.model.ngeom and model.nbody == scene.model.nbody
+    assert model.nmesh == scene.model.nmesh and 0 < len(list((tmp_path / "scene_assets").glob("*.msh"))) <= model.nmesh
+
+
+def _frame_record():
+    import json
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    import frame_digests
+
+    return frame_digests, json.loads((Path(__file__).parent / "data" / "frame_digests.json").read_text())
+
+
+def test_composed_scenes_draw_the_frames_of_the_mjspec_build_path():
+    """Issue 23: scenes composed with dm_control.mjcf draw the depth and segmentation the MjSpec build path drew
+    (tests/data/frame_digests.json, recorded by it before the change) at 5 poses in the 12 Dyna rooms, the 3
+    hand-made houses and the 8-room house, with the same body and geom counts. Pixels compare on the rasteriser
+    and MuJoCo that drew them (Mesa's llvmpipe here and in CI); elsewhere only the counts are compared."""
+    frame_digests, record = _frame_record()
+    same_renderer = frame_digests.renderer() == record["renderer"]
+    for name, want in record["scenes"].items():
+        got = frame_digests.scene_digest(name)
+        if not same_renderer:
+            got, want = {k: got[k] for k in ("nbody", "ngeom")}, {k: want[k] for k in ("nbody", "ngeom")}
+        assert got == want, name
+
+
+def test_composed_scenes_give_the_smoke_rows_of_the_mjspec_build_path(tmp_path):
+    """Issue 23: every method's smoke_living_room row (seed 0; wall and timing left out) through the CLI, as
+    tests/data/smoke_rows_mjspec.jsonl has them from `hitmem run --method all --tasks smoke --seeds 1` at the
+    MjSpec build path (a run in its own process: one thread per native library, as every run has)."""
+    import json
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    frame_digests, record = _frame_record()
+    if frame_digests.renderer() != record["renderer"]:
+        pytest.skip(f"rows were recorded on {record['renderer']}")
+    env = {**os.environ, "HITMEM_CACHE_DIR": str(tmp_path / "cache")}
+    out = subprocess.run([sys.executable, "-m", "hitmem_cli.cli", "run", "--method", "all", "--tasks",
+                          "smoke_living_room", "--seeds", "1", "--workers", "1", "--out", str(tmp_path / "run")],
+                         capture_output=True, text=True, env=env, timeout=900)
+    assert out.returncode == 0, out.stderr[-2000:]
+    got = []
+    for path in sorted((tmp_path / "run").glob("*/episodes.jsonl")):
+        for line in path.read_text().splitlines():
+            row = json.loads(line)
+            row.pop("wall_s"), row.pop("timing")
+            got.append(row)
+    recorded = Path(__file__).parent / "data" / "smoke_rows_mjspec.jsonl"
+    want = [json.loads(x) for x in recorded.read_text().splitlines()]
+    assert [r["method"] for r in got] == [r["method"] for r in want]
+    for g, w in zip(got, want, strict=True):
+        assert g == w, g["method"]

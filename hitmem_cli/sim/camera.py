@@ -23,12 +23,10 @@ import atexit
 import weakref
 from dataclasses import dataclass
 
+import mujoco
+import numpy as np
+
 from . import gl
-
-gl.configure()
-
-import mujoco  # noqa: E402
-import numpy as np  # noqa: E402
 
 _LIVE: weakref.WeakSet = weakref.WeakSet()
 _HOOKED = False

@@ -18,21 +18,21 @@ from PIL import Image  # noqa: E402
 
 from ..vocabulary import CATEGORIES  # noqa: E402
 from .assets import build  # noqa: E402
-from .mjcf import add_asset, new_spec  # noqa: E402
+from .mjcf import attach_asset, compile_root, new_root  # noqa: E402
 
 
 def render_asset(name: str, *, open_joints: bool = False, size: int = 400) -> np.ndarray:
     model = build(name)
-    spec = new_spec(f"preview_{name}", width=size, height=size)
-    spec.worldbody.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[5, 5, 0.1], rgba=[0.5, 0.5, 0.5, 1])
-    spec.worldbody.add_light(pos=[1, -2, 3], dir=[-0.3, 0.6, -1], castshadow=False)
-    added = add_asset(spec, spec.worldbody, model, name, (0, 0, 0))
+    root = new_root(f"preview_{name}", width=size, height=size)
+    root.worldbody.add("geom", name="floor", type="plane", size=[5, 5, 0.1], rgba=[0.5, 0.5, 0.5, 1])
+    root.worldbody.add("light", pos=[1, -2, 3], dir=[-0.3, 0.6, -1], castshadow=False)
+    added = attach_asset(root, model, name, (0, 0, 0))
     for link, s in model.surfaces():
         base = np.array(link.pos) + np.array(s.center)
-        spec.worldbody.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, pos=list(base + [0, 0, 0.002]),
-                                size=[s.half_extent_m[0], s.half_extent_m[1], 0.002], rgba=[0, 1, 0, 0.5],
-                                contype=0, conaffinity=0)
-    m = spec.compile()
+        root.worldbody.add("geom", type="box", pos=list(base + [0, 0, 0.002]),
+                           size=[s.half_extent_m[0], s.half_extent_m[1], 0.002], rgba=[0, 1, 0, 0.5],
+                           contype=0, conaffinity=0)
+    m = compile_root(root)
     d = mujoco.MjData(m)
     if open_joints:
         for link in model.links[1:]:

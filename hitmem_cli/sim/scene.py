@@ -13,11 +13,12 @@ from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
+from dm_control import mjcf
 
 from ..vocabulary import CATEGORIES, CategoryInfo
 from .assets import AssetModel, build
 from .furniture import WALL_HUNG
-from .mjcf import VISUAL_GROUP, AddedAsset, add_asset, new_spec, yaw_quat
+from .mjcf import VISUAL_GROUP, AddedAsset, attach, attach_asset, compile_root, new_root
 from .navigation import OccupancyGrid, Rect
 from .spec import SceneError, SceneSpec, load_scene_file, resolve_scene
 
@@ -97,10 +98,11 @@ class Catalog:
 
 @dataclass
 class Scene:
-    """A compiled scene: the spec it came from, the MuJoCo model, its catalog and navigation grid."""
+    """A compiled scene: the spec it came from, the composed MJCF model (``dm_control.mjcf``) and the MuJoCo model
+    compiled from it, its catalog and navigation grid."""
 
     spec: SceneSpec
-    mjspec: mujoco.MjSpec
+    mjcf_model: mjcf.RootElement
     model: mujoco.MjModel
     catalog: Catalog
     grid: OccupancyGrid
@@ -113,7 +115,7 @@ class Scene:
         return self.spec.name
 
     def to_xml(self) -> str:
-        return self.mjspec.to_xml()
+        return self.mjcf_model.to_xml_string()
 
     def floor_m2(self) -> float:
         """The floor the ego can stand on: grid points reachable from ego_spawn, 0.25 m x 0.25 m each."""
@@ -200,22 +202,24 @@ def room_at(spec: SceneSpec, x: float, y: float) -> str:
 # ---- building -----------------------------------------------------------------------------------------------
 
 
-def _add_structure(spec: SceneSpec, mj: mujoco.MjSpec, walls, door_axes) -> list[CatalogEntry]:
+def _slab(root: mjcf.RootElement, name: str, **geom) -> None:
+    """A structure piece: body ``name`` in the world with one box geom of the same name."""
+    root.worldbody.add("body", name=name).add("geom", name=name, type="box", **geom)
+
+
+def _add_structure(spec: SceneSpec, root: mjcf.RootElement, walls, door_axes) -> list[CatalogEntry]:
     entries = []
     for r in spec.rooms:
         (x0, y0), (x1, y1) = r.min, r.max
         name = f"floor_{r.name}"
-        body = mj.worldbody.add_body(name=name)
-        body.add_geom(name=f"{name}/geom", type=mujoco.mjtGeom.mjGEOM_BOX, pos=[(x0 + x1) / 2, (y0 + y1) / 2, -0.01],
-                      size=[(x1 - x0) / 2 + WALL_T / 2, (y1 - y0) / 2 + WALL_T / 2, 0.01],
-                      rgba=list(r.floor_rgba or _FLOOR_RGBA[r.type]), group=VISUAL_GROUP)
+        _slab(root, name, pos=[(x0 + x1) / 2, (y0 + y1) / 2, -0.01],
+              size=[(x1 - x0) / 2 + WALL_T / 2, (y1 - y0) / 2 + WALL_T / 2, 0.01],
+              rgba=list(r.floor_rgba or _FLOOR_RGBA[r.type]), group=VISUAL_GROUP)
         entries.append(CatalogEntry(name, CATEGORIES["Floor"], name, room=r.name))
         name = f"ceiling_{r.name}"  # group 5: seen by the ego camera, hidden from overview cameras
-        body = mj.worldbody.add_body(name=name)
-        body.add_geom(name=f"{name}/geom", type=mujoco.mjtGeom.mjGEOM_BOX,
-                      pos=[(x0 + x1) / 2, (y0 + y1) / 2, spec.wall_height_m + 0.01],
-                      size=[(x1 - x0) / 2 + WALL_T / 2, (y1 - y0) / 2 + WALL_T / 2, 0.01],
-                      rgba=[0.96, 0.96, 0.95, 1], group=CEILING_GROUP, contype=0, conaffinity=0)
+        _slab(root, name, pos=[(x0 + x1) / 2, (y0 + y1) / 2, spec.wall_height_m + 0.01],
+              size=[(x1 - x0) / 2 + WALL_T / 2, (y1 - y0) / 2 + WALL_T / 2, 0.01],
+              rgba=[0.96, 0.96, 0.95, 1], group=CEILING_GROUP, contype=0, conaffinity=0)
         entries.append(CatalogEntry(name, CATEGORIES["Ceiling"], name, room=r.name))
     h = spec.wall_height_m
     for k, (axis, c, a, b) in enumerate(walls):
@@ -228,17 +232,13 @@ def _add_structure(spec: SceneSpec, mj: mujoco.MjSpec, walls, door_axes) -> list
         room = room_at(spec, *probe) or room_at(spec, probe[0] - 0.02, probe[1] - 0.02)
         rtype = next((r.type for r in spec.rooms if r.name == room), "living_room")
         rgba = next((r.wall_rgba for r in spec.rooms if r.name == room and r.wall_rgba), _WALL_RGBA[rtype])
-        body = mj.worldbody.add_body(name=name)
-        body.add_geom(name=f"{name}/geom", type=mujoco.mjtGeom.mjGEOM_BOX, pos=pos, size=size, rgba=list(rgba),
-                      group=VISUAL_GROUP)
+        _slab(root, name, pos=pos, size=size, rgba=list(rgba), group=VISUAL_GROUP)
         entries.append(CatalogEntry(name, CATEGORIES["Wall"], name, room=room))
     for k, (d, axis) in enumerate(zip(spec.doors, door_axes, strict=True)):  # lintel above each opening
         half = [d.width_m / 2, WALL_T / 2] if axis == "x" else [WALL_T / 2, d.width_m / 2]
         name = f"lintel_{k}"
-        body = mj.worldbody.add_body(name=name)
-        body.add_geom(name=f"{name}/geom", type=mujoco.mjtGeom.mjGEOM_BOX,
-                      pos=[d.at[0], d.at[1], (DOOR_HEIGHT + h) / 2], size=[*half, (h - DOOR_HEIGHT) / 2],
-                      rgba=list(_WALL_RGBA["living_room"]), group=VISUAL_GROUP)
+        _slab(root, name, pos=[d.at[0], d.at[1], (DOOR_HEIGHT + h) / 2], size=[*half, (h - DOOR_HEIGHT) / 2],
+              rgba=list(_WALL_RGBA["living_room"]), group=VISUAL_GROUP)
         entries.append(CatalogEntry(name, CATEGORIES["Wall"], name, room=room_at(spec, *d.at)))
     return entries
 
@@ -246,7 +246,7 @@ def _add_structure(spec: SceneSpec, mj: mujoco.MjSpec, walls, door_axes) -> list
 def _surface_refs(obj_id: str, model: AssetModel, added: AddedAsset) -> list[SurfaceRef]:
     refs = []
     for link, s in model.surfaces():
-        body = obj_id if link is model.base else f"{obj_id}/{link.name}"
+        body = added.body if link is model.base else f"{obj_id}/{link.name}"
         refs.append(SurfaceRef(obj_id, s.name, s.kind, body, tuple(s.center), tuple(s.half_extent_m), s.clearance_m))
     return refs
 
@@ -281,48 +281,51 @@ def _free_spot(center, half, obj_half, taken: list[Rect], prefer) -> tuple[float
 HANGING = {("TowelHolder", "Towel"), ("TowelHolder", "HandTowel")}  # draped over the bar, below its top
 
 
-def _add_agents(spec: SceneSpec, mj: mujoco.MjSpec) -> list[CatalogEntry]:
+def _add_agents(spec: SceneSpec, root: mjcf.RootElement) -> list[CatalogEntry]:
+    """The ego robot (model ``ego``: base, mast, head and the camera ``ego/camera``) and the human proxy (model
+    ``human``), each attached as a kinematic mocap body at its spawn."""
     from scipy.spatial.transform import Rotation
 
-    ex, ey, eh = spec.ego_spawn
-    ego = mj.worldbody.add_body(name="ego", mocap=True, pos=[ex, ey, 0], quat=yaw_quat(eh))
+    ego = mjcf.RootElement(model="ego")
     g = dict(group=AGENT_GROUP_EGO, contype=0, conaffinity=0)
-    ego.add_geom(name="ego/base", type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[0.2, 0.12, 0], pos=[0, 0, 0.14],
-                 rgba=[0.25, 0.27, 0.3, 1], **g)
-    ego.add_geom(name="ego/mast", type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.04, 0.04, 0.65], pos=[-0.08, 0, 0.9],
-                 rgba=[0.7, 0.7, 0.72, 1], **g)
-    ego.add_geom(name="ego/head", type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.06, 0.1, 0.05], pos=[-0.06, 0, 1.5],
-                 rgba=[0.2, 0.5, 0.8, 1], **g)
+    ego.worldbody.add("geom", name="base", type="cylinder", size=[0.2, 0.12, 0], pos=[0, 0, 0.14],
+                      rgba=[0.25, 0.27, 0.3, 1], **g)
+    ego.worldbody.add("geom", name="mast", type="box", size=[0.04, 0.04, 0.65], pos=[-0.08, 0, 0.9],
+                      rgba=[0.7, 0.7, 0.72, 1], **g)
+    ego.worldbody.add("geom", name="head", type="box", size=[0.06, 0.1, 0.05], pos=[-0.06, 0, 1.5],
+                      rgba=[0.2, 0.5, 0.8, 1], **g)
     r0 = np.array([[0, 0, -1], [-1, 0, 0], [0, 1, 0]], dtype=float)  # camera looks along body +x, y up
     q = Rotation.from_matrix(r0).as_quat(scalar_first=True)
-    ego.add_camera(name=EGO_CAMERA, pos=[0.02, 0, EGO_CAMERA_HEIGHT], quat=list(q), fovy=90.0)
-    hx, hy, hh = spec.human_spawn
-    human = mj.worldbody.add_body(name="human", mocap=True, pos=[hx, hy, 0], quat=yaw_quat(hh))
+    ego.worldbody.add("camera", name=EGO_CAMERA.split("/")[1], pos=[0.02, 0, EGO_CAMERA_HEIGHT], quat=list(q),
+                      fovy=90.0)
+    human = mjcf.RootElement(model="human")
     skin, shirt, pants = [0.87, 0.7, 0.58, 1], [0.2, 0.45, 0.7, 1], [0.2, 0.2, 0.28, 1]
-    cap = mujoco.mjtGeom.mjGEOM_CAPSULE
     hg = dict(group=1, contype=0, conaffinity=0)
     for side in (-1, 1):
-        human.add_geom(name=f"human/leg{side}", type=cap, fromto=[0, 0.09 * side, 0.06, 0, 0.09 * side, 0.85],
-                       size=[0.065, 0, 0], rgba=pants, **hg)
-        human.add_geom(name=f"human/arm{side}", type=cap, fromto=[0, 0.22 * side, 1.42, 0.05, 0.25 * side, 0.9],
-                       size=[0.045, 0, 0], rgba=shirt, **hg)
-    human.add_geom(name="human/torso", type=cap, fromto=[0, 0, 0.95, 0, 0, 1.38], size=[0.17, 0, 0], rgba=shirt, **hg)
-    human.add_geom(name="human/head", type=mujoco.mjtGeom.mjGEOM_SPHERE, pos=[0, 0, 1.6], size=[0.11, 0, 0],
-                   rgba=skin, **hg)
-    return [CatalogEntry("ego", CATEGORIES["Robot"], "ego"), CatalogEntry("human", CATEGORIES["Human"], "human")]
+        human.worldbody.add("geom", name=f"leg{side}", type="capsule",
+                            fromto=[0, 0.09 * side, 0.06, 0, 0.09 * side, 0.85], size=[0.065, 0, 0], rgba=pants, **hg)
+        human.worldbody.add("geom", name=f"arm{side}", type="capsule",
+                            fromto=[0, 0.22 * side, 1.42, 0.05, 0.25 * side, 0.9], size=[0.045, 0, 0], rgba=shirt,
+                            **hg)
+    human.worldbody.add("geom", name="torso", type="capsule", fromto=[0, 0, 0.95, 0, 0, 1.38], size=[0.17, 0, 0],
+                        rgba=shirt, **hg)
+    human.worldbody.add("geom", name="head", type="sphere", pos=[0, 0, 1.6], size=[0.11, 0, 0], rgba=skin, **hg)
+    for model, (x, y, heading) in ((ego, spec.ego_spawn), (human, spec.human_spawn)):
+        attach(root, model, (x, y, 0), heading).mocap = True
+    return [CatalogEntry("ego", CATEGORIES["Robot"], "ego/"), CatalogEntry("human", CATEGORIES["Human"], "human/")]
 
 
 def build_scene(spec: SceneSpec) -> Scene:
     """Compile a validated spec; geometric problems raise SceneError naming the file and the field."""
     src = spec.source
-    mj = new_spec(spec.name)
+    root = new_root(spec.name)
     walls, door_axes = _wall_segments(spec)
-    entries = _add_structure(spec, mj, walls, door_axes)
+    entries = _add_structure(spec, root, walls, door_axes)
     for i, light in enumerate(spec.lights or _default_lights(spec)):
-        mj.worldbody.add_light(name=f"light_{i}", pos=list(light.pos), dir=[0, 0, -1], castshadow=False,
-                               diffuse=list(light.diffuse), specular=[0.1, 0.1, 0.1])
+        root.worldbody.add("light", name=f"light_{i}", pos=list(light.pos), dir=[0, 0, -1], castshadow=False,
+                           diffuse=list(light.diffuse), specular=[0.1, 0.1, 0.1])
 
-    body_pose: dict[str, tuple[np.ndarray, float]] = {}
+    body_pose: dict[str, tuple[np.ndarray, float]] = {}  # by body name (an object's base body: "<id>/")
     models: dict[str, AssetModel] = {}
     surfaces: dict[str, list[SurfaceRef]] = {}
     footprints: dict[str, Rect] = {}
@@ -333,7 +336,7 @@ def build_scene(spec: SceneSpec) -> Scene:
     def register(obj_id, model, added, pos, yaw):
         models[obj_id] = model
         added_all[obj_id] = added
-        body_pose[obj_id] = (np.asarray(pos, dtype=float), yaw)
+        body_pose[added.body] = (np.asarray(pos, dtype=float), yaw)
         for link in model.links[1:]:
             lp = np.append(_rot(yaw) @ np.array(link.pos[:2]), link.pos[2])
             body_pose[f"{obj_id}/{link.name}"] = (np.asarray(pos) + lp, yaw)
@@ -370,27 +373,27 @@ def build_scene(spec: SceneSpec) -> Scene:
                 if _overlap(fp, other, tol=0.01):
                     raise SceneError(f"{field_}.pos: footprint {_fmt(fp)} overlaps furniture '{j}'")
             footprints[f.id] = fp
-        added = add_asset(mj, mj.worldbody, model, f.id, (f.pos[0], f.pos[1], z), f.yaw_deg)
+        added = attach_asset(root, model, f.id, (f.pos[0], f.pos[1], z), f.yaw_deg)
         register(f.id, model, added, (f.pos[0], f.pos[1], z), f.yaw_deg)
-        entries.append(CatalogEntry(f.id, CATEGORIES[f.category], f.id, room=room_at(spec, *f.pos),
+        entries.append(CatalogEntry(f.id, CATEGORIES[f.category], added.body, room=room_at(spec, *f.pos),
                                     size_m=model.size_m))
 
-    parents, parent_surface = _place_objects(spec, mj, surfaces, body_pose, register, entries, fixtures)
-    entries += _add_agents(spec, mj)
+    parents, parent_surface = _place_objects(spec, root, surfaces, body_pose, register, entries, fixtures)
+    entries += _add_agents(spec, root)
 
     try:
-        model = mj.compile()
+        model = compile_root(root)
     except Exception as e:  # MuJoCo's compiler error names the element on a second line
         raise SceneError(f"{src}: compile: {'; '.join(str(e).splitlines())}") from None
     _fill_catalog(model, entries, models, added_all, surfaces)
     catalog = Catalog(entries, model.ngeom)
     grid = _grid(spec, footprints, door_axes)
-    scene = Scene(spec, mj, model, catalog, grid, parents, parent_surface, fixtures)
+    scene = Scene(spec, root, model, catalog, grid, parents, parent_surface, fixtures)
     _check_reachability(scene)
     return scene
 
 
-def _place_objects(spec, mj, surfaces, body_pose, register, entries, fixtures):
+def _place_objects(spec, root, surfaces, body_pose, register, entries, fixtures):
     src = spec.source
     done: set[str] = {f.id for f in spec.furniture}
     taken: dict[tuple[str, str], list[Rect]] = {k: list(v) for k, v in fixtures.items()}
@@ -415,7 +418,7 @@ def _place_objects(spec, mj, surfaces, body_pose, register, entries, fixtures):
                 if not refs:
                     names = [s.name for s in surfaces[o.receptacle]]
                     raise SceneError(f"{field_}.surface: '{o.receptacle}' has no surface '{o.surface}' (has {names})")
-            yaw = (body_pose[o.receptacle][1] + o.yaw_deg) % 360
+            yaw = (body_pose[f"{o.receptacle}/"][1] + o.yaw_deg) % 360
             obj_half = half_extents(model.size_m[0] / 2, model.size_m[1] / 2, yaw)
             spot = None
             for ref in refs:
@@ -433,11 +436,11 @@ def _place_objects(spec, mj, surfaces, body_pose, register, entries, fixtures):
             z = rest_height(float(c[2]), rec.category, o.category, model.size_m[2])
             taken.setdefault((o.receptacle, ref.name), []).append(
                 Rect(x - obj_half[0], y - obj_half[1], x + obj_half[0], y + obj_half[1]))
-            added = add_asset(mj, mj.worldbody, model, o.id, (x, y, z), yaw, free=True)
+            added = attach_asset(root, model, o.id, (x, y, z), yaw, free=True)
             register(o.id, model, added, (x, y, z), yaw)
             parents[o.id] = o.receptacle
             parent_surface[o.id] = ref.name
-            entries.append(CatalogEntry(o.id, CATEGORIES[o.category], o.id, room=room_at(spec, x, y),
+            entries.append(CatalogEntry(o.id, CATEGORIES[o.category], added.body, room=room_at(spec, x, y),
                                         size_m=model.size_m))
             done.add(o.id)
     return parents, parent_surface

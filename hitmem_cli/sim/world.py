@@ -72,7 +72,7 @@ class World:
         self._mocap = {a: int(m.body_mocapid[self._body[a]]) for a in AGENTS}
         self._free_adr = {}
         for e in self.catalog.of_role("carried"):
-            jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, f"{e.id}/free")
+            jid = int(m.body_jntadr[self._body[e.id]])  # its base body's free joint (``sim.mjcf``)
             self._free_adr[e.id] = (int(m.jnt_qposadr[jid]), int(m.jnt_dofadr[jid]))
         # per openable, each door / drawer / lid: (qpos address, dof address, open value, link body id)
         self._joints: dict[str, list[tuple[int, int, float, int]]] = {}

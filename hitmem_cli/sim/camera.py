@@ -98,6 +98,7 @@ class Renderer:
         self._opt = mujoco.MjvOption()
         for g in range(len(self._opt.geomgroup)):
             self._opt.geomgroup[g] = 0 if g in hidden_groups else 1
+        self._opt.sitegroup[:] = 0  # sites mark places (a user asset's surfaces): no camera sees them
         self._cam = mujoco.MjvCamera()
         self._cam.type = mujoco.mjtCamera.mjCAMERA_FIXED
         self._cam.fixedcamid = self.cam_id

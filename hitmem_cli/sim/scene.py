@@ -21,6 +21,7 @@ from .furniture import WALL_HUNG
 from .mjcf import VISUAL_GROUP, AddedAsset, attach, attach_asset, compile_root, new_root
 from .navigation import OccupancyGrid, Rect
 from .spec import SceneError, SceneSpec, load_scene_file, resolve_scene
+from .user_assets import UserAsset, load_user_asset
 
 WALL_T = 0.1
 DOOR_HEIGHT = 2.1
@@ -331,6 +332,7 @@ def build_scene(spec: SceneSpec) -> Scene:
     footprints: dict[str, Rect] = {}
     added_all: dict[str, AddedAsset] = {}
     fixtures: dict[tuple[str, str], list[Rect]] = {}  # (receptacle, surface) -> footprints of furniture on it
+    users: dict[str, UserAsset] = {}  # furniture from users' MJCF files (``user_assets.py``)
     room_rects = {r.name: Rect(r.min[0], r.min[1], r.max[0], r.max[1]) for r in spec.rooms}
 
     def register(obj_id, model, added, pos, yaw):
@@ -342,12 +344,22 @@ def build_scene(spec: SceneSpec) -> Scene:
             body_pose[f"{obj_id}/{link.name}"] = (np.asarray(pos) + lp, yaw)
         surfaces[obj_id] = _surface_refs(obj_id, model, added)
 
+    def register_user(obj_id, user: UserAsset, pos, yaw):
+        users[obj_id] = user
+        for body, rel in user.bodies.items():
+            body_pose[body] = (np.asarray(pos) + np.append(_rot(yaw) @ np.array(rel[:2]), rel[2]), yaw)
+        kind = CATEGORIES[spec.item(obj_id).category].receptacle
+        surfaces[obj_id] = [SurfaceRef(obj_id, name, kind, body, centre, half, clearance)
+                            for name, body, centre, half, clearance in user.surfaces]
+
     order = sorted(range(len(spec.furniture)), key=lambda i: spec.furniture[i].on is not None)
     for i in order:
         f = spec.furniture[i]
         field_ = f"{src}: furniture[{i}] ({f.id})"
-        model = build(f.category, f.size_m)
-        fp = footprint(f.pos, model.size_m, f.yaw_deg)
+        user = load_user_asset(src, i, f) if f.asset is not None else None
+        model = build(f.category, f.size_m) if user is None else None
+        size = model.size_m if user is None else user.size_m
+        fp = footprint(f.pos, size, f.yaw_deg)
         z = 0.0
         if f.on is not None:
             base = next((s for s in surfaces.get(f.on, []) if s.kind == "on"), None)
@@ -373,10 +385,14 @@ def build_scene(spec: SceneSpec) -> Scene:
                 if _overlap(fp, other, tol=0.01):
                     raise SceneError(f"{field_}.pos: footprint {_fmt(fp)} overlaps furniture '{j}'")
             footprints[f.id] = fp
-        added = attach_asset(root, model, f.id, (f.pos[0], f.pos[1], z), f.yaw_deg)
-        register(f.id, model, added, (f.pos[0], f.pos[1], z), f.yaw_deg)
-        entries.append(CatalogEntry(f.id, CATEGORIES[f.category], added.body, room=room_at(spec, *f.pos),
-                                    size_m=model.size_m))
+        if user is None:
+            added = attach_asset(root, model, f.id, (f.pos[0], f.pos[1], z), f.yaw_deg)
+            register(f.id, model, added, (f.pos[0], f.pos[1], z), f.yaw_deg)
+        else:
+            attach(root, user.root, (f.pos[0], f.pos[1], z), f.yaw_deg)
+            register_user(f.id, user, (f.pos[0], f.pos[1], z), f.yaw_deg)
+        entries.append(CatalogEntry(f.id, CATEGORIES[f.category], f"{f.id}/", room=room_at(spec, *f.pos),
+                                    size_m=size))
 
     parents, parent_surface = _place_objects(spec, root, surfaces, body_pose, register, entries, fixtures)
     entries += _add_agents(spec, root)
@@ -385,7 +401,7 @@ def build_scene(spec: SceneSpec) -> Scene:
         model = compile_root(root)
     except Exception as e:  # MuJoCo's compiler error names the element on a second line
         raise SceneError(f"{src}: compile: {'; '.join(str(e).splitlines())}") from None
-    _fill_catalog(model, entries, models, added_all, surfaces)
+    _fill_catalog(model, entries, models, added_all, surfaces, users)
     catalog = Catalog(entries, model.ngeom)
     grid = _grid(spec, footprints, door_axes)
     scene = Scene(spec, root, model, catalog, grid, parents, parent_surface, fixtures)
@@ -446,18 +462,18 @@ def _place_objects(spec, root, surfaces, body_pose, register, entries, fixtures)
     return parents, parent_surface
 
 
-def _fill_catalog(model, entries, models, added_all, surfaces) -> None:
+def _fill_catalog(model, entries, models, added_all, surfaces, users) -> None:
     for e in entries:
         a = added_all.get(e.id)
-        names = a.geoms if a is not None else None
-        if names is None:  # structure and agents: every geom of the body
+        if a is None:  # structure, agents and user assets: every geom of the body and of the bodies under it
             bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, e.body)
-            e.geoms = [g for g in range(model.ngeom) if model.geom_bodyid[g] == bid]
+            e.geoms = [g for g in range(model.ngeom) if model.body_rootid[model.geom_bodyid[g]] == bid]
         else:
-            e.geoms = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, n) for n in names]
-        if a is not None:
+            e.geoms = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, n) for n in a.geoms]
             opens = {lk.name: lk.joint.open for lk in models[e.id].links if lk.joint is not None}
             e.joints = [(jname, opens[link], f"{e.id}/{link}") for link, jname in a.joints.items()]
+        if e.id in users:
+            e.joints = list(users[e.id].joints)
         e.surfaces = surfaces.get(e.id, [])
 
 

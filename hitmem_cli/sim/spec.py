@@ -64,6 +64,13 @@ class FurnitureSpec(_Strict):
     yaw_deg: Literal[0, 90, 180, 270] = 0
     size_m: Vec3 | None = None
     on: str | None = Field(None, description="stands on top of this furniture item (Microwave, CoffeeMachine)")
+    asset: str | None = Field(None, description="a user's MJCF file (relative to the scene file) instead of the "
+                                                "category's built-in model; README 'Bring your own assets'")
+    surfaces: list[str] | None = Field(None, description="with asset: the box sites that are receptacle surfaces "
+                                                         "(default: every site named surface_*)")
+    joints: dict[str, float] | None = Field(None, description="with asset: the openable joints and their open "
+                                                              "values (default: every named hinge or slide joint, "
+                                                              "open at its range's far end)")
 
     @field_validator("size_m")
     @classmethod
@@ -155,6 +162,11 @@ def _check_names(spec: SceneSpec) -> None:
             if kind == "objects" and info.role != "carried":
                 _fail(spec, f"{field}.category", f"'{it.category}' is not pickupable, list it under furniture")
     for i, f in enumerate(spec.furniture):
+        if f.asset is None and (f.surfaces is not None or f.joints is not None):
+            _fail(spec, f"furniture[{i}].{'surfaces' if f.surfaces is not None else 'joints'}",
+                  "only for a user asset (give 'asset: FILE.xml')")
+        if f.asset is not None and f.size_m is not None:
+            _fail(spec, f"furniture[{i}].size_m", "a user asset's size is its model's; remove size_m")
         if f.on is not None and not any(g.id == f.on for g in spec.furniture):
             _fail(spec, f"furniture[{i}].on", f"no furniture '{f.on}'.{suggest(f.on, [g.id for g in spec.furniture])}")
     for i, o in enumerate(spec.objects):

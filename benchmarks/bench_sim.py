@@ -1,10 +1,11 @@
 """Rendering and ego-step throughput at 400x400, one scene per category (``make bench``).
 
-For each scene: frames per second of raw ``mujoco.Renderer`` (RGB, depth, segmentation, and all three as three
-passes), of our renderer (RGB pass; the one depth + segmentation pass; all three), and the ego step rate
-(an action, then RGB + depth + segmentation), with its ratio to raw all-three fps. Every column cycles the ego
-through the same four headings at its spawn point (the ego step column by RotateLeft), so all see the same views.
-Medians over repeats, with a pool worker's thread settings (``worker_init``); nothing here asserts a time.
+For each scene: its geom count and build time (median of 3 ``load_scene``); frames per second of raw
+``mujoco.Renderer`` (RGB, depth, segmentation, and all three as three passes), of our renderer (RGB pass; the one
+depth + segmentation pass; all three), and the ego step rate (an action, then RGB + depth + segmentation), with
+its ratio to raw all-three fps. Every column cycles the ego through the same four headings at its spawn point (the
+ego step column by RotateLeft), so all see the same views. Medians over repeats, with a pool worker's thread
+settings (``worker_init``); nothing here asserts a time.
 Usage: python benchmarks/bench_sim.py [--repeats 5] [--frames 40] [SCENE ...]
 """
 
@@ -93,12 +94,16 @@ def _raw_fps(env, passes, frames: int, repeats: int) -> float:
 
 
 def bench_scene(name: str, frames: int, repeats: int) -> dict[str, float]:
-    scene = load_scene(name)
+    builds = []
+    for _ in range(3):  # the scene's build: YAML to the composed model (dm_control.mjcf) compiled by MuJoCo
+        t0 = time.perf_counter()
+        scene = load_scene(name)
+        builds.append(time.perf_counter() - t0)
     env = DynaEnv(scene)
     env.reset()
     m, d = env.world.model, env.world.data
     cell = env.world.agents["ego"].cell
-    out = {"geoms": m.ngeom}
+    out = {"geoms": m.ngeom, "build_s": statistics.median(builds)}
 
     def turn(k: int) -> None:
         env.world.set_agent("ego", cell, 90 * ((k + 1) % 4))
@@ -134,12 +139,14 @@ def main() -> None:
     out = {}
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
           f"MUJOCO_GL={os.environ.get('MUJOCO_GL')}, mujoco {mujoco.__version__}")
-    cols = ["geoms", "raw_rgb", "raw_depth", "raw_seg", "raw_all3", "rgb", "depth+seg", "all3", "ego_step", "ratio"]
+    cols = ["geoms", "build_s", "raw_rgb", "raw_depth", "raw_seg", "raw_all3", "rgb", "depth+seg", "all3",
+            "ego_step", "ratio"]
     print("fps at 400x400, median of", args.repeats, "repeats x", args.frames, "frames")
     print(f"{'scene':<15}" + "".join(f"{c:>11}" for c in cols))
     for name in args.scenes:
         row = out[name] = bench_scene(name, args.frames, args.repeats)
-        print(f"{name:<15}" + "".join(f"{row[c]:>11.2f}" if c == "ratio" else f"{row[c]:>11.0f}" for c in cols),
+        print(f"{name:<15}" + "".join(f"{row[c]:>11.2f}" if c in ("ratio", "build_s") else f"{row[c]:>11.0f}"
+                                      for c in cols),
               flush=True)
     if args.json:
         args.json.write_text(json.dumps(out, indent=2))

@@ -49,10 +49,14 @@ def render(d: Path, cmd: str) -> str:
              *machine(), ""]
     if sim:
         lines += ["## Rendering (400x400)", "", "Frames per second; `ego step` = an action plus RGB + depth + "
-                  "segmentation; ratio = ego step / raw three-pass `mujoco.Renderer`.", ""]
-        lines += _table(["scene", "raw RGB", "raw 3 passes", "ours depth+seg", "ours all 3", "ego step", "ratio"],
-                        [[s, f"{r['raw_rgb']:.0f}", f"{r['raw_all3']:.0f}", f"{r['depth+seg']:.0f}",
-                          f"{r['all3']:.0f}", f"{r['ego_step']:.0f}", f"{r['ratio']:.2f}"] for s, r in sim.items()])
+                  "segmentation; ratio = ego step / raw three-pass `mujoco.Renderer`; build: seconds from the "
+                  "scene YAML to the compiled model (`dm_control.mjcf` composition), once per scene and process.",
+                  ""]
+        lines += _table(["scene", "geoms", "build s", "raw RGB", "raw 3 passes", "ours depth+seg", "ours all 3",
+                         "ego step", "ratio"],
+                        [[s, str(r["geoms"]), f"{r['build_s']:.2f}" if "build_s" in r else "-", f"{r['raw_rgb']:.0f}",
+                          f"{r['raw_all3']:.0f}", f"{r['depth+seg']:.0f}", f"{r['all3']:.0f}",
+                          f"{r['ego_step']:.0f}", f"{r['ratio']:.2f}"] for s, r in sim.items()])
         lines.append("")
     if scale and "pipeline" in scale:
         lines += ["## Ego step pipeline (target >= 40 steps/s per worker)", "",

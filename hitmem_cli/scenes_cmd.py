@@ -87,7 +87,7 @@ def export_scene(scene: str, out: Path) -> Path:
     out = Path(out)
     if out.suffix.lower() != ".xml":
         raise UserError(f"--out: {out}: an MJCF file's name ends in .xml")
-    root = load_scene(scene).mjcf_model
+    root = load_scene(scene, keep_mjcf=True).mjcf_model
     folder = f"{out.stem}_assets"
     # dm_control writes asset files by their names in its virtual file system and no asset folder: add one
     xml = root.to_xml_string().replace("<compiler ", f'<compiler assetdir="{folder}" ', 1)

@@ -47,8 +47,9 @@ def test_twelve_tasks_per_room_count_half_of_them_across_rooms(house_set):
 def test_every_target_is_named_once_in_its_house(house_set):
     """Versions 4 and 5 name a picked object by a category unique in the house, or by the unique receptacle it
     starts on ("the knife from the mug"): no method grounds a room phrase."""
+    scenes = {s: load_scene(s) for s in sorted({t.scene for t in house_set[1]})}
     for t in house_set[1]:
-        scene = load_scene(t.scene)
+        scene = scenes[t.scene]
         cats = Counter(e.category for e in scene.catalog.entries.values())
         for sg in t.subgoals:
             if sg[0] == "Pick":

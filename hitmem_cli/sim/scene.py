@@ -99,11 +99,12 @@ class Catalog:
 
 @dataclass
 class Scene:
-    """A compiled scene: the spec it came from, the composed MJCF model (``dm_control.mjcf``) and the MuJoCo model
-    compiled from it, its catalog and navigation grid."""
+    """A compiled scene: the spec it came from, the composed MJCF model (``dm_control.mjcf``; kept only when asked
+    for: its Python tree is about 60 MB in an 8-room house) and the MuJoCo model compiled from it, its catalog and
+    navigation grid."""
 
     spec: SceneSpec
-    mjcf_model: mjcf.RootElement
+    mjcf_model: mjcf.RootElement | None
     model: mujoco.MjModel
     catalog: Catalog
     grid: OccupancyGrid
@@ -116,6 +117,8 @@ class Scene:
         return self.spec.name
 
     def to_xml(self) -> str:
+        if self.mjcf_model is None:
+            raise ValueError(f"{self.name}: built without its MJCF model (build_scene(..., keep_mjcf=True))")
         return self.mjcf_model.to_xml_string()
 
     def floor_m2(self) -> float:
@@ -316,8 +319,9 @@ def _add_agents(spec: SceneSpec, root: mjcf.RootElement) -> list[CatalogEntry]:
     return [CatalogEntry("ego", CATEGORIES["Robot"], "ego/"), CatalogEntry("human", CATEGORIES["Human"], "human/")]
 
 
-def build_scene(spec: SceneSpec) -> Scene:
-    """Compile a validated spec; geometric problems raise SceneError naming the file and the field."""
+def build_scene(spec: SceneSpec, *, keep_mjcf: bool = False) -> Scene:
+    """Compile a validated spec; geometric problems raise SceneError naming the file and the field. ``keep_mjcf``:
+    keep the composed ``mjcf.RootElement`` in the scene (to export it)."""
     src = spec.source
     root = new_root(spec.name)
     walls, door_axes = _wall_segments(spec)
@@ -404,7 +408,7 @@ def build_scene(spec: SceneSpec) -> Scene:
     _fill_catalog(model, entries, models, added_all, surfaces, users)
     catalog = Catalog(entries, model.ngeom)
     grid = _grid(spec, footprints, door_axes)
-    scene = Scene(spec, root, model, catalog, grid, parents, parent_surface, fixtures)
+    scene = Scene(spec, root if keep_mjcf else None, model, catalog, grid, parents, parent_surface, fixtures)
     _check_reachability(scene)
     return scene
 
@@ -536,9 +540,9 @@ def _check_reachability(scene: Scene) -> None:
                                  f"{INTERACT_M} m (blocked in by furniture or walls)")
 
 
-def load_scene(name_or_path: str) -> Scene:
+def load_scene(name_or_path: str, *, keep_mjcf: bool = False) -> Scene:
     """Load, validate and compile a scene by name (``kitchen_1``) or path."""
-    return build_scene(load_scene_file(resolve_scene(name_or_path)))
+    return build_scene(load_scene_file(resolve_scene(name_or_path)), keep_mjcf=keep_mjcf)
 
 
 def openable_problems(scene: Scene, min_depth_m: float = 0.01) -> list[str]:

@@ -8,8 +8,13 @@ from pathlib import Path
 import pytest
 
 import hitmem_cli.sim.camera  # noqa: F401  (chooses the GL backend before any test module imports mujoco)
+import hitmem_cli.sim.scene
 
 DATA = Path(__file__).parent / "data"
+
+# the suite loads the same scenes hundreds of times across its modules: keep every build of a test process (about
+# 250 MB of compressed copies a worker) instead of a run's 64 MB, so each scene is composed once per worker
+hitmem_cli.sim.scene.MEMO_BYTES = 512 << 20
 
 
 @pytest.fixture(scope="session", autouse=True)

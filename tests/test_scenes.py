@@ -97,10 +97,14 @@ def test_composed_scenes_draw_the_frames_of_the_mjspec_build_path():
     (tests/data/frame_digests.json, recorded by it before the change) at 5 poses in the 12 Dyna rooms, the 3
     hand-made houses and the 8-room house, with the same body and geom counts. Pixels compare on the rasteriser
     and MuJoCo that drew them (Mesa's llvmpipe here and in CI); elsewhere only the counts are compared."""
+    from hitmem_cli.sim import scene as scene_module
+
     frame_digests, record = _frame_record()
     same_renderer = frame_digests.renderer() == record["renderer"]
     for name, want in record["scenes"].items():
-        got = frame_digests.scene_digest(name)
+        scene_module._MEMO.clear()
+        got = frame_digests.scene_digest(name)  # composed
+        assert frame_digests.scene_digest(name) == got, name  # the process's copy of that build draws the same
         if not same_renderer:
             got, want = {k: got[k] for k in ("nbody", "ngeom")}, {k: want[k] for k in ("nbody", "ngeom")}
         assert got == want, name
@@ -135,3 +139,19 @@ def test_composed_scenes_give_the_smoke_rows_of_the_mjspec_build_path(tmp_path):
     assert [r["method"] for r in got] == [r["method"] for r in want]
     for g, w in zip(got, want, strict=True):
         assert g == w, g["method"]
+
+
+def test_a_scene_loaded_again_is_a_copy_of_its_first_build(monkeypatch):
+    from hitmem_cli.sim import scene as scene_module
+
+    builds = []
+    real = scene_module.build_scene
+    monkeypatch.setattr(scene_module, "build_scene", lambda spec, **kw: builds.append(spec.name) or real(spec, **kw))
+    scene_module._MEMO.clear()
+    first, again = scene_module.load_scene("bedroom_2"), scene_module.load_scene("bedroom_2")
+    assert builds == ["bedroom_2"] and again is not first and again.catalog is not first.catalog
+    assert again.model.ngeom == first.model.ngeom and again.catalog.ids == first.catalog.ids
+    monkeypatch.setattr(scene_module, "MEMO_BYTES", 0)  # off: every load builds
+    scene_module.load_scene("bedroom_2")
+    assert scene_module.load_scene("bedroom_2", keep_mjcf=True).mjcf_model is not None
+    assert builds == ["bedroom_2"] * 3

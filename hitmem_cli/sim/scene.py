@@ -9,7 +9,11 @@ reachable. The catalog is ground truth (id, category, role, receptacle kind, sur
 
 from __future__ import annotations
 
+import pickle
+import zlib
+from collections import OrderedDict
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -540,9 +544,33 @@ def _check_reachability(scene: Scene) -> None:
                                  f"{INTERACT_M} m (blocked in by furniture or walls)")
 
 
+# Scenes this process built, as compressed pickles (a fresh copy per call: nothing is shared), least recently used
+# first. Composing a scene through dm_control costs 0.2-3 s (an 8-room house the most); a copy costs 0.02-0.2 s.
+# The whole bytes kept stay under MEMO_BYTES (a house is about 13 MB, a room 2.5 MB); the test session raises it.
+MEMO_BYTES = 64 << 20
+_MEMO: OrderedDict[tuple[str, str], bytes] = OrderedDict()
+
+
 def load_scene(name_or_path: str, *, keep_mjcf: bool = False) -> Scene:
-    """Load, validate and compile a scene by name (``kitchen_1``) or path."""
-    return build_scene(load_scene_file(resolve_scene(name_or_path)), keep_mjcf=keep_mjcf)
+    """Load, validate and compile a scene by name (``kitchen_1``) or path. A scene this process built before from
+    the same file and content comes back as a copy of that build (:data:`MEMO_BYTES`), except one with user
+    assets (their files are not part of the key) or one asked for with its MJCF tree."""
+    path = resolve_scene(name_or_path)
+    spec = load_scene_file(path)
+    if keep_mjcf or MEMO_BYTES <= 0 or any(f.asset is not None for f in spec.furniture):
+        return build_scene(spec, keep_mjcf=keep_mjcf)
+    key = (str(Path(path).resolve()), spec.model_dump_json())
+    blob = _MEMO.get(key)
+    if blob is not None:
+        _MEMO.move_to_end(key)
+        return pickle.loads(zlib.decompress(blob))
+    scene = build_scene(spec)
+    blob = zlib.compress(pickle.dumps(scene, protocol=pickle.HIGHEST_PROTOCOL), 1)
+    if len(blob) <= MEMO_BYTES:
+        _MEMO[key] = blob
+        while sum(map(len, _MEMO.values())) > MEMO_BYTES:
+            _MEMO.popitem(last=False)
+    return scene
 
 
 def openable_problems(scene: Scene, min_depth_m: float = 0.01) -> list[str]:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import os
 import sys
 
 import pytest
@@ -105,6 +106,20 @@ def test_pool_workers_share_one_encoder_process_and_get_its_exact_vectors():
     finally:
         torch.set_num_threads(threads)
     assert vecs.dtype == np.float32 and np.array_equal(vecs, local)
+
+
+def _pid(_):
+    return os.getpid()
+
+
+def test_a_session_keeps_one_pool_for_every_map_inside_it():
+    """hitmem reproduce runs every configuration in one executor session: the same worker processes (with their
+    scenes and the encoder service) serve every map; outside a session each map starts and stops its own."""
+    ex = PoolExecutor(1)
+    with ex.session():
+        first, again = set(ex.map(_pid, [(0,), (1,)])), set(ex.map(_pid, [(2,)]))
+    assert first == again and len(first) == 1 and os.getpid() not in first
+    assert set(ex.map(_pid, [(3,)])) != first  # a new pool: the session's was shut down
 
 
 def test_the_encoder_service_loads_its_model_before_the_first_request(monkeypatch):

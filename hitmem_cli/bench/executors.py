@@ -13,6 +13,7 @@ its errors.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import sys
 from collections.abc import Callable, Iterator
@@ -131,6 +132,11 @@ class Executor:
     def map(self, fn: Callable, jobs: list[tuple]) -> Iterator:
         raise NotImplementedError
 
+    def session(self):
+        """A block in which every ``map`` uses the same workers (``hitmem reproduce``: one pool or Ray for all its
+        configurations, not one each); without it each ``map`` starts its own and shuts it down."""
+        return contextlib.nullcontext(self)
+
     def describe(self, jobs: int) -> str:
         """What starts for ``jobs`` jobs, for the run's display."""
         return f"{jobs} episode{'s' * (jobs != 1)} in this process"
@@ -158,23 +164,48 @@ class PoolExecutor(Executor):
 
     def __init__(self, workers: int):
         self.workers = workers
+        self._kept: tuple | None = None  # (pool, phases) while a session is open
 
     def describe(self, jobs: int) -> str:
+        if self._kept is not None:
+            return f"{jobs} episodes on the run's {self.workers} worker processes"
         return f"{max(1, min(self.workers, jobs))} worker processes and the text encoder"
 
-    def map(self, fn: Callable, jobs: list[tuple]) -> Iterator:
+    @contextlib.contextmanager
+    def session(self, workers: int | None = None):
+        """One pool of ``workers`` (default: all) spawned processes and one encoder service for the block."""
         import multiprocessing as mp
-        from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+        from concurrent.futures import ProcessPoolExecutor
 
+        if self._kept is not None:  # already inside one
+            yield self
+            return
         # spawn: a forked child would inherit the parent's GL context and MuJoCo state
         ctx = mp.get_context("spawn")
         service, encoder = start_encoder_service(ctx)  # one torch + model for the run, not one per worker
         phases = ctx.Queue()
-        pool = ProcessPoolExecutor(max_workers=max(1, min(self.workers, len(jobs))), mp_context=ctx,
+        pool = ProcessPoolExecutor(max_workers=max(1, workers or self.workers), mp_context=ctx,
                                    initializer=pool_worker_init, initargs=(encoder, phases))
+        self._kept = (pool, phases)
         try:
-            order = {pool.submit(fn, *args): i for i, args in enumerate(jobs)}
-            pending = set(order)
+            yield self
+        finally:
+            self._kept = None
+            pool.shutdown(wait=True, cancel_futures=True)
+            service.shutdown()
+            phases.close()
+
+    def map(self, fn: Callable, jobs: list[tuple]) -> Iterator:
+        if self._kept is None:
+            with self.session(min(self.workers, len(jobs))):
+                yield from self.map(fn, jobs)
+            return
+        from concurrent.futures import FIRST_COMPLETED, wait
+
+        pool, phases = self._kept
+        order = {pool.submit(fn, *args): i for i, args in enumerate(jobs)}
+        pending = set(order)
+        try:
             while pending:
                 finished, _ = wait(pending, timeout=0.25, return_when=FIRST_COMPLETED)
                 _drain(phases)
@@ -187,9 +218,8 @@ class PoolExecutor(Executor):
                         raise self._died(fut.exception()) from None
                     yield fut.result()
         finally:
-            pool.shutdown(wait=True, cancel_futures=True)
-            service.shutdown()
-            phases.close()
+            for fut in pending:  # a map left early (a death, an interrupt): its queued episodes do not run
+                fut.cancel()
 
 
 def _drain(phases) -> None:
@@ -219,6 +249,18 @@ class RayExecutor(Executor):
 
     def describe(self, jobs: int) -> str:
         return f"Ray at {self.address}" if self.address else f"a local Ray of {self.workers} CPUs"
+
+    @contextlib.contextmanager
+    def session(self):
+        """Ray started (or joined) once for the block; every ``map`` inside reuses it and its worker processes."""
+        started = not self.ray.is_initialized()
+        if started:
+            self._init()
+        try:
+            yield self
+        finally:
+            if started:
+                self.ray.shutdown()
 
     def map(self, fn: Callable, jobs: list[tuple]) -> Iterator:
         ray = self.ray

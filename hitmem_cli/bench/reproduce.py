@@ -22,7 +22,9 @@ other. Hidden folders are never runs to ``hitmem report``.
 One display for the whole reproduction: episodes done of all (the distinct episodes), successes, one ETA from the
 rate of this invocation's episodes; a line per episode naming its configuration; after each configuration, each
 run it fed with its SR so far. ``resume`` keeps every finished episode after a kill (each configuration's folder
-resumes as ``hitmem run --resume`` does) and rewrites the part folders from the rows.
+resumes as ``hitmem run --resume`` does) and rewrites the part folders from the rows. The configurations run one
+after another in one executor session (``Executor.session``): a pool's worker processes or a local Ray start once,
+and keep their scenes and the text encoder from one configuration to the next.
 
 At the end: ``DIR/report/`` (``hitmem report`` over the part folders) and ``DIR/report/claims.md``
 (``bench.claims``): a line per claim of the paper with its numbers, ours with intervals, and a verdict.
@@ -213,7 +215,7 @@ def reproduce(out: Path, *, parts: tuple[str, ...] = PARTS, tasks: str | None = 
     from .runner import read_rows, run
 
     out = Path(out)
-    make_executor(executor, workers, address)  # an unusable executor fails before anything runs
+    runs_on = make_executor(executor, workers, address)  # an unusable executor fails before anything runs
     jobs, suites = plan(parts, tasks, progress)
     groups = shared_runs(jobs)
     store = out / STORE
@@ -228,18 +230,19 @@ def reproduce(out: Path, *, parts: tuple[str, ...] = PARTS, tasks: str | None = 
     progress(f"reproduce: {len(jobs)} runs of {', '.join(parts)}; {len(groups)} distinct configurations, {total} "
              f"episodes ({shared} more are shared between runs, run once) -> {out}")
     display = _Overall(progress, total)
-    for k, (name, js) in enumerate(groups.items(), 1):
-        display.start(f"({k}/{len(groups)} {js[0].method} {js[0].level})")
-        progress(f"--- [{k}/{len(groups)}] {name}: " + ", ".join(j.folder for j in js))
-        rows, _ = run(js[0].method, tasks_of[name], store / name, seeds=seeds, levels=(js[0].level,),
-                      overwrite=overwrite, resume=resume, workers=workers, executor=executor, address=address,
-                      progress=display, options=js[0].options)
-        display.end()
-        for j in js:
-            mine = _write_view(out, j, rows, seeds, store / name)
-            ok = sum(r["success"] for r in mine)
-            progress(f"    {j.folder}: SR {100 * ok / max(1, len(mine)):.1f} ({len(mine)} episodes)")
-        progress(display.status())
+    with runs_on.session():  # one pool (or Ray) for every configuration: their workers keep scenes and encoder
+        for k, (name, js) in enumerate(groups.items(), 1):
+            display.start(f"({k}/{len(groups)} {js[0].method} {js[0].level})")
+            progress(f"--- [{k}/{len(groups)}] {name}: " + ", ".join(j.folder for j in js))
+            rows, _ = run(js[0].method, tasks_of[name], store / name, seeds=seeds, levels=(js[0].level,),
+                          overwrite=overwrite, resume=resume, workers=workers, executor=runs_on,
+                          progress=display, options=js[0].options)
+            display.end()
+            for j in js:
+                mine = _write_view(out, j, rows, seeds, store / name)
+                ok = sum(r["success"] for r in mine)
+                progress(f"    {j.folder}: SR {100 * ok / max(1, len(mine)):.1f} ({len(mine)} episodes)")
+            progress(display.status())
     for part, suite in suites.items():
         _write_suite(out, part, suite, [j for j in jobs if j.part == part], tasks, seeds)
     if "probes" in parts:

@@ -163,7 +163,7 @@ def _episode(method: str, task: TaskSpec, seed: int, level: str, options: dict) 
 
 def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels=("clear",),
         overwrite: bool = False, resume: bool = False, workers: int = 1, progress: Callable[[str], None] = print,
-        options: dict | None = None, executor: str = "auto", address: str | None = None,
+        options: dict | None = None, executor: str | Executor = "auto", address: str | None = None,
         record: Path | None = None) -> tuple[list[dict], str]:
     """Run every (task, seed, level) episode of ``method``; returns the rows written to ``out/episodes.jsonl``
     (in key order, whatever the number of workers) and the SR / SPL / GCR table written to ``out/table.md``.
@@ -177,7 +177,7 @@ def run(method: str, tasks: list[TaskSpec], out: Path, *, seeds: int = 1, levels
         from ..inspect import check_recordable
 
         check_recordable(method, "--record")
-    runs_on = make_executor(executor, workers, address)
+    runs_on = executor if isinstance(executor, Executor) else make_executor(executor, workers, address)
     options = dict(options or {})
     out = Path(out)
     path = out / "episodes.jsonl"

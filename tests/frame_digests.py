@@ -3,8 +3,8 @@ scenes are built changes no pixel.
 
 ``python tests/frame_digests.py --write tests/data/frame_digests.json`` records them (with the GL renderer that
 drew them and each scene's body and geom counts); ``tests/test_scenes.py`` recomputes them and compares. Pixels
-are only comparable on the same rasteriser and MuJoCo, so the file names both and the test compares where they
-match (Mesa's llvmpipe here and in CI).
+are only comparable on the same rasteriser, MuJoCo and CPU (its vector extensions change floating-point results),
+so the file names them and the tests compare pixels and rows where they match (elsewhere only the counts).
 
 The scenes: the 12 rooms of the Dyna tasks, the 3 hand-made houses and the largest generated house; the poses: 5
 reachable cells spread over the floor (every ``len // 5``-th of the sorted reachable cells), each with its own
@@ -48,15 +48,32 @@ def scene_digest(name: str) -> dict:
         return {"sha256": h.hexdigest(), "nbody": int(model.nbody), "ngeom": int(model.ngeom)}
 
 
+def cpu() -> str:
+    """The CPU's model name and its vector extensions that change floating-point results (llvmpipe's code, BLAS
+    and torch kernels pick them at run time)."""
+    model, flags = "", set()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            key, _, value = line.partition(":")
+            if key.strip() == "model name" and not model:
+                model = value.strip()
+            elif key.strip() == "flags" and not flags:
+                flags = set(value.split())
+    except OSError:
+        pass
+    return " ".join([model or "unknown", *sorted(flags & {"avx", "avx2", "fma", "avx512f"})])
+
+
 def renderer() -> dict:
-    """What drew the frames: MuJoCo's version and the GL renderer string."""
+    """What drew the frames: MuJoCo's version, the GL renderer string and the CPU."""
     from hitmem_cli.sim import gl
 
     gl.configure()  # before mujoco binds a GL backend
     import mujoco
 
     info = gl.renderer_info()
-    return {"mujoco": mujoco.__version__, "gl_renderer": info["renderer"], "gl_version": info["version"]}
+    return {"mujoco": mujoco.__version__, "gl_renderer": info["renderer"], "gl_version": info["version"],
+            "cpu": cpu()}
 
 
 def main(argv=None) -> None:

@@ -95,8 +95,8 @@ def _frame_record():
 def test_composed_scenes_draw_the_frames_of_the_mjspec_build_path():
     """Issue 23: scenes composed with dm_control.mjcf draw the depth and segmentation the MjSpec build path drew
     (tests/data/frame_digests.json, recorded by it before the change) at 5 poses in the 12 Dyna rooms, the 3
-    hand-made houses and the 8-room house, with the same body and geom counts. Pixels compare on the rasteriser
-    and MuJoCo that drew them (Mesa's llvmpipe here and in CI); elsewhere only the counts are compared."""
+    hand-made houses and the 8-room house, with the same body and geom counts. Pixels compare on the rasteriser,
+    MuJoCo and CPU that drew them (frame_digests.renderer); elsewhere only the counts are compared."""
     from hitmem_cli.sim import scene as scene_module
 
     frame_digests, record = _frame_record()
@@ -113,7 +113,8 @@ def test_composed_scenes_draw_the_frames_of_the_mjspec_build_path():
 def test_composed_scenes_give_the_smoke_rows_of_the_mjspec_build_path(tmp_path):
     """Issue 23: every method's smoke_living_room row (seed 0; wall and timing left out) through the CLI, as
     tests/data/smoke_rows_mjspec.jsonl has them from `hitmem run --method all --tasks smoke --seeds 1` at the
-    MjSpec build path (a run in its own process: one thread per native library, as every run has)."""
+    MjSpec build path (a run in its own process: one thread per native library, as every run has), on the
+    rasteriser, MuJoCo and CPU that recorded them (other CPUs' vector units may round embeddings differently)."""
     import json
     import os
     import subprocess

@@ -182,3 +182,10 @@ def test_an_asset_in_degrees_is_the_same_model_in_the_scene_s_radians(tmp_path, 
     assert ours.jnt_range == pytest.approx(theirs.jnt_range) and ours.qpos0 == pytest.approx(theirs.qpos0)
     assert ours.body_quat == pytest.approx(theirs.body_quat) and ours.geom_quat == pytest.approx(theirs.geom_quat)
     assert theirs.jnt_range[0][0] == pytest.approx(-1.2)
+
+
+def test_an_unnamed_body_without_joints_or_sites_is_fine(tmp_path):
+    plinth = CABINET.replace('<worldbody>', '<worldbody>\n    <body pos="0 0 0"><geom type="box" size="0.38 0.2 0.01" '
+                                            'pos="0 0 0.01"/></body>')
+    scene = build_scene(load_scene_file(_scene(tmp_path, cabinet=plinth)))
+    assert len(scene.catalog["my_cabinet_1"].geoms) == 9  # the plinth's geom belongs to the cabinet too

@@ -32,6 +32,7 @@ from dm_control import mjcf
 from scipy.spatial.transform import Rotation
 
 from ..vocabulary import CATEGORIES
+from .mjcf import compile_root
 from .spec import FurnitureSpec, SceneError
 
 SURFACE_PREFIX = "surface_"
@@ -80,21 +81,20 @@ def load_user_asset(spec_source: str, index: int, f: FurnitureSpec) -> UserAsset
     _to_radians(root)
     root.model = f.id
     info = CATEGORIES[f.category]
-    bodies = {b.name: b for b in root.find_all("body")}
-    for b in root.find_all("body"):
-        if not b.name and (b.joint or b.site):
-            fail("a body with a joint or a site needs a name")
+    bodies = root.find_all("body")
+    if any(not b.name and (b.joint or b.site) for b in bodies):
+        fail("a body with a joint or a site needs a name")
     joints = _joints(root, f, fail)
     if info.openable and not joints:
         fail(f"{f.category} opens: give the asset a named hinge or slide joint (or list one under 'joints')")
     if not info.openable and joints:
         fail(f"{f.category} does not open: its joints {sorted(joints)} would not be used; choose an openable "
              "category or remove them")
-    for b in bodies.values():
+    for b in bodies:
         if b.joint and b.inertial is None and not any(g.group == _HIDDEN_GROUP for g in b.geom):
             b.add("inertial", pos=[0, 0, 0], mass=0.5, diaginertia=[0.01, 0.01, 0.01])
     try:
-        model = mujoco.MjModel.from_xml_string(root.to_xml_string(), root.get_assets())
+        model = compile_root(root)
     except Exception as e:
         fail(f"does not compile: {'; '.join(str(e).splitlines())}")
     data = mujoco.MjData(model)
@@ -112,10 +112,11 @@ def load_user_asset(spec_source: str, index: int, f: FurnitureSpec) -> UserAsset
         b = el.parent
         return f"{f.id}/" if b.tag == "worldbody" else f"{f.id}/{b.name}"
 
-    for b in bodies.values():
-        bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, b.name)
-        out.bodies[f"{f.id}/{b.name}"] = tuple(float(v) for v in data.xpos[bid])
     out.bodies[f"{f.id}/"] = (0.0, 0.0, 0.0)
+    for b in bodies:  # the named ones: surfaces and joints sit on named bodies
+        if b.name:
+            bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, b.name)
+            out.bodies[f"{f.id}/{b.name}"] = tuple(float(v) for v in data.xpos[bid])
     for site in _surface_sites(root, f, fail):
         sid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, site.name)
         body = body_of(site)

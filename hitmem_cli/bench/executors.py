@@ -264,27 +264,23 @@ class RayExecutor(Executor):
 
     def map(self, fn: Callable, jobs: list[tuple]) -> Iterator:
         ray = self.ray
-        started = not ray.is_initialized()
-        if started:
-            self._init()
         pending = []
-        try:
-            # no retries: a crash surfaces at once, like the pool's, instead of rerunning an episode that kills
-            task = ray.remote(num_cpus=1, max_retries=0, runtime_env={"env_vars": _ray_env()})(fn)
-            pending = [task.remote(*args) for args in jobs]
-            while pending:
-                (ref,), pending = ray.wait(pending, num_returns=1)
-                try:
-                    result = ray.get(ref)
-                except ray.exceptions.RayError as e:
-                    yield from self._finished(pending)
-                    raise self._died(e) from None
-                yield result
-        finally:
-            for ref in pending:
-                ray.cancel(ref, force=True)
-            if started:
-                ray.shutdown()
+        with self.session():  # Ray started for this map, unless a session (or the caller) started it
+            try:
+                # no retries: a crash surfaces at once, like the pool's, instead of rerunning an episode that kills
+                task = ray.remote(num_cpus=1, max_retries=0, runtime_env={"env_vars": _ray_env()})(fn)
+                pending = [task.remote(*args) for args in jobs]
+                while pending:
+                    (ref,), pending = ray.wait(pending, num_returns=1)
+                    try:
+                        result = ray.get(ref)
+                    except ray.exceptions.RayError as e:
+                        yield from self._finished(pending)
+                        raise self._died(e) from None
+                    yield result
+            finally:
+                for ref in pending:
+                    ray.cancel(ref, force=True)
 
     def _init(self) -> None:
         kw = ({"address": self.address} if self.address else

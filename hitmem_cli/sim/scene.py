@@ -251,6 +251,11 @@ def _add_structure(spec: SceneSpec, root: mjcf.RootElement, walls, door_axes) ->
     return entries
 
 
+def _placed(pos, yaw_deg: float, rel) -> np.ndarray:
+    """World position of a point at ``rel`` in the frame of an asset placed at ``pos`` turned by ``yaw_deg``."""
+    return np.asarray(pos, dtype=float) + np.append(_rot(yaw_deg) @ np.array(rel[:2]), rel[2])
+
+
 def _surface_refs(obj_id: str, model: AssetModel, added: AddedAsset) -> list[SurfaceRef]:
     refs = []
     for link, s in model.surfaces():
@@ -262,7 +267,7 @@ def _surface_refs(obj_id: str, model: AssetModel, added: AddedAsset) -> list[Sur
 def _surface_world(ref: SurfaceRef, body_pose: dict[str, tuple[np.ndarray, float]]):
     """World centre (x, y, z) and half extents of a surface, from the static layout (closed joints)."""
     pos, yaw = body_pose[ref.body]
-    c = np.array(pos) + np.append(_rot(yaw) @ np.array(ref.center[:2]), ref.center[2])
+    c = _placed(pos, yaw, ref.center)
     return c, half_extents(*ref.half_extent_m, yaw)
 
 
@@ -348,15 +353,13 @@ def build_scene(spec: SceneSpec, *, keep_mjcf: bool = False) -> Scene:
         added_all[obj_id] = added
         body_pose[added.body] = (np.asarray(pos, dtype=float), yaw)
         for link in model.links[1:]:
-            lp = np.append(_rot(yaw) @ np.array(link.pos[:2]), link.pos[2])
-            body_pose[f"{obj_id}/{link.name}"] = (np.asarray(pos) + lp, yaw)
+            body_pose[f"{obj_id}/{link.name}"] = (_placed(pos, yaw, link.pos), yaw)
         surfaces[obj_id] = _surface_refs(obj_id, model, added)
 
-    def register_user(obj_id, user: UserAsset, pos, yaw):
+    def register_user(obj_id, user: UserAsset, pos, yaw, kind):
         users[obj_id] = user
         for body, rel in user.bodies.items():
-            body_pose[body] = (np.asarray(pos) + np.append(_rot(yaw) @ np.array(rel[:2]), rel[2]), yaw)
-        kind = CATEGORIES[spec.item(obj_id).category].receptacle
+            body_pose[body] = (_placed(pos, yaw, rel), yaw)
         surfaces[obj_id] = [SurfaceRef(obj_id, name, kind, body, centre, half, clearance)
                             for name, body, centre, half, clearance in user.surfaces]
 
@@ -398,7 +401,7 @@ def build_scene(spec: SceneSpec, *, keep_mjcf: bool = False) -> Scene:
             register(f.id, model, added, (f.pos[0], f.pos[1], z), f.yaw_deg)
         else:
             attach(root, user.root, (f.pos[0], f.pos[1], z), f.yaw_deg)
-            register_user(f.id, user, (f.pos[0], f.pos[1], z), f.yaw_deg)
+            register_user(f.id, user, (f.pos[0], f.pos[1], z), f.yaw_deg, CATEGORIES[f.category].receptacle)
         entries.append(CatalogEntry(f.id, CATEGORIES[f.category], f"{f.id}/", room=room_at(spec, *f.pos),
                                     size_m=size))
 

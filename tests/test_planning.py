@@ -39,10 +39,11 @@ LEVELS = ("clear", "medium", "vague")
 
 # Measured with the rule planner after repair (exact, subgoal_acc) on all 302 task files (dyna v1 60, dyna v2 72,
 # smoke 4, houses-v1 6, generalization 40, the house set v4 60 and v5 60): clear 1.000 / 1.000, medium 1.000 /
-# 1.000, vague 0.940 / 0.975 (dyna v1 alone: vague 0.983 / 0.994; dyna v2 alone: 0.917 / 0.961, its vague wordings
-# from the drafter's phrase lists). On the 242 files before v5, with the grammar before the held-out dev half's
+# 1.000, vague 0.967 / 0.983 (dyna v1 alone: vague 0.983 / 0.994; dyna v2 alone: 0.958 / 0.975, its vague wordings
+# from the drafter's phrase lists). Before the dev half's bare-place, small-slot and anaphora rules: vague 0.940 /
+# 0.975 (dyna v2 0.917 / 0.961). On the 242 files before v5, with the grammar before the held-out dev half's
 # statement, pronoun and undone-placement rules: medium 0.996 / 0.998, vague 0.909 / 0.958 (dyna v2 0.861 / 0.936).
-VAGUE_EXACT, VAGUE_SUBGOAL, MARGIN = 0.940, 0.975, 0.04
+VAGUE_EXACT, VAGUE_SUBGOAL, MARGIN = 0.967, 0.983, 0.04
 
 
 # ---- fixtures --------------------------------------------------------------------------------------------------
@@ -578,7 +579,7 @@ def test_llm_cache_option_on_the_cli(fake_llm, tmp_path, no_llm_env, monkeypatch
 
 # The rule planner on the held-out wordings (wordings/heldout/, written without the planner in view; README,
 # "Planning"): exact plans on the test half. A change of the planner that moves them updates README's figures too.
-HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.958, "vague": 0.542}
+HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.958, "vague": 0.569}
 
 
 def test_every_category_a_plan_can_name_says_what_it_is_for():
@@ -646,6 +647,23 @@ def test_every_category_a_plan_can_name_says_what_it_is_for():
     # "it" after a receptacle and its landmark is the receptacle
     ("Put the cup in the cabinet next to the fridge and close it.",
      [["Open", "Cabinet"], ["Pick", "Cup"], ["Put", "Cup", "Cabinet"], ["Close", "Cabinet"]]),
+    # only a place to go: after a request, or with a direction; a place between commas says where the thing is
+    ("The mug from the cabinet, onto the desk please.", [["Pick", "Mug"], ["Put", "Mug", "Desk"]]),
+    ("I need the spoon out of the drawer and in the bowl.", [["Pick", "Spoon"], ["Put", "Spoon", "Bowl"]]),
+    ("My keys, still on the desk, should go in the box.", [["Pick", "KeyChain"], ["Put", "KeyChain", "Box"]]),
+    # a description among the 6 openable kinds (a z over 6 cosines cannot reach MIN_Z)
+    ("Open the thing that keeps the butter cold and put the apple in it.",
+     [["Open", "Fridge"], ["Pick", "Apple"], ["Put", "Apple", "Fridge"]]),
+    # "it" is the thing talked about, not the place it lies in; "the bottle" is the soap bottle just named
+    ("I'm done with the pen that's lying in the box. Put it on the desk.", [["Pick", "Pen"], ["Put", "Pen", "Desk"]]),
+    ("The hand soap is on the toilet. Move the bottle to the sink.",
+     [["Pick", "SoapBottle"], ["Put", "SoapBottle", "Sink"]]),
+    ("The spoon on the plate is dirty, so it goes in the sink.", [["Pick", "Spoon"], ["Put", "Spoon", "Sink"]]),
+    # "at the end of" is a landmark; the relative "that" after a place is no pronoun
+    ("Put the remote on the little table at the end of the couch.",
+     [["Pick", "RemoteControl"], ["Put", "RemoteControl", "SideTable"]]),
+    ("I want the thing on my wrist that tells the time inside the drawer.",
+     [["Pick", "Watch"], ["Put", "Watch", "Drawer"]]),
 ])
 def test_rule_planner_reads_what_users_say(rule, text, gold):
     assert plan_instruction(rule, text).gold() == gold

@@ -36,9 +36,11 @@ acceptance needs all three of:
   "the place") is never embedded;
 - ``cos >= MIN_COS`` (0.5): the best label is at least this close;
 - ``z >= MIN_Z`` (2.5): the best cosine stands this many standard deviations above the mean over the slot's
-  candidates. Measured on the benchmark's descriptive object phrases (so the threshold has seen the test data),
-  the right answers scored z 2.7 - 4.6 and non-object phrases ("the evening", "the floor", "a while", "the
-  party") z 1.8 - 2.3; some non-objects still pass ("the game" -> BasketBall z 4.0, "my hands" -> HandTowel
+  candidates (over every nameable category when the slot has fewer than ``MIN_Z_CANDIDATES``: the z of one
+  of n values is at most sqrt(n - 1), 2.24 for the 6 openable kinds, so "open the thing that keeps the milk
+  cold" could never pass). Measured on the benchmark's descriptive object phrases (so the threshold has seen
+  the test data), the right answers scored z 2.7 - 4.6 and non-object phrases ("the evening", "the floor", "a
+  while", "the party") z 1.8 - 2.3; some non-objects still pass ("the game" -> BasketBall z 4.0, "my hands" -> HandTowel
   z 3.2), which is why the grammar only embeds phrases in an object, receptacle, source or landmark slot, and
   re-reads an embedded receptacle that cannot hold the object as part of the object's description.
 """
@@ -55,6 +57,7 @@ from hitmem_cli.vocabulary import CATEGORIES
 
 MIN_COS = 0.5
 MIN_Z = 2.5
+MIN_Z_CANDIDATES = 20  # fewer candidates than this: z against every nameable category (EmbeddingMatcher.best)
 
 # what each category is for, where it is, what it looks like: general household knowledge, one line per category
 USES: dict[str, tuple[str, ...]] = {
@@ -119,7 +122,7 @@ USES: dict[str, tuple[str, ...]] = {
     "StoveBurner": ("the hob where pots and pans heat up to cook",),
     "Shelf": ("a bookcase with shelves to display and store things",),
     "CoffeeTable": ("the low table in front of the sofa",),
-    "SideTable": ("a small end table at the end of the sofa or a nightstand beside the bed",),
+    "SideTable": ("a small end table at the end of the sofa", "a nightstand beside the bed"),
     "TVStand": ("the low cabinet the television stands on",),
     "Sofa": ("the couch to sit on and watch TV",),
     "ArmChair": ("a comfortable padded chair with arms for one person",),
@@ -388,8 +391,11 @@ class EmbeddingMatcher:
             return None, None, 0.0
         s = self.scores(phrase, cands)
         k = int(np.argmax(s))
-        std = float(s.std())
-        z = (float(s[k]) - float(s.mean())) / std if std > 0 else 0.0
+        # z over a few candidates is bounded (at most sqrt(n - 1): 2.24 for the 6 openable kinds, so MIN_Z could
+        # never pass); a small slot is measured against every category a phrase can name instead
+        ref = s if len(cands) >= MIN_Z_CANDIDATES else self.scores(phrase, candidates("landmark"))
+        std = float(ref.std())
+        z = (float(s[k]) - float(ref.mean())) / std if std > 0 else 0.0
         ent = Ent(cands[k], phrase, "embedding", float(s[k])) if s[k] >= MIN_COS and z >= MIN_Z else None
         return ent, cands[k], float(s[k])
 

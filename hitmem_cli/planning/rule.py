@@ -70,7 +70,17 @@ What the grammar covers
    container it goes into ("hide it in there"); "that" before more words is a determiner and after a noun a
    relative ("the thing that wakes me up"); a clause whose subject is the speaker is a remark ("so I can charge
    it there"); a description in a clause that asks for nothing is still a mention a later "it" refers to; "pull
-   it open" / "push it shut" open and close; after "the cabinet next to the fridge", "it" is the cabinet.
+   it open" / "push it shut" open and close; after "the cabinet next to the fridge", "it" is the cabinet. Then:
+   a clause that is only a place says where the thing just named goes when it follows a request ("I need the
+   knife out of the drawer and in the cup") or has a direction ("the salad head from the fridge, into the pot");
+   between commas after a mention it says where the thing is ("my watch, also on the dresser, can go ..."), and
+   a clause that begins with its predicate takes that thing as subject; in a mention the thing talked about is
+   the last one, after where it lies ("I'm done with the disc that's sitting in the box; put it inside" puts
+   the disc), and a described thing beside a named place is embedded on its own ("the whole green salad head
+   from the fridge"); "X on R is dirty" says where X is; "at the end of", "at the foot of", "to the left of",
+   "across from" are landmarks; the relative "that" after a place is no pronoun ("on my wrist that tells me
+   ..."); a one-word description names something just mentioned when that is one of its words ("the pump soap
+   ...; set the bottle on the toilet" is the soap bottle).
    ``RulePlanner.explain`` shows each clause's reading and each phrase's resolution; a plan with no sub-goal
    carries why (``unresolved_reason``).
 
@@ -91,7 +101,7 @@ from dataclasses import dataclass, field
 
 from hitmem_cli.vocabulary import CATEGORIES, can_place
 
-from .lexicon import EmbeddingMatcher, Ent, candidates, match_at
+from .lexicon import EmbeddingMatcher, Ent, candidates, content_words, match_at, words_of
 from .types import Plan, PlannerError, SubGoal
 
 # ---- verbs -------------------------------------------------------------------------------------------------------
@@ -176,11 +186,15 @@ _PRED_BASES = ("be", "be kept", "be put", "be placed", "be stored", "be left", "
                "be back", "go", "go back", "live", "stay", "sit", "rest", "end up", "belong", "remain")
 _PREDICATES = _seqs("|".join(f"{m} {b}" for m in _MODALS for b in _PRED_BASES)
                     + "|goes|belongs|lives|stays|sits|rests|ends up|remains|is|are|is kept|are kept|goes back")
+_COPULAS = _seqs("is|are")
+_COPULAS_1 = {"is", "are", "looks", "seems"}  # ... before a last word that describes the thing ("is dirty")
+_TOWARDS = _seqs("into|onto|over to|to|on top of")  # prepositions of direction: where a thing goes
 _PREPS: list[tuple[tuple[str, ...], str]] = sorted(
     [(tuple(p.split()), kind) for kind, ps in (
         ("target", "on top of|over to|onto|into|inside of|inside|in|on|to|at|upon|within|where|along"),
         ("source", "out of|off of|from|off"),
-        ("near", "next to|close to|in front of|beside|besides|near|nearby|by|alongside|behind"),
+        ("near", "next to|close to|in front of|beside|besides|near|nearby|by|alongside|behind|at the end of|"
+                 "at the foot of|at the side of|to the left of|to the right of|across from|opposite"),
     ) for p in ps.split("|")], key=lambda x: len(x[0]), reverse=True)
 _IN_HAND = _seqs("in hand|in your hand|in your hands|in hands|in my hand|in the hand|on hand")
 _STATES = {"open": "open", "opened": "open", "closed": "closed", "shut": "closed"}
@@ -194,6 +208,7 @@ _NUDGES = {"pull", "pulls", "push", "pushes"}
 _OPENERS = {"the", "my", "our", "your", "a", "an", "something", "some"}  # where a noun phrase may begin
 _RELATIVE = {"that", "one"}  # after another word: "the thing that wakes me up", "the plain one", not a reference
 _PLACE_PRONOUNS = {"there", "here"}
+_NOT_STATES = _PLACE_PRONOUNS | _PARTICLES | {"inside", "in", "on"}  # "is ..." words that describe no thing
 _PARTS = {"lid", "door", "doors", "flap", "cover"}  # "close the lid": a part of the last thing that opens
 _SPLIT_WORDS = _seqs("and|then|so|but|after that|finally|lastly|next|afterwards")
 _PUNCT = set(",.;:!?")
@@ -483,6 +498,10 @@ class RulePlanner:
             if kind == "remark":
                 return self._mention(_cut_subordinate(rest), embed=True)
             return self._roles(PLACE, rest)
+        if any(_starts(c, 0, p) for p in _PREDICATES if p not in _COPULAS):
+            # a predicate whose subject came before a comma: "my wristwatch, also on the dresser, can go on the
+            # footstool", "the card I shop with, which is in there, should go on the side table"
+            c = ["it", *c]
         stmt = self._statement(c)
         if stmt is not None:
             return stmt
@@ -544,6 +563,15 @@ class RulePlanner:
     def _verbless(self, c: list, prev: str | None) -> list[Reading]:
         """A clause without a verb. A continuation ("and the spray bottle on the counter") borrows the previous
         clause's verb; without one, only lexicon nouns count ("make a few calls on the bed" is not a placement)."""
+        segs = _segments(c)
+        if not segs[0].items and len(segs) > 1 and segs[1].kind == "target" \
+                and (segs[1].prep in _TOWARDS or prev is not None and segs[1].prep != ("where",)):
+            # only a place to go, after a request or said with a direction: "I need the knife out of the drawer and
+            # in the cup", "the salad head from the fridge, into the pot" put that thing there; after a mention,
+            # "my wristwatch, also on the dresser, ..." says where it is
+            return self._roles(PLACE, ["it", *c], only_if_target=True)
+        if len(c) > 2 and c[-2] in _COPULAS_1 and isinstance(c[-1], str) and c[-1] not in _NOT_STATES:
+            return self._mention(c, embed=True)  # "the fork on my plate is dirty" says where the fork is
         got = self._roles(PLACE, c, only_if_target=True, embed_object=prev is not None)
         if got:
             return got
@@ -554,7 +582,7 @@ class RulePlanner:
         # a description that is no request is still a mention a later "it" refers to: "kids keep stealing the
         # thing I change channels with, so open the box and hide it in there" (from where its phrase begins)
         c = _cut_subordinate(c)
-        for k in (k for k, x in enumerate(c) if k and x in _OPENERS):
+        for k in (k for k, x in enumerate(c) if x in _OPENERS):  # the leftmost phrase first
             got = self._mention(c[k:], embed=True)
             if got:
                 return got
@@ -563,7 +591,21 @@ class RulePlanner:
     def _mention(self, items: list, embed: bool = False) -> list[Reading]:
         items = [x for x in items if not (isinstance(x, str) and x in _PUNCT)]
         ents = [x for x in items if isinstance(x, Ent)]
+        segs = _segments(items)
+        head = _head(segs[0].items, _is_pickupable)
+        if head is None and embed and segs[0].items and not any(isinstance(x, Ent) for x in segs[0].items) \
+                and any(g.kind in ("target", "source") and (h := _head(g.items)) is not None and _holds(h.cat)
+                        for g in segs[1:]):
+            # a described thing and the named place it is in: "the whole green salad head from the fridge"
+            # mentions the lettuce ("the thing I wear on my wrist" is described by all its words: below)
+            head = self._embed(_text(segs[0].items), "object")
+            if head is not None:
+                ents.append(head)
         if ents:
+            # the thing talked about is the last mention, after the places that say where it is: in "I'm done
+            # with that music disc that's sitting in the box", a later "it" is the disc
+            if head is not None:
+                ents = [e for e in ents if e is not head] + [head]
             return [Reading("mention", others=ents)]
         if embed:
             ent = self._embed(_text(items), "object")
@@ -649,7 +691,7 @@ class RulePlanner:
             if k in describe:
                 kind = "describe"
             head = _head(seg.items)
-            pron = next((x for x in seg.items if isinstance(x, str) and x in _PRONOUNS | _PLACE_PRONOUNS), None)
+            pron = _pronoun(seg.items, _PLACE_PRONOUNS)  # not the relative "that" of "on my wrist that tells ..."
             if kind in ("target", "source"):
                 res = None
                 if seg.prep == ("where",):  # "where I wash the dishes": the place by what is done there
@@ -774,6 +816,10 @@ class RulePlanner:
             into = last(_holds) if f.act == "put" and f.target == "it-place" and not isinstance(f.obj, Ent) else None
             # "hide it in there": "it" is not the container it goes into
             obj = f.obj.cat if isinstance(f.obj, Ent) else last(_is_pickupable, exclude={into})
+            if isinstance(f.obj, Ent) and f.obj.how == "embedding" and len(said := content_words(f.obj.text)) == 1:
+                # "the bottle" after the pump soap is that soap bottle: a definite noun that names a word of
+                # something just mentioned refers to it
+                obj = last(lambda m: _is_pickupable(m) and said[0] in words_of(CATEGORIES[m].text)) or obj
             if obj is None:
                 continue
             src = f.source.cat if isinstance(f.source, Ent) else None

@@ -828,3 +828,18 @@ def test_planning_imports_only_vocabulary_encoder_and_plumbing():
             " if m in sys.modules]\n"
             "assert not heavy, heavy")
     subprocess.run([sys.executable, "-c", code], check=True, env={**os.environ, "PYTHONWARNINGS": "ignore"})
+
+
+def test_plan_dump_counts_the_plans_a_planner_change_touches(encoder):
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("plan_dump", Path(__file__).resolve().parent.parent / "tools"
+                                                  / "plan_dump.py")
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    plans = tool.dump("smoke")
+    assert len(plans) == 4 * 3 and all(k.count("|") == 1 for k in plans)  # no Dyna v2 task: no held-out wording
+    key = next(k for k in plans if k.endswith("|vague"))
+    changed = {**plans, key: {**plans[key], "raw": "something else"}}
+    assert tool.compare(plans, changed) == ["task file clear: 4 same, 0 differ", "task file medium: 4 same, 0 differ",
+                                            "task file vague: 3 same, 1 differ"]

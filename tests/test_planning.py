@@ -39,11 +39,12 @@ LEVELS = ("clear", "medium", "vague")
 
 # Measured with the rule planner after repair (exact, subgoal_acc) on all 302 task files (dyna v1 60, dyna v2 72,
 # smoke 4, houses-v1 6, generalization 40, the house set v4 60 and v5 60): clear 1.000 / 1.000, medium 1.000 /
-# 1.000, vague 0.967 / 0.983 (dyna v1 alone: vague 0.983 / 0.994; dyna v2 alone: 0.958 / 0.975, its vague wordings
-# from the drafter's phrase lists). Before the dev half's bare-place, small-slot and anaphora rules: vague 0.940 /
-# 0.975 (dyna v2 0.917 / 0.961). On the 242 files before v5, with the grammar before the held-out dev half's
-# statement, pronoun and undone-placement rules: medium 0.996 / 0.998, vague 0.909 / 0.958 (dyna v2 0.861 / 0.936).
-VAGUE_EXACT, VAGUE_SUBGOAL, MARGIN = 0.967, 0.983, 0.04
+# 1.000, vague 0.980 / 0.987 (dyna v1 alone: vague 1.000 / 1.000; dyna v2 alone: 0.972 / 0.979, its vague wordings
+# from the drafter's phrase lists). Before the cue words: 0.967 / 0.983; before the dev half's bare-place,
+# small-slot and anaphora rules: vague 0.940 / 0.975 (dyna v2 0.917 / 0.961). On the 242 files before v5, with the
+# grammar before the held-out dev half's statement, pronoun and undone-placement rules: medium 0.996 / 0.998,
+# vague 0.909 / 0.958 (dyna v2 0.861 / 0.936).
+VAGUE_EXACT, VAGUE_SUBGOAL, MARGIN = 0.980, 0.987, 0.04
 
 
 # ---- fixtures --------------------------------------------------------------------------------------------------
@@ -579,7 +580,7 @@ def test_llm_cache_option_on_the_cli(fake_llm, tmp_path, no_llm_env, monkeypatch
 
 # The rule planner on the held-out wordings (wordings/heldout/, written without the planner in view; README,
 # "Planning"): exact plans on the test half. A change of the planner that moves them updates README's figures too.
-HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.958, "vague": 0.569}
+HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.958, "vague": 0.625}
 
 
 def test_every_category_a_plan_can_name_says_what_it_is_for():
@@ -664,6 +665,13 @@ def test_every_category_a_plan_can_name_says_what_it_is_for():
      [["Pick", "RemoteControl"], ["Put", "RemoteControl", "SideTable"]]),
     ("I want the thing on my wrist that tells the time inside the drawer.",
      [["Pick", "Watch"], ["Put", "Watch", "Drawer"]]),
+    # cue words: a word (up to its ending) that only one category's label, uses and synonyms have
+    ("Put the thing I dust the shelves with in the drawer.", [["Pick", "Cloth"], ["Put", "Cloth", "Drawer"]]),
+    ("Move the leafy thing to the counter.", [["Pick", "Lettuce"], ["Put", "Lettuce", "CounterTop"]]),
+    ("Bring the scrubbing thing from the sink to the counter.",
+     [["Pick", "DishSponge"], ["Put", "DishSponge", "CounterTop"]]),
+    ("Put the little ornament on the shelf.", [["Pick", "Statue"], ["Put", "Statue", "Shelf"]]),
+    ("Take the thing I browse the web on to the desk.", [["Pick", "Laptop"], ["Put", "Laptop", "Desk"]]),
 ])
 def test_rule_planner_reads_what_users_say(rule, text, gold):
     assert plan_instruction(rule, text).gold() == gold
@@ -843,3 +851,16 @@ def test_plan_dump_counts_the_plans_a_planner_change_touches(encoder):
     changed = {**plans, key: {**plans[key], "raw": "something else"}}
     assert tool.compare(plans, changed) == ["task file clear: 4 same, 0 differ", "task file medium: 4 same, 0 differ",
                                             "task file vague: 3 same, 1 differ"]
+
+
+def test_cue_words_count_for_the_one_category_that_has_them():
+    from hitmem_cli.planning.lexicon import candidates, cue_hits
+
+    objects = candidates("object")
+    hits = dict(zip(objects, cue_hits("the thing I put cut flowers in", objects), strict=True))
+    # "put" and "thing" are no cues; "cut" is the knife's alone (its use: "to cut and chop food"): MiniLM decides
+    assert {c: v for c, v in hits.items() if v} == {"Vase": 1, "Knife": 1}
+    assert not cue_hits("something to eat with", objects).any()  # bowl, plate, fork, spoon all eat
+    assert not cue_hits("a break", objects).any()  # not the egg's "breakfast"
+    hits = dict(zip(objects, cue_hits("the scrubbing thing", objects), strict=True))
+    assert hits["DishSponge"] == 1 and sum(hits.values()) == 1  # "scrubbing" ~ "scrubber"

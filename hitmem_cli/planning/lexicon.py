@@ -29,7 +29,16 @@ categories of its slot (pickupable categories for a carried object, categories w
 receptacle or a source, any non-agent category for a landmark). The phrase goes through the same template as the
 labels ("a photo of a thing I wear on my wrist"; a leading determiner is dropped, "something ..." keeps no
 article): on the benchmark's descriptive phrases that symmetric form ranked the right category first 12 times
-out of 15, the bare phrase 10 times. The template lifts every cosine (nonsense such as "stuff" reaches 0.7), so
+out of 15, the bare phrase 10 times.
+
+A phrase's cue words count too (``cue_hits``): each word of it (up to an ending: "scrubbing" / "scrubber") that
+only one candidate's label, uses and synonyms contain adds ``CUE_BONUS`` (0.1) to that candidate's score, so "the
+thing I put cut flowers in" is the vase ("holds flowers") and "the leafy green head" the lettuce, where MiniLM's
+cosines are within 0.01 of a fork; a word several candidates share ("eat": bowl, plate, fork) counts for none. The
+weight was chosen on the held-out dev half (0.05 / 0.1 / 0.15: dev vague 90.3 / 91.7 / 93.1), the smaller of the
+two best for fewer false readings.
+
+The template lifts every cosine (nonsense such as "stuff" reaches 0.7), so
 acceptance needs all three of:
 
 - a content word: a phrase made only of function words and generic nouns (``GENERIC``: "things", "stuff",
@@ -57,6 +66,7 @@ from hitmem_cli.vocabulary import CATEGORIES
 
 MIN_COS = 0.5
 MIN_Z = 2.5
+CUE_BONUS = 0.1  # added to a candidate's cosine per cue word only it has (cue_hits)
 MIN_Z_CANDIDATES = 20  # fewer candidates than this: z against every nameable category (EmbeddingMatcher.best)
 
 # what each category is for, where it is, what it looks like: general household knowledge, one line per category
@@ -258,7 +268,8 @@ REFINE_MARGIN = 0.05
 
 @dataclass(frozen=True)
 class Ent:
-    """A noun phrase resolved to a category (``how``: lexicon, compound or embedding; ``score``: the cosine)."""
+    """A noun phrase resolved to a category (``how``: lexicon, compound or embedding; ``score``: the cosine, plus
+    any cue bonus for an embedding)."""
 
     cat: str
     text: str
@@ -357,13 +368,14 @@ class EmbeddingMatcher:
 
     def scores(self, phrase: str, cands: tuple[str, ...]) -> np.ndarray:
         """Per candidate: the best of its label against the templated phrase and its uses against the bare
-        phrase ("the thing I change channels with")."""
+        phrase ("the thing I change channels with"), plus ``CUE_BONUS`` for each cue word of the phrase that
+        only this candidate's words have (``cue_words``)."""
         labels, uses, owner = self._table(cands)
         q_label, q_bare = self.encoder.encode([self.query_text(phrase), phrase.strip()])
         s = labels @ q_label
         if len(owner):
             np.maximum.at(s, owner, uses @ q_bare)
-        return s
+        return s + CUE_BONUS * cue_hits(phrase, cands)
 
     def refine(self, ent: Ent, phrase: str) -> Ent:
         """``ent`` read from a broad word (``BROAD``) inside a longer ``phrase``: the kind whose use
@@ -398,6 +410,42 @@ class EmbeddingMatcher:
         z = (float(s[k]) - float(ref.mean())) / std if std > 0 else 0.0
         ent = Ent(cands[k], phrase, "embedding", float(s[k])) if s[k] >= MIN_COS and z >= MIN_Z else None
         return ent, cands[k], float(s[k])
+
+
+# words too common in requests to say which thing is meant ("the thing I put flowers in")
+_CUE_STOP = frozenset("put keep use used using need get want like go make take give bring find leave".split())
+_SUFFIXES = frozenset(("", "s", "es", "e", "d", "ed", "ing", "er", "ers", "y", "ies", "ied", "ly"))
+
+
+def _cue_stems(text: str) -> frozenset[str]:
+    return frozenset(singular(w) for w in words_of(text) if len(w) > 2 and w not in GENERIC and w not in _CUE_STOP)
+
+
+def _same_word(a: str, b: str) -> bool:
+    """The same word up to an ending: "scrubby" / "scrubber", "washing" / "wash", not "break" / "breakfast"."""
+    k = 0
+    while k < min(len(a), len(b)) and a[k] == b[k]:
+        k += 1
+    return a == b or k >= 4 and a[k:] in _SUFFIXES and b[k:] in _SUFFIXES
+
+
+_CUE_TABLES: dict[tuple[str, ...], list[frozenset[str]]] = {}
+
+
+def cue_hits(phrase: str, cands: tuple[str, ...]) -> np.ndarray:
+    """Per candidate, how many of the phrase's words are found (up to an ending) in that candidate's label, uses
+    and synonyms and in no other candidate's: "flowers" in "the thing I put cut flowers in" is the vase's alone
+    ("holds flowers"), "eat" is the bowl's, the plate's and the fork's and counts for none of them."""
+    bags = _CUE_TABLES.get(cands)
+    if bags is None:
+        bags = _CUE_TABLES[cands] = [_cue_stems(" ".join((CATEGORIES[c].text, *USES.get(c, ()),
+                                                          *SYNONYMS.get(c, ())))) for c in cands]
+    out = np.zeros(len(cands))
+    for w in _cue_stems(phrase):
+        owners = [k for k, bag in enumerate(bags) if any(_same_word(w, x) for x in bag)]
+        if len(owners) == 1:
+            out[owners[0]] += 1.0
+    return out
 
 
 def candidates(slot: str) -> tuple[str, ...]:

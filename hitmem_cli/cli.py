@@ -299,7 +299,7 @@ def _run(display, method, tasks, out, seeds, instructions, overwrite, resume, wo
          noise, sets, cache_dir, no_cache, record) -> list[dict]:
     """``hitmem run``'s work: every check first, then each method's run; returns all rows."""
     from .agent import noise_config
-    from .agent.cache import set_cache_dir
+    from .agent.cache import make_room, set_cache_dir
     from .bench.executors import make_executor
     from .bench.methods import MEMORY_METHODS
     from .bench.runner import check_method_options, check_planner, load_tasks, parse_levels, parse_sets
@@ -317,6 +317,8 @@ def _run(display, method, tasks, out, seeds, instructions, overwrite, resume, wo
     for m in methods:  # unknown method, planner or parameter: fail before loading anything
         check_method_options(m, options)
     selected = load_tasks(tasks)
+    if len(methods) > 1:  # the methods replay the same pre-explorations, one after another
+        make_room(((noise, m, [t.id for t in selected]) for m in methods), seeds, display)
     rows = []
     for m in methods:
         folder = out / m if method == "all" else out

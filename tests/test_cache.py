@@ -177,6 +177,31 @@ def test_the_folder_keeps_under_its_cap_dropping_the_least_recently_used(folder,
         ExplorationCache().put(KEY, 1, [_percept()], np.zeros(3))
 
 
+def test_commands_that_replay_their_pre_explorations_make_room_for_them(folder, monkeypatch):
+    from hitmem_cli.agent.cache import ENTRY_MB, make_room
+
+    monkeypatch.delenv("HITMEM_CACHE_MAX_GB", raising=False)
+    said = []
+    rooms = [f"room_{k}" for k in range(100)]
+    # 3 configurations share the default noise over 100 tasks; 2 others have a noise of their own over 40 each
+    uses = [("default", c, rooms) for c in "abc"] + [("dropout", "d", rooms[:40]), ("sigma", "e", rooms[40:80])]
+    need = 3 * (100 + 40) * ENTRY_MB / 1024  # 3 seeds x (the shared entries + the largest run's own)
+    assert need > 4
+    assert make_room(uses, 3, said.append) == 13.2 and need == 13.125  # to the next tenth of a GB
+    assert os.environ["HITMEM_CACHE_MAX_GB"] == "13.2" and "for 420 pre-explorations at a time" in said[0]
+    said.clear()
+    assert make_room(uses, 3, said.append) is None and not said  # set now: it holds them
+    monkeypatch.setenv("HITMEM_CACHE_MAX_GB", "2")  # the user's own cap: kept, with a warning
+    assert make_room(uses, 3, said.append) is None and os.environ["HITMEM_CACHE_MAX_GB"] == "2"
+    assert said == [f"warning: HITMEM_CACHE_MAX_GB=2 holds fewer than the 420 pre-explorations this command "
+                    f"replays (about {need:.0f} GB): each run will explore its tasks again"]
+    monkeypatch.delenv("HITMEM_CACHE_MAX_GB")
+    assert make_room([("default", "a", rooms), ("none", "b", rooms)], 3, said.append) is None  # nothing replayed
+    assert make_room(uses[:3], 1, said.append) is None  # 100 entries fit the default 4 GB
+    monkeypatch.setenv("HITMEM_CACHE_DIR", "off")
+    assert make_room(uses, 3, said.append) is None and "HITMEM_CACHE_MAX_GB" not in os.environ
+
+
 def test_every_hit_is_a_private_ego_map(folder):
     ExplorationCache().put(KEY, 3, [_percept()], np.zeros(3))
     cache = ExplorationCache()

@@ -31,7 +31,11 @@ unreadable entry (truncated, corrupt) is a miss with a one-line warning on stder
 Every hit returns a private copy of the ego map (the controller keeps growing it).
 
 The folder holds at most ``HITMEM_CACHE_MAX_GB`` (default 4) GB: after each write the least recently used
-entries (by file time; a hit touches its file) are deleted until it fits.
+entries (by file time; a hit touches its file) are deleted until it fits. LRU is the worst policy for runs that
+visit the same tasks in the same order (the methods of ``hitmem run --method all``, a suite's variants, the
+configurations of ``hitmem reproduce``): under a cap smaller than their entries, each is evicted just before the
+next run asks for it. Those commands call ``make_room`` first, which raises the cap for the command when it was not
+set (a 3-seed reproduction: 732 entries at a time, about 23 GB).
 
 A hit in a fresh process leaves the text encoder's per-string cache cold: the labels exploration would have encoded
 are encoded at their first execution frame instead. That changes nothing: the encoder embeds every string on its
@@ -45,8 +49,10 @@ import dataclasses
 import functools
 import hashlib
 import json
+import math
 import os
 import pickle
+import shutil
 import sys
 import tempfile
 import zlib
@@ -202,6 +208,49 @@ def _write(path: Path, entry) -> None:
             raise
     except OSError as e:
         _warn(f"{path}: cannot write the exploration cache entry ({_reason(e)}); going on without it")
+
+
+# room for one pre-exploration: the reference reproduction's entries are 16 MB at the median and 22 MB on average
+# (rooms 2-20 MB, 8-room houses up to 110 MB)
+ENTRY_MB = 32
+
+
+def make_room(uses: Iterable[tuple[str, str, Iterable[str]]], seeds: int, progress=print) -> float | None:
+    """Raise the folder's cap, for this process and the workers it starts, to hold what a multi-run command asks for
+    again: ``uses`` gives each run's (perception noise, configuration, task ids). Runs that visit the same tasks in
+    the same order under a smaller cap evict each entry just before the next run needs it, and every run explores
+    again. Entries of a noise that several configurations share are kept all along; a noise only one
+    configuration uses needs room while it runs. With ``HITMEM_CACHE_MAX_GB`` set, a cap below that only warns.
+    Returns the cap set (GB), or None when it was left as it is."""
+    folder = cache_dir()
+    if folder is None:  # off: nothing is kept
+        return None
+    tasks: dict[str, set[str]] = {}
+    configs: dict[str, set[str]] = {}
+    for noise, config, ids in uses:
+        tasks.setdefault(noise, set()).update(ids)
+        configs.setdefault(noise, set()).add(config)
+    shared = sum(len(ids) for noise, ids in tasks.items() if len(configs[noise]) > 1)
+    alone = max((len(ids) for noise, ids in tasks.items() if len(configs[noise]) == 1), default=0)
+    if not shared:  # nothing is asked for twice
+        return None
+    n = seeds * (shared + alone)
+    need = n * ENTRY_MB / 1024
+    cap = check_cache_max_gb()
+    if cap >= need:
+        return None
+    if "HITMEM_CACHE_MAX_GB" in os.environ:
+        progress(f"warning: HITMEM_CACHE_MAX_GB={cap:g} holds fewer than the {n} pre-explorations this command "
+                 f"replays (about {need:.0f} GB): each run will explore its tasks again")
+        return None
+    disk = folder
+    while not disk.exists() and disk != disk.parent:
+        disk = disk.parent
+    room = math.ceil(10 * max(cap, min(need, shutil.disk_usage(disk).free / 2**30 / 2))) / 10
+    os.environ["HITMEM_CACHE_MAX_GB"] = f"{room:.1f}"
+    progress(f"exploration cache: up to {room:.1f} GB in {folder} for {n} pre-explorations at a time "
+             "(HITMEM_CACHE_MAX_GB sets it)")
+    return room
 
 
 def max_bytes() -> float:

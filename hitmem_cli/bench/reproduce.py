@@ -26,8 +26,13 @@ resumes as ``hitmem run --resume`` does) and rewrites the part folders from the 
 after another in one executor session (``Executor.session``): a pool's worker processes or a local Ray start once,
 and keep their scenes and the text encoder from one configuration to the next.
 
-At the end: ``DIR/report/`` (``hitmem report`` over the part folders) and ``DIR/report/claims.md``
-(``bench.claims``): a line per claim of the paper with its numbers, ours with intervals, and a verdict.
+The exploration cache must hold the run's pre-explorations (one per perception noise, task and seed: 516 at 3
+seeds with the default noise, shared by 20 configurations, and one other noise's 216 at a time): the
+configurations visit the tasks in the same order, so a smaller cache evicts each entry just before the next
+configuration asks for it, and every configuration explores again (the reference run's first 6 configurations
+did, under the default 4 GB). Unless ``HITMEM_CACHE_MAX_GB`` is set, the cap is raised for this run to
+``agent.cache.ENTRY_MB`` per pre-exploration (within half the free disk), and said so
+(``agent.cache.make_room``); an explicit cap below that gets a warning.
 """
 
 from __future__ import annotations
@@ -229,6 +234,7 @@ def reproduce(out: Path, *, parts: tuple[str, ...] = PARTS, tasks: str | None = 
     shared = (sum(len(j.tasks) for j in jobs) - sum(len(_union(js)) for js in groups.values())) * seeds
     progress(f"reproduce: {len(jobs)} runs of {', '.join(parts)}; {len(groups)} distinct configurations, {total} "
              f"episodes ({shared} more are shared between runs, run once) -> {out}")
+    cache_room(jobs, seeds, progress)
     display = _Overall(progress, total)
     with runs_on.session():  # one pool (or Ray) for every configuration: their workers keep scenes and encoder
         for k, (name, js) in enumerate(groups.items(), 1):
@@ -250,6 +256,14 @@ def reproduce(out: Path, *, parts: tuple[str, ...] = PARTS, tasks: str | None = 
                       {j.name: read_rows(out / j.folder / "episodes.jsonl") for j in jobs if j.part == "probes"},
                       seeds, progress)
     return write_report(out, parts)
+
+
+def cache_room(jobs: list[Job], seeds: int, progress=print) -> float | None:
+    """Room in the exploration cache for what the configurations ask for again (``agent.cache.make_room``)."""
+    from ..agent.cache import make_room
+
+    return make_room(((json.dumps(j.identity()["noise"], sort_keys=True), j.store_name(), [t.id for t in j.tasks])
+                      for j in jobs), seeds, progress)
 
 
 def _kept_tasks(folder: Path, jobs: list[Job]) -> list[TaskSpec]:

@@ -22,6 +22,7 @@ here and by ``hitmem report``.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import re
 from pathlib import Path
@@ -191,6 +192,7 @@ def run_suite(suite: Suite, out: Path, *, tasks: str | None = None, seeds: int =
               resume: bool = False, overwrite: bool = False, progress=print, executor: str = "auto",
               address: str | None = None) -> str:
     """Run every available variant; returns the suite table (markdown)."""
+    from ..agent.cache import make_room
     from .runner import load_tasks, run
 
     variants = checked_variants(suite, progress)
@@ -199,12 +201,22 @@ def run_suite(suite: Suite, out: Path, *, tasks: str | None = None, seeds: int =
     root = Path(out) / suite.name
     root.mkdir(parents=True, exist_ok=True)
     write_suite_record(root, suite, tasks, seeds, variants)
+    make_room(((_noise_key(v.options()), v.slug, [t.id for t in variant_tasks(v, selected)]) for v in variants),
+              seeds, progress)
     for i, v in enumerate(variants, 1):
         progress(f"--- [{i}/{len(variants)}] {v.name} -> {root / v.slug}")
         run(v.method_of(suite), variant_tasks(v, selected), root / v.slug, seeds=seeds, levels=(v.instructions,),
             overwrite=overwrite, resume=resume, workers=workers, executor=executor, address=address,
             progress=progress, options=v.options())
     return write_suite_table(root)
+
+
+def _noise_key(options: dict) -> str:
+    """A run's perception noise with its overrides resolved (what its pre-explorations depend on), as a key."""
+    from ..agent import noise_config
+
+    noise = noise_config(options.get("noise", "default"), dict(options.get("params") or {}))
+    return json.dumps(dataclasses.asdict(noise), sort_keys=True)
 
 
 def suite_rows(root: Path) -> tuple[Suite, dict[str, list[dict]]]:

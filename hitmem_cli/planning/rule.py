@@ -187,7 +187,7 @@ _PRED_BASES = ("be", "be kept", "be put", "be placed", "be stored", "be left", "
 _PREDICATES = _seqs("|".join(f"{m} {b}" for m in _MODALS for b in _PRED_BASES)
                     + "|goes|belongs|lives|stays|sits|rests|ends up|remains|is|are|is kept|are kept|goes back")
 _COPULAS = _seqs("is|are")
-_COPULAS_1 = {"is", "are", "looks", "seems"}  # ... before a last word that describes the thing ("is dirty")
+_DESCRIBING_VERBS = {"is", "are", "looks", "seems"}  # ... before a last word that describes the thing ("is dirty")
 _TOWARDS = _seqs("into|onto|over to|to|on top of")  # prepositions of direction: where a thing goes
 _PREPS: list[tuple[tuple[str, ...], str]] = sorted(
     [(tuple(p.split()), kind) for kind, ps in (
@@ -570,7 +570,7 @@ class RulePlanner:
             # in the cup", "the salad head from the fridge, into the pot" put that thing there; after a mention,
             # "my wristwatch, also on the dresser, ..." says where it is
             return self._roles(PLACE, ["it", *c], only_if_target=True)
-        if len(c) > 2 and c[-2] in _COPULAS_1 and isinstance(c[-1], str) and c[-1] not in _NOT_STATES:
+        if len(c) > 2 and c[-2] in _DESCRIBING_VERBS and isinstance(c[-1], str) and c[-1] not in _NOT_STATES:
             return self._mention(c, embed=True)  # "the fork on my plate is dirty" says where the fork is
         got = self._roles(PLACE, c, only_if_target=True, embed_object=prev is not None)
         if got:

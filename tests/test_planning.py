@@ -221,8 +221,9 @@ def test_a_plan_the_rule_planner_cannot_make_says_which_phrase_failed(rule):
 def test_rule_planner_explains_each_phrase_with_its_score(rule):
     ex = rule.explain("Grab something to spread butter with and leave it where I wash my hands.")
     got = {e.text: (e.cat, e.how) for e in ex["phrases"]}
-    assert got == {"something to spread butter with": ("ButterKnife", "embedding"),
-                   "where i wash my hands": ("Sink", "embedding")}
+    # cue words, 0.1 each: "spread" and "butter" are the butter knife's alone, "hands" the sink's among receptacles
+    assert got == {"something to spread butter with": ("ButterKnife", "embedding + cue"),
+                   "where i wash my hands": ("Sink", "embedding + cue")}
     assert all(0.5 < e.score < 1.0 for e in ex["phrases"])
     assert [c["read"] for c in ex["clauses"]] == ["pick ButterKnife", "put it -> Sink"]
 
@@ -235,7 +236,8 @@ def test_plan_explain_on_the_cli(capsys):
     assert e.value.code == 0
     out = capsys.readouterr().out.splitlines()
     assert out[0] == "clause 'put something to spread butter with on the plate': put ButterKnife -> Plate"
-    assert any(line.startswith('  "something to spread butter with" -> ButterKnife (embedding 0.') for line in out)
+    assert any(line.startswith('  "something to spread butter with" -> ButterKnife (embedding + cue 0.')
+               for line in out)
     assert '  "plate" -> Plate (lexicon 1.00)' in out and out[-1] == "<Put, ButterKnife, Plate>"
     for argv in (["plan", "--explain", "--planner", "oracle", "--task", "smoke_kitchen", "x"],
                  ["plan", "--explain", "Fetch me the flurbish."]):

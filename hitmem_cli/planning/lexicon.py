@@ -268,8 +268,8 @@ REFINE_MARGIN = 0.05
 
 @dataclass(frozen=True)
 class Ent:
-    """A noun phrase resolved to a category (``how``: lexicon, compound or embedding; ``score``: the cosine, plus
-    any cue bonus for an embedding)."""
+    """A noun phrase resolved to a category (``how``: lexicon, compound, embedding, or "embedding + cue" when cue
+    words added to its score; ``score``: the cosine, plus the cue bonus)."""
 
     cat: str
     text: str
@@ -408,7 +408,8 @@ class EmbeddingMatcher:
         ref = s if len(cands) >= MIN_Z_CANDIDATES else self.scores(phrase, candidates("landmark"))
         std = float(ref.std())
         z = (float(s[k]) - float(ref.mean())) / std if std > 0 else 0.0
-        ent = Ent(cands[k], phrase, "embedding", float(s[k])) if s[k] >= MIN_COS and z >= MIN_Z else None
+        how = "embedding + cue" if cue_hits(phrase, cands)[k] else "embedding"  # the score is no plain cosine
+        ent = Ent(cands[k], phrase, how, float(s[k])) if s[k] >= MIN_COS and z >= MIN_Z else None
         return ent, cands[k], float(s[k])
 
 

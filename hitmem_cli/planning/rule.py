@@ -816,10 +816,11 @@ class RulePlanner:
             into = last(_holds) if f.act == "put" and f.target == "it-place" and not isinstance(f.obj, Ent) else None
             # "hide it in there": "it" is not the container it goes into
             obj = f.obj.cat if isinstance(f.obj, Ent) else last(_is_pickupable, exclude={into})
-            if isinstance(f.obj, Ent) and f.obj.how == "embedding" and len(said := content_words(f.obj.text)) == 1:
+            said = content_words(f.obj.text) if isinstance(f.obj, Ent) and f.obj.how.startswith("embedding") else []
+            if len(said) == 1:
                 # "the bottle" after the pump soap is that soap bottle: a definite noun that names a word of
                 # something just mentioned refers to it
-                obj = last(lambda m: _is_pickupable(m) and said[0] in words_of(CATEGORIES[m].text)) or obj
+                obj = last(lambda m, w=said[0]: _is_pickupable(m) and w in words_of(CATEGORIES[m].text)) or obj
             if obj is None:
                 continue
             src = f.source.cat if isinstance(f.source, Ent) else None

@@ -29,10 +29,13 @@ and keep their scenes and the text encoder from one configuration to the next.
 The exploration cache must hold the run's pre-explorations (one per perception noise, task and seed: 516 at 3
 seeds with the default noise, shared by 20 configurations, and one other noise's 216 at a time): the
 configurations visit the tasks in the same order, so a smaller cache evicts each entry just before the next
-configuration asks for it, and every configuration explores again (the reference run's configurations
-(2-6) did, under the default 4 GB). Unless ``HITMEM_CACHE_MAX_GB`` is set, the cap is raised for this run to
+configuration asks for it, and every configuration explores again (the reference run's configurations 2-6
+did, under the default 4 GB). Unless ``HITMEM_CACHE_MAX_GB`` is set, the cap is raised for this run to
 ``agent.cache.ENTRY_MB`` per pre-exploration (within half the free disk), and said so
 (``agent.cache.make_room``); an explicit cap below that gets a warning.
+
+At the end: ``DIR/report/`` (``hitmem report`` over the part folders) and ``DIR/report/claims.md``
+(``bench.claims``): a line per claim of the paper with its numbers, ours with intervals, and a verdict.
 """
 
 from __future__ import annotations

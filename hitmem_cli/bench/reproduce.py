@@ -27,7 +27,7 @@ after another in one executor session (``Executor.session``): a pool's worker pr
 and keep their scenes and the text encoder from one configuration to the next.
 
 The exploration cache must hold the run's pre-explorations (one per perception noise, task and seed: 516 at 3
-seeds with the default noise, shared by 20 configurations, and one other noise's 216 at a time): the
+seeds with the default noise, which 23 of the 26 configurations share, and one other noise's 216 at a time): the
 configurations visit the tasks in the same order, so a smaller cache evicts each entry just before the next
 configuration asks for it, and every configuration explores again (the reference run's configurations 2-6
 did, under the default 4 GB). Unless ``HITMEM_CACHE_MAX_GB`` is set, the cap is raised for this run to

@@ -144,6 +144,23 @@ def _percept() -> Percept:
     return Percept(0, np.zeros(3), np.eye(3), (det,), (), np.ones((4, 4), np.float32), np.eye(3))
 
 
+def test_entries_are_one_zlib_stream_of_a_pickle_read_and_written_piecewise(tmp_path):
+    import pickle
+    import zlib
+
+    from hitmem_cli.agent.cache import _CHUNK, _read, _write
+
+    depth = np.arange(3 * _CHUNK, dtype=np.float32).reshape(-1, 64)  # 12 MB: many chunks each way
+    entry = (5, [dataclasses.replace(_percept(), depth=depth)], np.arange(3.0))
+    _write(tmp_path / "new.pkl", entry)
+    steps, percepts, ego_map = pickle.loads(zlib.decompress((tmp_path / "new.pkl").read_bytes()))  # one stream
+    assert steps == 5 and np.array_equal(percepts[0].depth, depth) and np.array_equal(ego_map, entry[2])
+    (tmp_path / "old.pkl").write_bytes(zlib.compress(pickle.dumps(entry, protocol=pickle.HIGHEST_PROTOCOL), 1))
+    for name in ("new.pkl", "old.pkl"):  # and what the one-shot writer of before wrote reads the same
+        steps, percepts, ego_map = _read(tmp_path / name)
+        assert steps == 5 and np.array_equal(percepts[0].depth, depth) and np.array_equal(ego_map, entry[2])
+
+
 def test_damaged_entry_is_a_miss_with_a_warning_and_is_rewritten(folder, capsys):
     ExplorationCache().put(KEY, 7, [_percept()], np.zeros(3))
     path = folder / f"{KEY}.pkl"

@@ -264,9 +264,9 @@ def reproduce(out: Path, *, parts: tuple[str, ...] = PARTS, tasks: str | None = 
 def cache_room(jobs: list[Job], seeds: int, progress=print) -> float | None:
     """Room in the exploration cache for what the configurations ask for again (``agent.cache.make_room``)."""
     from ..agent.cache import make_room
+    from .suites import noise_key
 
-    return make_room(((json.dumps(j.identity()["noise"], sort_keys=True), j.store_name(), [t.id for t in j.tasks])
-                      for j in jobs), seeds, progress)
+    return make_room(((noise_key(j.options), j.store_name(), [t.id for t in j.tasks]) for j in jobs), seeds, progress)
 
 
 def _kept_tasks(folder: Path, jobs: list[Job]) -> list[TaskSpec]:

@@ -201,7 +201,7 @@ def run_suite(suite: Suite, out: Path, *, tasks: str | None = None, seeds: int =
     root = Path(out) / suite.name
     root.mkdir(parents=True, exist_ok=True)
     write_suite_record(root, suite, tasks, seeds, variants)
-    make_room(((_noise_key(v.options()), v.slug, [t.id for t in variant_tasks(v, selected)]) for v in variants),
+    make_room(((noise_key(v.options()), v.slug, [t.id for t in variant_tasks(v, selected)]) for v in variants),
               seeds, progress)
     for i, v in enumerate(variants, 1):
         progress(f"--- [{i}/{len(variants)}] {v.name} -> {root / v.slug}")
@@ -211,7 +211,7 @@ def run_suite(suite: Suite, out: Path, *, tasks: str | None = None, seeds: int =
     return write_suite_table(root)
 
 
-def _noise_key(options: dict) -> str:
+def noise_key(options: dict) -> str:
     """A run's perception noise with its overrides resolved (what its pre-explorations depend on), as a key."""
     from ..agent import noise_config
 

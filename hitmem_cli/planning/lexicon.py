@@ -366,16 +366,16 @@ class EmbeddingMatcher:
             return LABEL_TEMPLATE.replace(" a {}", " {}").format(rest)
         return LABEL_TEMPLATE.format(rest)
 
-    def scores(self, phrase: str, cands: tuple[str, ...]) -> np.ndarray:
+    def scores(self, phrase: str, cands: tuple[str, ...], cues: np.ndarray | None = None) -> np.ndarray:
         """Per candidate: the best of its label against the templated phrase and its uses against the bare
         phrase ("the thing I change channels with"), plus ``CUE_BONUS`` for each cue word of the phrase that
-        only this candidate's words have (``cue_words``)."""
+        only this candidate's words have (``cues``: ``cue_hits(phrase, cands)``, computed when not given)."""
         labels, uses, owner = self._table(cands)
         q_label, q_bare = self.encoder.encode([self.query_text(phrase), phrase.strip()])
         s = labels @ q_label
         if len(owner):
             np.maximum.at(s, owner, uses @ q_bare)
-        return s + CUE_BONUS * cue_hits(phrase, cands)
+        return s + CUE_BONUS * (cue_hits(phrase, cands) if cues is None else cues)
 
     def refine(self, ent: Ent, phrase: str) -> Ent:
         """``ent`` read from a broad word (``BROAD``) inside a longer ``phrase``: the kind whose use
@@ -401,14 +401,15 @@ class EmbeddingMatcher:
         when there is nothing to compare."""
         if not cands or not content_words(phrase):
             return None, None, 0.0
-        s = self.scores(phrase, cands)
+        cues = cue_hits(phrase, cands)
+        s = self.scores(phrase, cands, cues)
         k = int(np.argmax(s))
         # z over a few candidates is bounded (at most sqrt(n - 1): 2.24 for the 6 openable kinds, so MIN_Z could
         # never pass); a small slot is measured against every category a phrase can name instead
         ref = s if len(cands) >= MIN_Z_CANDIDATES else self.scores(phrase, candidates("landmark"))
         std = float(ref.std())
         z = (float(s[k]) - float(ref.mean())) / std if std > 0 else 0.0
-        how = "embedding + cue" if cue_hits(phrase, cands)[k] else "embedding"  # the score is no plain cosine
+        how = "embedding + cue" if cues[k] else "embedding"  # the score is no plain cosine
         ent = Ent(cands[k], phrase, how, float(s[k])) if s[k] >= MIN_COS and z >= MIN_Z else None
         return ent, cands[k], float(s[k])
 

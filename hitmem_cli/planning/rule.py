@@ -186,7 +186,7 @@ _PRED_BASES = ("be", "be kept", "be put", "be placed", "be stored", "be left", "
                "be back", "go", "go back", "live", "stay", "sit", "rest", "end up", "belong", "remain")
 _PREDICATES = _seqs("|".join(f"{m} {b}" for m in _MODALS for b in _PRED_BASES)
                     + "|goes|belongs|lives|stays|sits|rests|ends up|remains|is|are|is kept|are kept|goes back")
-_COPULAS = _seqs("is|are")
+_LEADING_PREDICATES = [p for p in _PREDICATES if p not in _seqs("is|are")]  # a clause may begin with these
 _DESCRIBING_VERBS = {"is", "are", "looks", "seems"}  # ... before a last word that describes the thing ("is dirty")
 _TOWARDS = _seqs("into|onto|over to|to|on top of")  # prepositions of direction: where a thing goes
 _PREPS: list[tuple[tuple[str, ...], str]] = sorted(
@@ -498,7 +498,7 @@ class RulePlanner:
             if kind == "remark":
                 return self._mention(_cut_subordinate(rest), embed=True)
             return self._roles(PLACE, rest)
-        if any(_starts(c, 0, p) for p in _PREDICATES if p not in _COPULAS):
+        if any(_starts(c, 0, p) for p in _LEADING_PREDICATES):
             # a predicate whose subject came before a comma: "my wristwatch, also on the dresser, can go on the
             # footstool", "the card I shop with, which is in there, should go on the side table"
             c = ["it", *c]

@@ -175,6 +175,25 @@ def test_a_plan_the_checker_rejects_ends_the_episode_as_a_plan_error(smoke, kitc
     assert row["steps"] == row["exploration_steps"] + 1
 
 
+def test_a_row_scores_the_plan_it_executed_after_the_checker_repaired_it(smoke, kitchen_env):
+    """The row's plan_exact is the checked plan's, as `hitmem plan-accuracy` scores it: a Put without its Pick is
+    repaired to the gold plan and is exact."""
+    from hitmem_cli.agent import Controller
+    from hitmem_cli.methods.hitmem import HitMem
+    from hitmem_cli.perception import get_encoder
+    from hitmem_cli.planning.types import Plan, SubGoal
+
+    class Terse:
+        name = "terse"
+
+        def plan(self, instruction, *, task=None):
+            return Plan([SubGoal("Put", "Pot", "Shelf")], planner=self.name)
+
+    info = Controller(kitchen_env, smoke["smoke_kitchen"], HitMem(get_encoder()), Terse()).run().to_json()["method_info"]
+    assert info["plan"] == ["<Pick, Pot>", "<Put, Pot, Shelf>"] and info["repairs"]
+    assert info["plan_exact"] and info["plan_subgoal_acc"] == 1.0
+
+
 def test_an_empty_plan_is_a_plan_error_not_a_goal_not_reached(smoke, kitchen_env):
     from hitmem_cli.agent import Controller
     from hitmem_cli.methods.hitmem import HitMem

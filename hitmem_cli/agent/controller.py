@@ -171,7 +171,7 @@ class Controller:
         try:
             plan = self.planner.plan(instruction, task=self.task)
             subgoals, repairs = check_plan(plan.subgoals)
-            acc = accuracy(plan.subgoals, self.task.subgoals)
+            acc = accuracy(subgoals, self.task.subgoals)  # the plan executed, as `hitmem plan-accuracy` scores
             plan_info = {"planner": plan.planner, "plan": [s.describe() for s in subgoals], "repairs": repairs,
                          "plan_exact": acc["exact"], "plan_subgoal_acc": round(acc["subgoal_acc"], 4),
                          "planner_error": plan.error}

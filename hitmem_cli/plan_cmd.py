@@ -116,6 +116,7 @@ def _heldout(tasks, planner, levels, folder) -> dict:
     for half in HALVES:
         scores = heldout_accuracy(planner, tasks, words, half, levels)
         out[half] = {lv: {"exact": s["exact"], "subgoal_acc": s["subgoal_acc"], "n": s["n"], "tasks": s["tasks"],
+                          "by_author": s["by_author"],
                           **({"misses": [{"task": t, "author": a, "instruction": i, "predicted": pr, "gold": g}
                                          for t, a, i, pr, g in s["misses"]]} if half == "dev" else {})}
                      for lv, s in scores.items()}
@@ -132,9 +133,9 @@ def accuracy_lines(report: dict) -> list[str]:
     if held:
         lines.append(f"held out ({held['folder']}, authors {', '.join(held['authors'])}; written without the "
                      "planner in view):")
-        lines.append(f"{'half':<5} {'level':<8} {'exact':>7} {'subgoal':>8} {'n':>4} {'tasks':>5}")
+        lines.append(f"{'half':<5} {'level':<8} {'exact':>7} {'subgoal':>8} {'n':>4} {'tasks':>5}  exact by author")
         for half in ("dev", "test"):
             for lv, s in held[half].items():
                 lines.append(f"{half:<5} {lv:<8} {s['exact']:>7.3f} {s['subgoal_acc']:>8.3f} {s['n']:>4} "
-                             f"{s['tasks']:>5}")
+                             f"{s['tasks']:>5}  " + " ".join(f"{a} {x:.3f}" for a, x in s["by_author"].items()))
     return lines

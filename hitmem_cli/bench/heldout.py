@@ -95,8 +95,8 @@ def with_wordings(tasks, author: str, level: str, folder: Path = WORDINGS_DIR) -
 
 def heldout_accuracy(planner, tasks, wordings: list[Wording], half: str, levels=LEVELS) -> dict:
     """Exact-plan and sub-goal accuracy of ``planner`` on the wordings of one half whose task is in ``tasks``, per
-    level: ``{level: {"exact", "subgoal_acc", "n", "tasks", "misses": [(task, author, text, predicted, gold)]}}``;
-    a planner error is an empty plan. The halves are those of every task in ``wordings``, whatever ``tasks``
+    level: ``{level: {"exact", "subgoal_acc", "n", "tasks", "by_author": {author: exact}, "misses": [(task, author,
+    text, predicted, gold)]}}``; a planner error is an empty plan. The halves are those of every task in ``wordings``, whatever ``tasks``
     selects."""
     if half not in HALVES:
         raise PlannerError(f"held-out half '{half}' is not one of {', '.join(HALVES)}")
@@ -105,17 +105,19 @@ def heldout_accuracy(planner, tasks, wordings: list[Wording], half: str, levels=
     out = {}
     for level in levels:
         mine = [w for w in wordings if w.level == level and halves[w.task] == half and w.task in by_id]
-        exact, acc, misses = 0, 0.0, []
+        exact, acc, misses, per = 0, 0.0, [], {}
         for w in mine:
             task = by_id[w.task]
             pred, _, score = score_instruction(planner, w.text, task)
             exact += score["exact"]
             acc += score["subgoal_acc"]
+            per.setdefault(w.author, []).append(score["exact"])
             if not score["exact"]:
                 misses.append((w.task, w.author, w.text, [sg.gold() for sg in pred], [list(g) for g in task.subgoals]))
         n = len(mine)
         out[level] = {"exact": exact / n if n else 0.0, "subgoal_acc": acc / n if n else 0.0, "n": n,
-                      "tasks": len({w.task for w in mine}), "misses": misses}
+                      "tasks": len({w.task for w in mine}),
+                      "by_author": {a: sum(v) / len(v) for a, v in sorted(per.items())}, "misses": misses}
     return out
 
 

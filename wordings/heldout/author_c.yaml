@@ -1,0 +1,216 @@
+- {task: bathroom_4_v3_t1, level: clear, text: "Open the drawer, take out the soap bottle, put it on the shelf, and then close the drawer."}
+- {task: bathroom_4_v3_t1, level: medium, text: "Please get the soap bottle from the drawer and set it on the shelf, and shut the drawer after."}
+- {task: bathroom_4_v3_t1, level: vague, text: "The liquid soap with the pump on top is hiding in the drawer; can you pull the drawer open, put the soap up on the shelf and push the drawer closed again?"}
+- {task: bathroom_4_v3_t2, level: clear, text: "Pick up the towel and put it in the bathtub, then pick up the soap bottle and put it on the shelf."}
+- {task: bathroom_4_v3_t2, level: medium, text: "Can you bring the towel from the towel rack into the bathtub, and after that move the soap bottle onto the shelf?"}
+- {task: bathroom_4_v3_t2, level: vague, text: "I want my big towel for drying the body to be inside the bathtub, and the bottle of liquid soap should be on the shelf, please."}
+- {task: bathroom_4_v3_t3, level: clear, text: "First take the candle and put it on the toilet. After that, take the toilet paper and put it in the bathtub."}
+- {task: bathroom_4_v3_t3, level: medium, text: "Move the candle from the counter onto the toilet, and the toilet paper from the shelf into the bathtub."}
+- {task: bathroom_4_v3_t3, level: vague, text: "Please, the little wax thing with the wick, put it on top of the toilet, and then the paper roll from the shelf goes into the bathtub."}
+- {task: bathroom_4_v3_t4, level: clear, text: "Pick up the spray bottle and put it on the shelf, then pick up the tissue box and bring it to me."}
+- {task: bathroom_4_v3_t4, level: medium, text: "Could you put the spray bottle from the bathtub up on the shelf and then hand me the box of tissues?"}
+- {task: bathroom_4_v3_t4, level: vague, text: "The bottle that sprays the cleaning liquid is in the bathtub, put it on the shelf please, and then bring me the box with soft paper for my nose, I have a cold."}
+- {task: bathroom_4_v3_t5, level: clear, text: "Open the drawer, pick up the soap bottle, put it on the toilet, and close the drawer."}
+- {task: bathroom_4_v3_t5, level: medium, text: "Open the drawer, take the soap bottle and leave it on the toilet lid, then close the drawer again."}
+- {task: bathroom_4_v3_t5, level: vague, text: "I need the pump soap near me, so open the drawer, take it and place it on the toilet, and don't forget to shut the drawer after."}
+- {task: bathroom_5_v3_t1, level: clear, text: "Pick up the soap bottle and put it in the drawer. Then pick up the tissue box and put it on the toilet."}
+- {task: bathroom_5_v3_t1, level: medium, text: "The soap bottle on the toilet should go in the drawer, and can you bring the tissue box down from the shelf to the toilet?"}
+- {task: bathroom_5_v3_t1, level: vague, text: "Hmm, please put the bottle of hand soap away in the drawer, and the box of soft papers for the nose I'd like to be on the toilet."}
+- {task: bathroom_5_v3_t2, level: clear, text: "Please pick up the cloth and put it in the drawer, and then pick up the candle and put it in the bathtub."}
+- {task: bathroom_5_v3_t2, level: medium, text: "Take the cloth off the sink and put it away in the drawer, then move the candle from the toilet to the bathtub."}
+- {task: bathroom_5_v3_t2, level: vague, text: "The rag for cleaning is lying on the sink, it should be in the drawer; and the candle, please take it from the toilet and put it in the tub where I take my bath."}
+- {task: bathroom_5_v3_t3, level: clear, text: "Take the cloth and put it on the shelf, then take the toilet paper and put it on the toilet."}
+- {task: bathroom_5_v3_t3, level: medium, text: "Could you move the cloth from the sink to the shelf, and the toilet paper from the bathtub back to the toilet?"}
+- {task: bathroom_5_v3_t3, level: vague, text: "Somebody left the cleaning rag on the sink, put it on the shelf please, and the paper roll is in the bathtub where it gets wet, I'd like it on the toilet."}
+- {task: bathroom_5_v3_t4, level: clear, text: "Open the drawer, pick up the cloth, put it in the drawer, and close the drawer."}
+- {task: bathroom_5_v3_t4, level: medium, text: "Open up the drawer, tuck the cloth from the sink inside, and close the drawer."}
+- {task: bathroom_5_v3_t4, level: vague, text: "That wet rag I use to wipe things is on the sink; open the drawer, put it in there, and shut the drawer so it looks tidy."}
+- {task: bathroom_5_v3_t5, level: clear, text: "Open the drawer, take the bar of soap, put it on the toilet, then close the drawer."}
+- {task: bathroom_5_v3_t5, level: medium, text: "Open the drawer and get the soap bar, put it on the toilet, then shut the drawer."}
+- {task: bathroom_5_v3_t5, level: vague, text: "Open the drawer and find the hard piece of soap, the one that is not in a bottle, put it on the toilet and close the drawer again, thank you."}
+- {task: bathroom_6_v3_t1, level: clear, text: "Pick up the cloth and put it in the bathtub, then pick up the spray bottle and put it on the toilet."}
+- {task: bathroom_6_v3_t1, level: medium, text: "Take the cloth from the drawer to the bathtub, and then move the spray bottle from the tub onto the toilet."}
+- {task: bathroom_6_v3_t1, level: vague, text: "I'm going to scrub the tub, so I'd like the cleaning rag in the bathtub, and the bottle that squirts cleaner should go on the toilet."}
+- {task: bathroom_6_v3_t2, level: clear, text: "Take the spray bottle and put it on the toilet, then take the soap bar and put it on the shelf."}
+- {task: bathroom_6_v3_t2, level: medium, text: "Move the spray bottle from the bathtub over to the toilet, and then put the soap bar from the sink on the shelf."}
+- {task: bathroom_6_v3_t2, level: vague, text: "The bottle with the trigger for cleaning is in the bath, put it on the toilet please, and then my piece of soap from the place where I wash my hands, I want it on the shelf."}
+- {task: bathroom_6_v3_t3, level: clear, text: "Pick up the spray bottle and put it on the toilet. Next, pick up the bar of soap and put it on the counter."}
+- {task: bathroom_6_v3_t3, level: medium, text: "Spray bottle goes from the tub to the toilet, and please set the soap bar from the sink onto the countertop."}
+- {task: bathroom_6_v3_t3, level: vague, text: "Could you put the cleaning bottle with the trigger on the toilet? And the soap bar that sits in the basin for washing hands, please move it to the counter."}
+- {task: bathroom_6_v3_t4, level: clear, text: "Take the cloth and put it in the sink, then take the spray bottle and put it on the toilet."}
+- {task: bathroom_6_v3_t4, level: medium, text: "The cloth in the drawer should go in the sink, and then move the spray bottle from the bathtub to the toilet."}
+- {task: bathroom_6_v3_t4, level: vague, text: "I want to wash the cleaning rag, so put it in the basin where we wash hands, and after that the spray thing from the bath should stand on the toilet."}
+- {task: bathroom_6_v3_t5, level: clear, text: "Pick up the soap bar and put it in the drawer, then pick up the spray bottle and put it on the toilet."}
+- {task: bathroom_6_v3_t5, level: medium, text: "Please put the soap bar away in the drawer and move the spray bottle from the tub to the toilet."}
+- {task: bathroom_6_v3_t5, level: vague, text: "The square soap on the sink, I'd like it in the drawer, and the bottle you squeeze to spray cleaner should go from the bathtub to the toilet."}
+- {task: bedroom_1_v3_t1, level: clear, text: "Pick up the alarm clock and put it on the desk, then pick up the cloth and put it on the shelf."}
+- {task: bedroom_1_v3_t1, level: medium, text: "Move the alarm clock from the nightstand to the desk, and take the cloth that's in the laundry hamper to the shelf."}
+- {task: bedroom_1_v3_t1, level: vague, text: "The clock that rings to wake me is by the bed, please put it on my study table, and the cloth from the basket for dirty clothes, I'd like it on the shelf."}
+- {task: bedroom_1_v3_t2, level: clear, text: "Take the cell phone and put it on the bed, then take the laptop and put it on the shelf."}
+- {task: bedroom_1_v3_t2, level: medium, text: "Could you toss my phone from the nightstand onto the bed and put the laptop from the desk up on the shelf?"}
+- {task: bedroom_1_v3_t2, level: vague, text: "I'd like my phone, the one I call my mother with, on the bed, and my computer that folds open should go on the shelf."}
+- {task: bedroom_1_v3_t3, level: clear, text: "First put the laptop on the bed, and then put the alarm clock on the shelf."}
+- {task: bedroom_1_v3_t3, level: medium, text: "Bring the laptop over from the desk to the bed, and move the alarm clock off the side table onto the shelf."}
+- {task: bedroom_1_v3_t3, level: vague, text: "I want to watch a film in bed, so my folding computer should be on the bed, and the loud clock that wakes me up, put it on the shelf so I must stand up to stop it."}
+- {task: bedroom_1_v3_t4, level: clear, text: "Take the box and put it on the shelf, then take the watch and put it on the desk."}
+- {task: bedroom_1_v3_t4, level: medium, text: "The box on the desk should go up on the shelf, and could you then put the watch from the dresser onto the desk?"}
+- {task: bedroom_1_v3_t4, level: vague, text: "Please lift the box from my working table to the shelf, and then the small clock I wear on the wrist, I'd like it on the desk."}
+- {task: bedroom_1_v3_t5, level: clear, text: "Pick up the alarm clock and put it on the dresser, then pick up the basketball and bring it to me."}
+- {task: bedroom_1_v3_t5, level: medium, text: "Put the alarm clock from the side table on the dresser, and then grab me the basketball, please."}
+- {task: bedroom_1_v3_t5, level: vague, text: "Move the clock that wakes me in the morning onto the chest of drawers, and then bring me the orange ball for throwing in the hoop, I go to play."}
+- {task: bedroom_2_v3_t1, level: clear, text: "Pick up the box and put it on the side table. Then pick up the alarm clock and put it on the dresser."}
+- {task: bedroom_2_v3_t1, level: medium, text: "Let's swap them: the box from the dresser goes to the nightstand, and the alarm clock from the nightstand goes onto the dresser."}
+- {task: bedroom_2_v3_t1, level: vague, text: "Put the box on the little table beside my bed, and the clock that beeps in the morning I'd like on the dresser, so it is far from me."}
+- {task: bedroom_2_v3_t2, level: clear, text: "Take the cloth and put it on the shelf, then take the laptop and put it on the dresser."}
+- {task: bedroom_2_v3_t2, level: medium, text: "Can you grab the cloth from the hamper and lay it on the shelf, then move my laptop from the desk to the dresser?"}
+- {task: bedroom_2_v3_t2, level: vague, text: "The cloth is in the basket where we throw dirty clothes, I'd like it on the shelf; and my computer for work should go on the dresser."}
+- {task: bedroom_2_v3_t3, level: clear, text: "Pick up the cell phone and put it on the side table, then pick up the CD and put it on the desk."}
+- {task: bedroom_2_v3_t3, level: medium, text: "Put my phone next to the bed on the side table, and bring the CD down from the shelf to the desk."}
+- {task: bedroom_2_v3_t3, level: vague, text: "I want my mobile by my bed for the night, on the small table there, and the round shiny music disc should go on the desk."}
+- {task: bedroom_2_v3_t4, level: clear, text: "Pick up the watch and put it in the box, then pick up the box and put it on the side table."}
+- {task: bedroom_2_v3_t4, level: medium, text: "Drop the watch into the box on the dresser, then bring the whole box over to the side table."}
+- {task: bedroom_2_v3_t4, level: vague, text: "Please keep my wrist watch safe in the box, and then carry the box to the little table beside the bed."}
+- {task: bedroom_2_v3_t5, level: clear, text: "Pick up the teddy bear and put it on the side table, then pick up the laptop and bring it to me."}
+- {task: bedroom_2_v3_t5, level: medium, text: "Move the teddy bear off the bed onto the nightstand, and then hand me the laptop from the desk."}
+- {task: bedroom_2_v3_t5, level: vague, text: "My soft toy bear is sitting on the bed, put him on the nightstand please, and then I need my computer with me, I have homework."}
+- {task: bedroom_3_v3_t1, level: clear, text: "Take the credit card and put it in the box, then take the box and put it on the bed."}
+- {task: bedroom_3_v3_t1, level: medium, text: "Find the credit card in the drawer and put it in the box, then bring the box from the dresser to the bed."}
+- {task: bedroom_3_v3_t1, level: vague, text: "The card I use for paying in shops, put it in the box, and then I'd like the box on my bed."}
+- {task: bedroom_3_v3_t2, level: clear, text: "Open the drawer, pick up the credit card, put it on the armchair, and close the drawer."}
+- {task: bedroom_3_v3_t2, level: medium, text: "Open the drawer and grab the credit card, leave it on the armchair, then shut the drawer."}
+- {task: bedroom_3_v3_t2, level: vague, text: "I need my bank card for shopping; open the drawer, take it and put it on the big soft chair with arms, then close the drawer please."}
+- {task: bedroom_3_v3_t3, level: clear, text: "Put the watch in the box, and after that put the box on the shelf."}
+- {task: bedroom_3_v3_t3, level: medium, text: "Both are on the dresser: put the watch inside the box and then move the box up to the shelf."}
+- {task: bedroom_3_v3_t3, level: vague, text: "The thing I wear on my wrist for the time, put it in the box, and then put the box on the shelf, so my little brother can't reach it."}
+- {task: bedroom_3_v3_t4, level: clear, text: "Open the drawer, take the CD, put it in the drawer, and then close the drawer."}
+- {task: bedroom_3_v3_t4, level: medium, text: "Open the drawer, move the CD from the box into it, and close the drawer again."}
+- {task: bedroom_3_v3_t4, level: vague, text: "That shiny disc with music is in the box; open the drawer, put the disc inside and shut the drawer after."}
+- {task: bedroom_3_v3_t5, level: clear, text: "Open the drawer, pick up the cell phone, and put it in the drawer."}
+- {task: bedroom_3_v3_t5, level: medium, text: "Open the drawer and put my phone from the side table inside."}
+- {task: bedroom_3_v3_t5, level: vague, text: "I look too much at the thing I call people with, so please open the drawer and hide it in there."}
+- {task: house_2_v3_t1, level: clear, text: "Open the cabinet, pick up the fork, put it in the cabinet, and close the cabinet."}
+- {task: house_2_v3_t1, level: medium, text: "Open the cupboard, take the fork from the drawer and put it in there, then close the cupboard."}
+- {task: house_2_v3_t1, level: vague, text: "The thing with the points for eating spaghetti is in the drawer; I'd like it in the cupboard, so open the cupboard, put it in and close the cupboard again."}
+- {task: house_2_v3_t2, level: clear, text: "Pick up the remote control and put it in the box, then pick up the box and put it on the side table."}
+- {task: house_2_v3_t2, level: medium, text: "Take the remote from the coffee table and put it in the box, then set the box on the side table."}
+- {task: house_2_v3_t2, level: vague, text: "Put the thing for changing TV channels in the box, and then the box should go on the side table, please."}
+- {task: house_2_v3_t3, level: clear, text: "Take the watch and put it on the TV stand, then take the statue and bring it to me."}
+- {task: house_2_v3_t3, level: medium, text: "Move the watch from the side table onto the TV stand and then bring me the statue off the shelf."}
+- {task: house_2_v3_t3, level: vague, text: "Please put my watch on the furniture under the television, and then give me the little sculpture from the shelf, I want to clean it."}
+- {task: house_2_v3_t4, level: clear, text: "Pick up the salt shaker and put it on the coffee table, then pick up the credit card and bring it to me."}
+- {task: house_2_v3_t4, level: medium, text: "Could you bring the salt shaker from the dining table over to the coffee table, and then hand me the credit card from the box?"}
+- {task: house_2_v3_t4, level: vague, text: "I eat in front of the TV tonight, so the salt should be on the low table in front of the sofa, and then bring me my card for paying, it's in the box."}
+- {task: house_3_v3_t1, level: clear, text: "Open the drawer, pick up the fork, put it in the cabinet, and close the drawer."}
+- {task: house_3_v3_t1, level: medium, text: "Open the drawer, get the fork and put it in the cabinet, then push the drawer shut."}
+- {task: house_3_v3_t1, level: vague, text: "Open the drawer and take the eating tool with the points, put it into the cupboard, and please close the drawer after."}
+- {task: house_3_v3_t2, level: clear, text: "Open the microwave, take out the tomato, put it on the side table, and close the microwave."}
+- {task: house_3_v3_t2, level: medium, text: "There's a tomato in the microwave: open it, take the tomato to the side table and close the microwave again."}
+- {task: house_3_v3_t2, level: vague, text: "Somebody left the tomato in the machine that heats food fast; open that machine, take the tomato to the side table, and shut that machine again."}
+- {task: house_3_v3_t3, level: clear, text: "Please pick up the watch and put it in the box, then pick up the box and put it on the side table."}
+- {task: house_3_v3_t3, level: medium, text: "Slip the watch into the box and then leave the box on the side table."}
+- {task: house_3_v3_t3, level: vague, text: "I'd like my wrist clock inside the box, and then the box on the side table."}
+- {task: house_3_v3_t4, level: clear, text: "Take the remote control and put it in the box, then take the credit card and put it on the side table."}
+- {task: house_3_v3_t4, level: medium, text: "Put the remote from the coffee table into the box, and the credit card that is in the box, leave it on the side table."}
+- {task: house_3_v3_t4, level: vague, text: "The clicker for the TV should live in the box, and the plastic card for paying, which is in that box now, I'd like on the side table."}
+- {task: house_4_v3_t1, level: clear, text: "Open the drawer, pick up the cloth, put it in the cabinet, and close the drawer."}
+- {task: house_4_v3_t1, level: medium, text: "Open the drawer, take the cloth and put it in the cabinet, then close the drawer."}
+- {task: house_4_v3_t1, level: vague, text: "Please open the drawer, take the small cleaning rag, and put it in the cupboard, then close the drawer again."}
+- {task: house_4_v3_t2, level: clear, text: "Pick up the dish sponge and put it on the plate, then pick up the plate and put it on the dresser."}
+- {task: house_4_v3_t2, level: medium, text: "Take the sponge from the sink, lay it on the plate, and then carry the plate to the dresser."}
+- {task: house_4_v3_t2, level: vague, text: "The soft yellow thing for washing dishes, put it on the plate, and then take that plate to the dresser."}
+- {task: house_4_v3_t3, level: clear, text: "Take the watch and put it on the chair, then take the knife and put it in the sink."}
+- {task: house_4_v3_t3, level: medium, text: "Move my watch from the side table to the chair, and put the knife from the counter into the sink."}
+- {task: house_4_v3_t3, level: vague, text: "Please leave my watch on the chair, and the sharp thing for cutting on the counter should go in the sink to be washed."}
+- {task: house_4_v3_t4, level: clear, text: "Pick up the vase and put it on the shelf, then pick up the credit card and put it on the dresser."}
+- {task: house_4_v3_t4, level: medium, text: "Lift the vase from the dresser up to the shelf, then take the credit card from the box and lay it on the dresser."}
+- {task: house_4_v3_t4, level: vague, text: "The container for fresh flowers on the dresser should go on the shelf, and then my card for paying, it is in the box, put it on the dresser."}
+- {task: kitchen_1_v3_t1, level: clear, text: "Pick up the lettuce and put it in the pan, then pick up the pan and put it on the counter."}
+- {task: kitchen_1_v3_t1, level: medium, text: "Grab the lettuce from the fridge and put it in the pan, then take the pan off the shelf and put it on the counter."}
+- {task: kitchen_1_v3_t1, level: vague, text: "I'm making something, so the green leaves for salad should go in the frying pan, and then put that pan on the counter."}
+- {task: kitchen_1_v3_t2, level: clear, text: "Take the spoon and put it on the counter, then take the mug and put it on the shelf."}
+- {task: kitchen_1_v3_t2, level: medium, text: "Put a spoon from the drawer out on the counter, and move the mug off the coffee machine onto the shelf."}
+- {task: kitchen_1_v3_t2, level: vague, text: "I need the little thing that scoops, for stirring sugar in my tea, on the counter, and my mug from the coffee machine I'd like on the shelf."}
+- {task: kitchen_1_v3_t3, level: clear, text: "Pick up the plate and put it on the counter, then pick up the butter knife and bring it to me."}
+- {task: kitchen_1_v3_t3, level: medium, text: "Move the plate from the dining table to the counter and hand me the butter knife from the drawer."}
+- {task: kitchen_1_v3_t3, level: vague, text: "Put the plate on the counter please, and then give me the knife that is not sharp, the one for spreading butter on my bread."}
+- {task: kitchen_1_v3_t4, level: clear, text: "Take the bread and put it in the pot. Then take the fork and put it in the sink."}
+- {task: kitchen_1_v3_t4, level: medium, text: "Put the bread from the counter in the pot, and the fork on the plate can go in the sink."}
+- {task: kitchen_1_v3_t4, level: vague, text: "The loaf on the counter, put it in the deep cooking pot, and then the eating thing with points on my plate, put it in the sink for washing."}
+- {task: kitchen_1_v3_t5, level: clear, text: "Pick up the dish sponge and put it in the cabinet, then pick up the pot and put it on the dining table."}
+- {task: kitchen_1_v3_t5, level: medium, text: "Put the sponge from the sink away in the cabinet, and bring the pot from the stove to the dining table."}
+- {task: kitchen_1_v3_t5, level: vague, text: "The soft thing for washing the dishes should go in the cupboard, and the pot on the stove, bring it to the table where we eat, dinner is ready!"}
+- {task: kitchen_2_v3_t1, level: clear, text: "Open the fridge, take the egg, put it in the microwave, and close the fridge."}
+- {task: kitchen_2_v3_t1, level: medium, text: "Open the fridge, then move the egg from the bowl into the microwave, and shut the fridge."}
+- {task: kitchen_2_v3_t1, level: vague, text: "Open the cold box for food, then the egg in the bowl, please put it in the machine that warms food, and close the cold box again."}
+- {task: kitchen_2_v3_t2, level: clear, text: "Pick up the bread and put it in the pot, then pick up the salt shaker and put it in the sink."}
+- {task: kitchen_2_v3_t2, level: medium, text: "Both are on the counter: the bread goes into the pot and then the salt shaker goes in the sink."}
+- {task: kitchen_2_v3_t2, level: vague, text: "Please put the bread in the pot, and the little thing you shake salt out of, it's dirty, put it in the sink."}
+- {task: kitchen_2_v3_t3, level: clear, text: "Take the potato and put it in the pot, then take the tomato and put it in the pan."}
+- {task: kitchen_2_v3_t3, level: medium, text: "Move the potato from the sink into the pot, and get the tomato from the fridge and put it in the pan."}
+- {task: kitchen_2_v3_t3, level: vague, text: "For the dinner I'd like the brown vegetable from the sink to be in the pot, and the red tomato from the fridge in the frying pan."}
+- {task: kitchen_2_v3_t4, level: clear, text: "Open the cabinet, pick up the butter knife, put it in the cabinet, and close the cabinet."}
+- {task: kitchen_2_v3_t4, level: medium, text: "Open the cabinet, put the butter knife from the plate inside, then close the cabinet."}
+- {task: kitchen_2_v3_t4, level: vague, text: "The knife with the round tip for butter is on the plate; open the cupboard, put it inside and close the cupboard again."}
+- {task: kitchen_2_v3_t5, level: clear, text: "Pick up the spatula and put it in the mug, then pick up the mug and put it in the cabinet."}
+- {task: kitchen_2_v3_t5, level: medium, text: "Stick the spatula from the drawer into the mug, then put the mug from the coffee machine away in the cabinet."}
+- {task: kitchen_2_v3_t5, level: vague, text: "The flat tool for turning pancakes, put it in my coffee mug, and then put the mug in the cupboard."}
+- {task: kitchen_3_v3_t1, level: clear, text: "Take the soap bottle and put it on the counter, then take the dish sponge and put it on the shelf."}
+- {task: kitchen_3_v3_t1, level: medium, text: "Move the soap bottle to another spot on the counter, and put the sponge from the sink up on the shelf."}
+- {task: kitchen_3_v3_t1, level: vague, text: "Put the bottle of washing-up liquid on the counter, and the soft thing for scrubbing dishes, I'd like it on the shelf to dry."}
+- {task: kitchen_3_v3_t2, level: clear, text: "Open the fridge, pick up the cup, and put it in the fridge."}
+- {task: kitchen_3_v3_t2, level: medium, text: "Open the fridge and put the cup from the coffee machine inside."}
+- {task: kitchen_3_v3_t2, level: vague, text: "I like my drink cold, so open the big cold box for food and put the cup from the coffee machine in there."}
+- {task: kitchen_3_v3_t3, level: clear, text: "Open the cabinet, take the pot, put it in the cabinet, and close the cabinet."}
+- {task: kitchen_3_v3_t3, level: medium, text: "Open the cabinet, put the pot from the stove away inside, and shut the cabinet."}
+- {task: kitchen_3_v3_t3, level: vague, text: "We are finished cooking, so open the cupboard, put the big deep one we cook soup in from the stove inside, and close the cupboard."}
+- {task: kitchen_3_v3_t4, level: clear, text: "Pick up the lettuce and put it in the pot, then pick up the fork and bring it to me."}
+- {task: kitchen_3_v3_t4, level: medium, text: "Take the lettuce from the fridge and put it in the pot, then hand me the fork off the plate."}
+- {task: kitchen_3_v3_t4, level: vague, text: "The green leafy salad from the fridge should go in the pot, and then could you give me the eating thing with the points, it's on the plate?"}
+- {task: kitchen_3_v3_t5, level: clear, text: "Open the drawer, pick up the knife, put it in the cup, and close the drawer."}
+- {task: kitchen_3_v3_t5, level: medium, text: "Open the drawer, take the knife and stand it in the cup, then close the drawer."}
+- {task: kitchen_3_v3_t5, level: vague, text: "Open the drawer and take the sharp thing for cutting, put it in the cup so it stands up, and close the drawer after."}
+- {task: living_room_1_v3_t1, level: clear, text: "Take the watch and put it in the box, then take the box and put it on the side table."}
+- {task: living_room_1_v3_t1, level: medium, text: "Could you pop the watch into the box and then leave the box on the side table?"}
+- {task: living_room_1_v3_t1, level: vague, text: "My wrist watch should sleep in the box, and then the box, I'd like it on the small table at the end of the sofa."}
+- {task: living_room_1_v3_t2, level: clear, text: "Pick up the statue and put it on the side table, then pick up the credit card and put it on the ottoman."}
+- {task: living_room_1_v3_t2, level: medium, text: "Move the statue down from the shelf to the side table, and take the credit card that's in the box to the ottoman."}
+- {task: living_room_1_v3_t2, level: vague, text: "The little stone figure on the shelf, put it on the side table, and my card for the shop, put it on the soft footstool."}
+- {task: living_room_1_v3_t3, level: clear, text: "Take the cell phone and put it on the dresser, then take the book and put it on the TV stand."}
+- {task: living_room_1_v3_t3, level: medium, text: "Put my phone from the ottoman on the dresser, and take the book off the shelf to the TV stand."}
+- {task: living_room_1_v3_t3, level: vague, text: "My phone is on the footstool, please put it on the dresser, and my book from the shelf, I'd like it on the furniture where the television stands."}
+- {task: living_room_1_v3_t4, level: clear, text: "Put the watch in the box first, then put the box on the TV stand."}
+- {task: living_room_1_v3_t4, level: medium, text: "Put the watch in the box, then carry the box from the side table to the TV stand."}
+- {task: living_room_1_v3_t4, level: vague, text: "I always lose the thing on my wrist that tells the time, so put it in the box, and the box goes on the stand under the TV."}
+- {task: living_room_1_v3_t5, level: clear, text: "Take the laptop and put it on the side table, then take the statue and bring it to me."}
+- {task: living_room_1_v3_t5, level: medium, text: "Move the laptop from the coffee table to the side table, then fetch me the statue from the shelf."}
+- {task: living_room_1_v3_t5, level: vague, text: "Please move my computer from the coffee table to the side table, and bring me the small figure from the shelf, I want to show my friend."}
+- {task: living_room_2_v3_t1, level: clear, text: "Pick up the watch and put it on the armchair, then pick up the vase and put it on the shelf."}
+- {task: living_room_2_v3_t1, level: medium, text: "The watch that's in the box should go on the armchair, then move the vase from the side table to the shelf."}
+- {task: living_room_2_v3_t1, level: vague, text: "My watch is in the box; I'd like it on the soft chair for one person, and the thing we put flowers in, on the side table, should go up on the shelf."}
+- {task: living_room_2_v3_t2, level: clear, text: "Open the box, pick up the remote control, put it in the box, and close the box."}
+- {task: living_room_2_v3_t2, level: medium, text: "Open the box, drop the remote from the coffee table inside, and close the box."}
+- {task: living_room_2_v3_t2, level: vague, text: "Open the box, put the clicker for the TV in it, and close the box, because I watch too much."}
+- {task: living_room_2_v3_t3, level: clear, text: "Take the cell phone and put it on the dresser, then take the tissue box and put it on the coffee table."}
+- {task: living_room_2_v3_t3, level: medium, text: "Move my phone from the TV stand to the dresser and the tissue box from the dresser to the coffee table."}
+- {task: living_room_2_v3_t3, level: vague, text: "Put my mobile on the dresser, please, and the box with soft paper for the nose, I'd like it on the low table in front of the sofa, because I am sneezing."}
+- {task: living_room_2_v3_t4, level: clear, text: "Pick up the candle and put it on the shelf, then pick up the credit card and put it on the coffee table."}
+- {task: living_room_2_v3_t4, level: medium, text: "Take the candle from the dresser to the shelf, and the credit card that's in the box, put it on the coffee table."}
+- {task: living_room_2_v3_t4, level: vague, text: "The wax stick that you light with fire should be on the shelf, and my card for paying in the box, I'd like it on the coffee table."}
+- {task: living_room_2_v3_t5, level: clear, text: "Take the box and put it on the TV stand, then take the laptop and put it on the dresser."}
+- {task: living_room_2_v3_t5, level: medium, text: "Could you move the box off the ottoman onto the TV stand, and then the laptop from the armchair to the dresser?"}
+- {task: living_room_2_v3_t5, level: vague, text: "The box on the footstool, put it on the TV stand, and my folding computer from the armchair should go on the dresser."}
+- {task: living_room_3_v3_t1, level: clear, text: "Pick up the credit card and put it on the ottoman, then pick up the watch and put it on the side table."}
+- {task: living_room_3_v3_t1, level: medium, text: "Put the credit card from the side table on the ottoman, and then bring the watch from the dresser to the side table."}
+- {task: living_room_3_v3_t1, level: vague, text: "I'd like my paying card on the soft stool for the feet, and my watch from the dresser on the side table."}
+- {task: living_room_3_v3_t2, level: clear, text: "Take the statue and put it on the shelf, then take the newspaper and put it on the dresser."}
+- {task: living_room_3_v3_t2, level: medium, text: "Move the statue from the dresser up to the shelf, and then leave the newspaper from the coffee table on the dresser."}
+- {task: living_room_3_v3_t2, level: vague, text: "The small sculpture should stand on the shelf, and today's news on paper, I'd like it on the dresser."}
+- {task: living_room_3_v3_t3, level: clear, text: "Pick up the remote control and put it on the dresser, then pick up the candle and put it on the TV stand."}
+- {task: living_room_3_v3_t3, level: medium, text: "Take the remote from the couch and put it on the dresser, then move the candle from the side table to the TV stand."}
+- {task: living_room_3_v3_t3, level: vague, text: "The thing I change channels with is on the couch, put it on the dresser please, and the candle I'd like on the furniture the television stands on."}
+- {task: living_room_3_v3_t4, level: clear, text: "Take the laptop and put it on the sofa, then take the CD and put it on the shelf."}
+- {task: living_room_3_v3_t4, level: medium, text: "Move the laptop from the ottoman to the couch, and put the CD that's in the box on the shelf."}
+- {task: living_room_3_v3_t4, level: vague, text: "I want to work on the couch, so put my folding computer there, and the shiny music disc from the box, put it on the shelf."}
+- {task: living_room_3_v3_t5, level: clear, text: "Pick up the statue and put it on the side table, then pick up the watch and put it on the ottoman."}
+- {task: living_room_3_v3_t5, level: medium, text: "From the dresser, the statue goes to the side table and then the watch goes onto the ottoman."}
+- {task: living_room_3_v3_t5, level: vague, text: "The little figure of a person on the dresser, please put it on the side table, and my watch I'd like on the soft stool for the feet."}

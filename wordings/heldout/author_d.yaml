@@ -1,0 +1,216 @@
+- {task: bathroom_4_v3_t1, level: clear, text: "open the drawer, take out the soap bottle and put it on the shelf, then close the drawer pls"}
+- {task: bathroom_4_v3_t1, level: medium, text: "drawer's got the soap bottle in it, can you get it out and onto the shelf and shut the drawer after, ta"}
+- {task: bathroom_4_v3_t1, level: vague, text: "the pump soap's hiding in the drawer, want it up on the shelf where i can see it. close the drawer behind you x"}
+- {task: bathroom_4_v3_t2, level: clear, text: "first take the towel and put it in the bathtub, then pick up the soap bottle and put it on the shelf"}
+- {task: bathroom_4_v3_t2, level: medium, text: "towel off the rail and into the tub, then soap bottle from the drawer up to the shelf thx"}
+- {task: bathroom_4_v3_t2, level: vague, text: "tub: the big thing i wrap myself in after a shower, so it's ready for later. and the pump soap from the drawer on the shelf pls"}
+- {task: bathroom_4_v3_t3, level: clear, text: "pick up the candle and put it on the toilet. then grab the toilet paper and put it in the bathtub"}
+- {task: bathroom_4_v3_t3, level: medium, text: "candle from the counter onto the toilet lid, and the loo roll off the shelf into the tub"}
+- {task: bathroom_4_v3_t3, level: vague, text: "the thing i light when i want a relaxing soak, on the toilet lid pls. then toilet paper off the shelf and into the bath, cheers"}
+- {task: bathroom_4_v3_t4, level: clear, text: "shelf: take the spray bottle and put it there. then pick up the tissue box and bring it to me"}
+- {task: bathroom_4_v3_t4, level: medium, text: "spray bottle off the edge of the tub onto the shelf, then grab me the tissues from the toilet"}
+- {task: bathroom_4_v3_t4, level: vague, text: "tub's got the cleaner spray on it, shelf pls. then bring me something to blow my nose on, got a stinking cold"}
+- {task: bathroom_4_v3_t5, level: clear, text: "open the drawer, take the soap bottle out, put it on the toilet and close the drawer"}
+- {task: bathroom_4_v3_t5, level: medium, text: "soap bottle's in the drawer, pull it out, leave it on the toilet and shut the drawer again"}
+- {task: bathroom_4_v3_t5, level: vague, text: "in the drawer there's the pump hand wash, i'd like it sat on the loo for now. drawer closed after pls"}
+- {task: bathroom_5_v3_t1, level: clear, text: "pick up the soap bottle and put it in the drawer, then take the tissue box and put it on the toilet"}
+- {task: bathroom_5_v3_t1, level: medium, text: "soap bottle off the toilet and into the drawer, then tissues from the shelf onto the toilet, cheers"}
+- {task: bathroom_5_v3_t1, level: vague, text: "the pump soap on the loo, in the drawer with it pls. then the box of stuff for runny noses from the shelf goes on the loo instead"}
+- {task: bathroom_5_v3_t2, level: clear, text: "take the cloth and put it in the drawer. after that pick up the candle and put it in the bathtub"}
+- {task: bathroom_5_v3_t2, level: medium, text: "cloth from the sink in the drawer, candle off the toilet and onto the tub"}
+- {task: bathroom_5_v3_t2, level: vague, text: "sink's got that little cleaning rag on it, drawer please. and the thing i light on bath nights, off the loo and onto the bath"}
+- {task: bathroom_5_v3_t3, level: clear, text: "grab the cloth and put it on the shelf, then take the toilet paper and put it on the toilet"}
+- {task: bathroom_5_v3_t3, level: medium, text: "shelf - the cloth from the sink. toilet - the toilet roll that's sitting on the tub"}
+- {task: bathroom_5_v3_t3, level: vague, text: "the rag i wipe the sink down with, up on the shelf. and someone left the loo roll on the bath, i'd like it back on the toilet where it belongs"}
+- {task: bathroom_5_v3_t4, level: clear, text: "open the drawer, pick up the cloth, put the cloth in the drawer and then close the drawer"}
+- {task: bathroom_5_v3_t4, level: medium, text: "cloth on the sink, into the drawer with it and shut it after"}
+- {task: bathroom_5_v3_t4, level: vague, text: "that wet rag for wiping the sink, i'd like it put away in the drawer. open it, pop it in, close it again, ta"}
+- {task: bathroom_5_v3_t5, level: clear, text: "open the drawer, take out the bar of soap, put it on the toilet, then close the drawer"}
+- {task: bathroom_5_v3_t5, level: medium, text: "drawer - soap bar out of it and onto the toilet, then close it back up"}
+- {task: bathroom_5_v3_t5, level: vague, text: "the little block i lather my hands with is in the drawer, i'd like it on the toilet for now. drawer shut after pls"}
+- {task: bathroom_6_v3_t1, level: clear, text: "take the cloth and put it in the bathtub, then pick up the spray bottle and put it on the toilet"}
+- {task: bathroom_6_v3_t1, level: medium, text: "cloth from the drawer into the tub, then move the spray bottle off the tub onto the toilet"}
+- {task: bathroom_6_v3_t1, level: vague, text: "gonna scrub the bath later so i'd like the cleaning rag from the drawer in the tub, and the cleaner i squirt on the tiles moved off the tub onto the loo"}
+- {task: bathroom_6_v3_t2, level: clear, text: "pick up the spray bottle, put it on the toilet. then pick up the soap bar and put it on the shelf"}
+- {task: bathroom_6_v3_t2, level: medium, text: "spray bottle from the bathtub onto the toilet. bar of soap off the sink onto the shelf. thanks!"}
+- {task: bathroom_6_v3_t2, level: vague, text: "toilet: the squirty cleaner from the bath. shelf: the little bar by the sink that i wash my hands with"}
+- {task: bathroom_6_v3_t3, level: clear, text: "take the spray bottle and put it on the toilet, then take the bar of soap and put it on the counter"}
+- {task: bathroom_6_v3_t3, level: medium, text: "can u move the spray bottle from the tub to the toilet and the soap bar from the sink to the counter"}
+- {task: bathroom_6_v3_t3, level: vague, text: "the bathroom cleaner that squirts, off the bath and onto the loo. and the bar i lather my hands with, off the sink onto the counter"}
+- {task: bathroom_6_v3_t4, level: clear, text: "sink first: take the cloth and put it in the sink. then pick up the spray bottle and put it on the toilet"}
+- {task: bathroom_6_v3_t4, level: medium, text: "sink - cloth from the drawer. toilet - spray bottle from the tub"}
+- {task: bathroom_6_v3_t4, level: vague, text: "cleaning day lol. the rag from the drawer in the sink please, and the stuff i spray on the grime, from the bath over to the toilet"}
+- {task: bathroom_6_v3_t5, level: clear, text: "pick up the soap bar and put it in the drawer, then take the spray bottle and put it on the toilet"}
+- {task: bathroom_6_v3_t5, level: medium, text: "bar of soap off the sink and away in the drawer, then spray bottle from the bath onto the loo"}
+- {task: bathroom_6_v3_t5, level: vague, text: "drawer: the little bar by the sink that i wash my hands with. loo: the squirty cleaner off the bath edge"}
+- {task: bedroom_1_v3_t1, level: clear, text: "pick up the alarm clock and put it on the desk, then take the cloth and put it on the shelf"}
+- {task: bedroom_1_v3_t1, level: medium, text: "alarm clock off the nightstand onto the desk, and the cloth out of the laundry basket onto the shelf"}
+- {task: bedroom_1_v3_t1, level: vague, text: "the thing that beeps me awake every morning, desk pls, it's too close to my head. and the cloth in the hamper, shelf"}
+- {task: bedroom_1_v3_t2, level: clear, text: "take the cell phone and put it on the bed. then pick up the laptop and put it on the shelf"}
+- {task: bedroom_1_v3_t2, level: medium, text: "bed - my phone off the nightstand. shelf - laptop from the desk"}
+- {task: bedroom_1_v3_t2, level: vague, text: "can you chuck my mobile from the bedside table onto where i sleep, and my work computer from the desk up on the shelf"}
+- {task: bedroom_1_v3_t3, level: clear, text: "grab the laptop and put it on the bed, then pick up the alarm clock and put it on the shelf"}
+- {task: bedroom_1_v3_t3, level: medium, text: "laptop from the desk onto my bed pls, and the alarm clock off the side table onto the shelf"}
+- {task: bedroom_1_v3_t3, level: vague, text: "wanna watch something in bed so the computer i do my essays on, onto the bed. and the annoying thing that wakes me at 7, shelf, out of reach lol"}
+- {task: bedroom_1_v3_t4, level: clear, text: "take the box and put it on the shelf, then pick up the watch and put it on the desk"}
+- {task: bedroom_1_v3_t4, level: medium, text: "box on the desk goes up on the shelf, watch from the dresser over to the desk"}
+- {task: bedroom_1_v3_t4, level: vague, text: "shelf for the box that's on my desk, and the thing i wear on my wrist to tell the time, dresser to desk pls"}
+- {task: bedroom_1_v3_t5, level: clear, text: "pick up the alarm clock and put it on the dresser, then pick up the basketball and bring it to me"}
+- {task: bedroom_1_v3_t5, level: medium, text: "alarm clock off the nightstand onto the dresser, then grab the basketball off the dresser for me"}
+- {task: bedroom_1_v3_t5, level: vague, text: "dresser - the clock that wakes me up. then bring me my ball for shooting hoops, heading to the court"}
+- {task: bedroom_2_v3_t1, level: clear, text: "take the box and put it on the side table, then pick up the alarm clock and put it on the dresser"}
+- {task: bedroom_2_v3_t1, level: medium, text: "box from the dresser to the nightstand first, then the alarm clock from the nightstand to the dresser, swapping them basically"}
+- {task: bedroom_2_v3_t1, level: vague, text: "the little table next to my bed should have the box on it, and the thing that rings in the morning should be on the dresser. box first pls"}
+- {task: bedroom_2_v3_t2, level: clear, text: "pick up the cloth and put it on the shelf. next take the laptop and put it on the dresser"}
+- {task: bedroom_2_v3_t2, level: medium, text: "laundry hamper's got a cloth in it, onto the shelf with it, then laptop off the desk to the dresser"}
+- {task: bedroom_2_v3_t2, level: vague, text: "the cloth in the dirty washing basket, shelf pls. and the computer i take to lectures, desk to dresser"}
+- {task: bedroom_2_v3_t3, level: clear, text: "take the cell phone and put it on the side table, then pick up the CD and put it on the desk"}
+- {task: bedroom_2_v3_t3, level: medium, text: "phone from the dresser to my nightstand, and the cd off the shelf onto the desk"}
+- {task: bedroom_2_v3_t3, level: vague, text: "i'd like my phone on the little table by my bed, it's on the dresser. and the shiny music disc on the shelf, desk pls"}
+- {task: bedroom_2_v3_t4, level: clear, text: "pick up the watch and put it in the box, then pick up the box and put it on the side table"}
+- {task: bedroom_2_v3_t4, level: medium, text: "watch from the nightstand into the box on the dresser, then the box itself over to the nightstand"}
+- {task: bedroom_2_v3_t4, level: vague, text: "my wrist thing's on the bedside table, pop it in the box so it doesn't get scratched, then carry the box over to the bedside table"}
+- {task: bedroom_2_v3_t5, level: clear, text: "pick up the teddy bear and put it on the side table, then take the laptop and bring it to me"}
+- {task: bedroom_2_v3_t5, level: medium, text: "teddy off the bed onto the nightstand, and bring me the laptop from the desk"}
+- {task: bedroom_2_v3_t5, level: vague, text: "my cuddly toy from the bed, onto the bedside table. then can i have the laptop, gotta finish an assignment"}
+- {task: bedroom_3_v3_t1, level: clear, text: "take the credit card and put it in the box, then pick up the box and put it on the bed"}
+- {task: bedroom_3_v3_t1, level: medium, text: "credit card from the drawer into the box on the dresser, then move the box onto the bed"}
+- {task: bedroom_3_v3_t1, level: vague, text: "the card i pay with is in the drawer, into the box with it, then the box on the bed so i remember to pack it"}
+- {task: bedroom_3_v3_t2, level: clear, text: "open the drawer, take out the credit card, put it on the armchair, then close the drawer"}
+- {task: bedroom_3_v3_t2, level: medium, text: "drawer - bank card out, drop it on the armchair, shut the drawer again"}
+- {task: bedroom_3_v3_t2, level: vague, text: "my card for online shopping is in the drawer, can you get it out and leave it on the comfy chair, then close the drawer, ta"}
+- {task: bedroom_3_v3_t3, level: clear, text: "pick up the watch and put it in the box, then take the box and put it on the shelf"}
+- {task: bedroom_3_v3_t3, level: medium, text: "dresser's got my watch and the box, watch goes in the box and then the box up on the shelf"}
+- {task: bedroom_3_v3_t3, level: vague, text: "the thing on my wrist all day, it's on the dresser, in the box please, then the box onto the shelf to keep it safe"}
+- {task: bedroom_3_v3_t4, level: clear, text: "open the drawer, take the CD out of the box, put the CD in the drawer, then close the drawer"}
+- {task: bedroom_3_v3_t4, level: medium, text: "drawer open, cd from the box in there, then shut it"}
+- {task: bedroom_3_v3_t4, level: vague, text: "that disc of my old music in the box, i'd like it in the drawer. open it up, pop it in, close it after"}
+- {task: bedroom_3_v3_t5, level: clear, text: "open the drawer, then pick up the cell phone and put it in the drawer"}
+- {task: bedroom_3_v3_t5, level: medium, text: "phone off the nightstand and into the drawer pls, you'll need to open it first"}
+- {task: bedroom_3_v3_t5, level: vague, text: "no screens before bed, open the drawer and stick the thing i take calls on in there, it's on the bedside table"}
+- {task: house_2_v3_t1, level: clear, text: "open the cabinet, pick up the fork, put it in the cabinet and close the cabinet"}
+- {task: house_2_v3_t1, level: medium, text: "cupboard - fork from the drawer goes in there, open it up and shut it after"}
+- {task: house_2_v3_t1, level: vague, text: "the pointy thing i twirl my spaghetti with is in the drawer, i'd like it in the cupboard instead. open, in, close pls"}
+- {task: house_2_v3_t2, level: clear, text: "take the remote control and put it in the box, then pick up the box and put it on the side table"}
+- {task: house_2_v3_t2, level: medium, text: "remote off the coffee table into the box, then the box onto the side table"}
+- {task: house_2_v3_t2, level: vague, text: "the clicker for the telly from the coffee table, in the box please, then set the box down on the side table"}
+- {task: house_2_v3_t3, level: clear, text: "pick up the watch and put it on the TV stand, then take the statue and bring it to me"}
+- {task: house_2_v3_t3, level: medium, text: "watch from the side table to the tv stand, and can you bring me the statue off the shelf"}
+- {task: house_2_v3_t3, level: vague, text: "my watch on the thing the telly sits on please, and hand me the little sculpture off the shelf, wanna dust it"}
+- {task: house_2_v3_t4, level: clear, text: "take the salt shaker and put it on the coffee table, then pick up the credit card and bring it to me"}
+- {task: house_2_v3_t4, level: medium, text: "salt shaker off the dining table to the coffee table, having dinner on the sofa. and grab me the credit card from the box"}
+- {task: house_2_v3_t4, level: vague, text: "eating in front of the tv tonight so the salt needs to go on the coffee table. and bring me the card i pay with, it's in the box"}
+- {task: house_3_v3_t1, level: clear, text: "open the drawer, take out the fork, put it in the cabinet, then close the drawer"}
+- {task: house_3_v3_t1, level: medium, text: "the fork's in the drawer, get it out and move it to the cupboard, then shut the drawer"}
+- {task: house_3_v3_t1, level: vague, text: "open the drawer and take out the thing with prongs you eat with, it belongs in the cupboard. drawer shut after"}
+- {task: house_3_v3_t2, level: clear, text: "open the microwave, take out the tomato, put it on the side table, then close the microwave"}
+- {task: house_3_v3_t2, level: medium, text: "tomato's in the microwave for some reason, take it out onto the side table and close the microwave door"}
+- {task: house_3_v3_t2, level: vague, text: "open the thing i heat my leftovers in, take the tomato out, side table pls, then shut it again"}
+- {task: house_3_v3_t3, level: clear, text: "pick up the watch and put it in the box, then take the box and put it on the side table"}
+- {task: house_3_v3_t3, level: medium, text: "watch into the box, they're both on the side table, then set the box back down on the side table"}
+- {task: house_3_v3_t3, level: vague, text: "the thing i check the time on, on my wrist, box it up please and leave the box on the side table"}
+- {task: house_3_v3_t4, level: clear, text: "take the remote control and put it in the box, then pick up the credit card and put it on the side table"}
+- {task: house_3_v3_t4, level: medium, text: "remote from the coffee table into the box, and take the credit card out of the box onto the side table"}
+- {task: house_3_v3_t4, level: vague, text: "the telly clicker off the coffee table into the box, and my bank card that's in the box, side table pls"}
+- {task: house_4_v3_t1, level: clear, text: "open the drawer, take out the cloth, put it in the cabinet, then close the drawer"}
+- {task: house_4_v3_t1, level: medium, text: "cloth's in the drawer, move it to the cabinet and close the drawer behind you"}
+- {task: house_4_v3_t1, level: vague, text: "the rag for wiping the mirror is in the drawer, i'd like it kept in the cabinet. open, grab, close the drawer again"}
+- {task: house_4_v3_t2, level: clear, text: "take the dish sponge and put it on the plate, then pick up the plate and put it on the dresser"}
+- {task: house_4_v3_t2, level: medium, text: "sponge from the sink onto the plate in the cabinet, then take the plate to the dresser"}
+- {task: house_4_v3_t2, level: vague, text: "the squishy scrubber i do the washing up with, off the sink and onto the plate in the cupboard, then the plate over to the dresser. weird i know"}
+- {task: house_4_v3_t3, level: clear, text: "pick up the watch and put it on the chair, then take the knife and put it in the sink"}
+- {task: house_4_v3_t3, level: medium, text: "watch from the side table onto a chair, and the knife on the counter, sink pls"}
+- {task: house_4_v3_t3, level: vague, text: "my wristwatch off the side table, on the chair. and the sharp thing i chopped the onions with, counter to sink"}
+- {task: house_4_v3_t4, level: clear, text: "take the vase and put it on the shelf, then pick up the credit card and put it on the dresser"}
+- {task: house_4_v3_t4, level: medium, text: "vase off the dresser onto the shelf, then credit card out of the box and onto the dresser"}
+- {task: house_4_v3_t4, level: vague, text: "shelf for the thing i keep fresh flowers in, it's on the dresser. and my card from the box, dresser"}
+- {task: kitchen_1_v3_t1, level: clear, text: "pick up the lettuce and put it in the pan, then take the pan and put it on the counter"}
+- {task: kitchen_1_v3_t1, level: medium, text: "lettuce out of the fridge into the pan on the shelf, then the pan down onto the counter"}
+- {task: kitchen_1_v3_t1, level: vague, text: "the green leafy stuff for salad, it's in the fridge, put it in the frying pan, then pan on the counter. don't ask"}
+- {task: kitchen_1_v3_t2, level: clear, text: "take the spoon and put it on the counter, then pick up the mug and put it on the shelf"}
+- {task: kitchen_1_v3_t2, level: medium, text: "spoon from the drawer onto the counter and the mug off the coffee machine, up on the shelf"}
+- {task: kitchen_1_v3_t2, level: vague, text: "need something to stir my tea with out on the counter, it's in the drawer. and my mug on the coffee maker, shelf pls"}
+- {task: kitchen_1_v3_t3, level: clear, text: "pick up the plate and put it on the counter, then take the butter knife and bring it to me"}
+- {task: kitchen_1_v3_t3, level: medium, text: "plate off the dining table to the counter, and hand me a butter knife from the drawer"}
+- {task: kitchen_1_v3_t3, level: vague, text: "making toast. plate from the table to the counter, and pass me the little blunt one for spreading butter, it's in the drawer"}
+- {task: kitchen_1_v3_t4, level: clear, text: "take the bread and put it in the pot, then pick up the fork and put it in the sink"}
+- {task: kitchen_1_v3_t4, level: medium, text: "bread from the counter into the pot, and the fork off the plate into the sink"}
+- {task: kitchen_1_v3_t4, level: vague, text: "the loaf on the counter, in the pot pls, and the dirty fork off my plate over to where we do the washing up"}
+- {task: kitchen_1_v3_t5, level: clear, text: "pick up the dish sponge and put it in the cabinet, then take the pot and put it on the dining table"}
+- {task: kitchen_1_v3_t5, level: medium, text: "sponge from the sink into the cupboard, then pot off the stove onto the dining table"}
+- {task: kitchen_1_v3_t5, level: vague, text: "the squishy scrubber by the sink can go in a cupboard, and dinner's ready so the pot from the hob to the table where we eat"}
+- {task: kitchen_2_v3_t1, level: clear, text: "open the fridge, take the egg, put it in the microwave, then close the fridge"}
+- {task: kitchen_2_v3_t1, level: medium, text: "fridge open, grab the egg off the bowl and stick it in the microwave, then close the fridge"}
+- {task: kitchen_2_v3_t1, level: vague, text: "open the fridge and grab the egg sitting on the bowl, then put it in the thing that beeps when my leftovers are hot, and close the fridge after"}
+- {task: kitchen_2_v3_t2, level: clear, text: "pick up the bread and put it in the pot, then take the salt shaker and put it in the sink"}
+- {task: kitchen_2_v3_t2, level: medium, text: "bread off the counter into the pot, salt shaker from the counter into the sink to be washed"}
+- {task: kitchen_2_v3_t2, level: vague, text: "pot: the loaf from the counter. sink: the thing i shake over my chips, it's all sticky"}
+- {task: kitchen_2_v3_t3, level: clear, text: "take the potato and put it in the pot, then pick up the tomato and put it in the pan"}
+- {task: kitchen_2_v3_t3, level: medium, text: "potato from the sink into the pot and a tomato out of the fridge into the pan"}
+- {task: kitchen_2_v3_t3, level: vague, text: "making dinner, the spud by the sink in the pot, and the red thing from the fridge for my pasta sauce into the frying pan"}
+- {task: kitchen_2_v3_t4, level: clear, text: "open the cabinet, pick up the butter knife, put it in the cabinet, then close the cabinet"}
+- {task: kitchen_2_v3_t4, level: medium, text: "butter knife off the plate and away in the cupboard, open it and shut it after"}
+- {task: kitchen_2_v3_t4, level: vague, text: "the blunt one i spread butter with, on the plate, goes in the cupboard. open it, in, close, thank youu"}
+- {task: kitchen_2_v3_t5, level: clear, text: "take the spatula and put it in the mug, then pick up the mug and put it in the cabinet"}
+- {task: kitchen_2_v3_t5, level: medium, text: "spatula out of the drawer and stand it in the mug, then the mug from the coffee machine into the cupboard"}
+- {task: kitchen_2_v3_t5, level: vague, text: "the flipper thing for pancakes, in the drawer, stick it in my mug on the coffee machine, then the mug away in the cupboard"}
+- {task: kitchen_3_v3_t1, level: clear, text: "pick up the soap bottle and put it on the counter, then take the dish sponge and put it on the shelf"}
+- {task: kitchen_3_v3_t1, level: medium, text: "soap bottle onto the counter, other end is fine, then the sponge from the sink up on the shelf"}
+- {task: kitchen_3_v3_t1, level: vague, text: "washing up liquid on the counter pls, and the scrubby thing by the sink, shelf so it dries"}
+- {task: kitchen_3_v3_t2, level: clear, text: "open the fridge, then pick up the cup and put it in the fridge"}
+- {task: kitchen_3_v3_t2, level: medium, text: "cup off the coffee machine, into the fridge with it, you'll have to open the fridge"}
+- {task: kitchen_3_v3_t2, level: vague, text: "open the thing that keeps the milk cold and put the cup from the coffee machine inside, want my coffee chilled"}
+- {task: kitchen_3_v3_t3, level: clear, text: "open the cabinet, pick up the pot, put it in the cabinet and close the cabinet"}
+- {task: kitchen_3_v3_t3, level: medium, text: "pot off the stove and away in the cupboard, open it up and close it after pls"}
+- {task: kitchen_3_v3_t3, level: vague, text: "done with the big thing i boiled the pasta in, it's on the hob, cupboard pls. open, in, close"}
+- {task: kitchen_3_v3_t4, level: clear, text: "take the lettuce and put it in the pot, then pick up the fork and bring it to me"}
+- {task: kitchen_3_v3_t4, level: medium, text: "lettuce out of the fridge into the pot, then bring me the fork off the plate"}
+- {task: kitchen_3_v3_t4, level: vague, text: "the leafy green thing in the fridge, into the pot. and hand me the fork on the plate so i can eat"}
+- {task: kitchen_3_v3_t5, level: clear, text: "open the drawer, take out the knife, put it in the cup, then close the drawer"}
+- {task: kitchen_3_v3_t5, level: medium, text: "drawer - knife out, stand it in a cup, close the drawer"}
+- {task: kitchen_3_v3_t5, level: vague, text: "the sharp thing for chopping is in the drawer, get it out and stick it in the cup, then shut the drawer pls"}
+- {task: living_room_1_v3_t1, level: clear, text: "pick up the watch and put it in the box, then take the box and put it on the side table"}
+- {task: living_room_1_v3_t1, level: medium, text: "side table's got my watch and a box, watch into the box and leave the box on the side table"}
+- {task: living_room_1_v3_t1, level: vague, text: "the thing i wear on my wrist, into the box please, then put the box down on the side table. ta"}
+- {task: living_room_1_v3_t2, level: clear, text: "take the statue and put it on the side table, then pick up the credit card and put it on the ottoman"}
+- {task: living_room_1_v3_t2, level: medium, text: "statue from the shelf to the side table, and the credit card in the box onto the ottoman"}
+- {task: living_room_1_v3_t2, level: vague, text: "the little figurine off the shelf, side table please. and my card from the box onto the footstool, need it for the pizza order"}
+- {task: living_room_1_v3_t3, level: clear, text: "pick up the cell phone and put it on the dresser, then take the book and put it on the TV stand"}
+- {task: living_room_1_v3_t3, level: medium, text: "phone off the ottoman onto the dresser, then the book from the shelf to the tv stand"}
+- {task: living_room_1_v3_t3, level: vague, text: "my phone's on the footstool, dresser pls. and the novel i'm halfway through, off the shelf onto the thing the telly sits on"}
+- {task: living_room_1_v3_t4, level: clear, text: "take the watch and put it in the box, then pick up the box and put it on the TV stand"}
+- {task: living_room_1_v3_t4, level: medium, text: "side table: watch in the box, then carry the box over to the tv stand"}
+- {task: living_room_1_v3_t4, level: vague, text: "box up my wristwatch for me, they're both on the side table, and then the box goes on the unit under the telly"}
+- {task: living_room_1_v3_t5, level: clear, text: "pick up the laptop and put it on the side table, then take the statue and bring it to me"}
+- {task: living_room_1_v3_t5, level: medium, text: "laptop off the coffee table onto the side table, then bring me the statue from the shelf"}
+- {task: living_room_1_v3_t5, level: vague, text: "shift my computer from the coffee table to the side table, and hand me that little sculpture on the shelf, want a closer look"}
+- {task: living_room_2_v3_t1, level: clear, text: "take the watch and put it on the armchair, then pick up the vase and put it on the shelf"}
+- {task: living_room_2_v3_t1, level: medium, text: "watch out of the box onto the armchair, and the vase off the side table up to the shelf"}
+- {task: living_room_2_v3_t1, level: vague, text: "my watch is in the box, leave it on the armchair. and the flower holder from the side table, shelf pls"}
+- {task: living_room_2_v3_t2, level: clear, text: "open the box, pick up the remote control, put it in the box, then close the box"}
+- {task: living_room_2_v3_t2, level: medium, text: "remote on the coffee table, into the box with it, lid open then shut again"}
+- {task: living_room_2_v3_t2, level: vague, text: "the telly clicker keeps getting lost, so open the box, pop it in and close the lid"}
+- {task: living_room_2_v3_t3, level: clear, text: "pick up the cell phone and put it on the dresser, then take the tissue box and put it on the coffee table"}
+- {task: living_room_2_v3_t3, level: medium, text: "phone from the tv stand to the dresser and the tissues from the dresser to the coffee table"}
+- {task: living_room_2_v3_t3, level: vague, text: "sad film night. my mobile off the tv stand onto the dresser, and the box of nose wipes on the dresser, coffee table so i can reach"}
+- {task: living_room_2_v3_t4, level: clear, text: "take the candle and put it on the shelf, then pick up the credit card and put it on the coffee table"}
+- {task: living_room_2_v3_t4, level: medium, text: "candle off the dresser onto the shelf, and the credit card from the box onto the coffee table"}
+- {task: living_room_2_v3_t4, level: vague, text: "shelf for the thing i light when it's cosy, it's on the dresser. then my bank card out of the box onto the coffee table"}
+- {task: living_room_2_v3_t5, level: clear, text: "pick up the box and put it on the TV stand, then take the laptop and put it on the dresser"}
+- {task: living_room_2_v3_t5, level: medium, text: "box from the ottoman over to the tv stand, then my laptop off the armchair onto the dresser"}
+- {task: living_room_2_v3_t5, level: vague, text: "the box on the footstool can go on the tv stand, and the computer i work on off the armchair, dresser pls thanks"}
+- {task: living_room_3_v3_t1, level: clear, text: "take the credit card and put it on the ottoman, then pick up the watch and put it on the side table"}
+- {task: living_room_3_v3_t1, level: medium, text: "credit card from the side table onto the ottoman, watch off the dresser to the side table"}
+- {task: living_room_3_v3_t1, level: vague, text: "footstool: the card i pay for stuff with, it's on the side table. side table: my watch from the dresser"}
+- {task: living_room_3_v3_t2, level: clear, text: "pick up the statue and put it on the shelf, then take the newspaper and put it on the dresser"}
+- {task: living_room_3_v3_t2, level: medium, text: "statue off the dresser onto the shelf, then the newspaper from the coffee table to the dresser"}
+- {task: living_room_3_v3_t2, level: vague, text: "the little figure on the dresser, shelf please. and this morning's paper from the coffee table, dresser, i'll finish the crossword later"}
+- {task: living_room_3_v3_t3, level: clear, text: "take the remote control and put it on the dresser, then pick up the candle and put it on the TV stand"}
+- {task: living_room_3_v3_t3, level: medium, text: "remote from the couch onto the dresser and the candle from the side table onto the tv stand"}
+- {task: living_room_3_v3_t3, level: vague, text: "the thing i change channels with is down the sofa, dresser pls. and the candle from the side table to the tv stand"}
+- {task: living_room_3_v3_t4, level: clear, text: "pick up the laptop and put it on the sofa, then take the CD and put it on the shelf"}
+- {task: living_room_3_v3_t4, level: medium, text: "laptop off the ottoman onto the couch, and the cd out of the box onto the shelf"}
+- {task: living_room_3_v3_t4, level: vague, text: "couch for my laptop, it's on the footstool. and that music disc in the box, up on the shelf with the others"}
+- {task: living_room_3_v3_t5, level: clear, text: "take the statue and put it on the side table, then pick up the watch and put it on the ottoman"}
+- {task: living_room_3_v3_t5, level: medium, text: "dresser's got the statue and my watch, statue to the side table, watch onto the ottoman"}
+- {task: living_room_3_v3_t5, level: vague, text: "little sculpture from the dresser to the side table, and my wrist thing, also on the dresser, onto where i rest my feet"}

@@ -1,0 +1,216 @@
+- {task: bathroom_4_v3_t1, level: clear, text: "Please open the drawer, take out the soap bottle, put it on the shelf, and then close the drawer."}
+- {task: bathroom_4_v3_t1, level: medium, text: "Would you get the soap bottle out of the drawer and stand it on the shelf? Do shut the drawer again afterwards."}
+- {task: bathroom_4_v3_t1, level: vague, text: "Guests are staying tonight, so I'd like you to open the drawer, take out the pump bottle of liquid soap and set it up on the shelf where they can see it, and then close the drawer behind you, please."}
+- {task: bathroom_4_v3_t2, level: clear, text: "First put the towel in the bathtub, and then put the soap bottle on the shelf."}
+- {task: bathroom_4_v3_t2, level: medium, text: "Could you move the towel from the rail into the bathtub, and then put the soap bottle that's in the drawer up on the shelf?"}
+- {task: bathroom_4_v3_t2, level: vague, text: "I'm running a bath this evening, so I'd like my big bath towel laid in the tub, and the pump bottle we wash our hands with put out on the shelf rather than tucked away."}
+- {task: bathroom_4_v3_t3, level: clear, text: "Pick up the candle and place it on the toilet, then pick up the toilet paper and place it in the bathtub."}
+- {task: bathroom_4_v3_t3, level: medium, text: "Please take the candle off the counter and set it on the toilet, and then move the roll of toilet paper from the shelf to the bathtub."}
+- {task: bathroom_4_v3_t3, level: vague, text: "I'm setting the mood for a long soak, so I'd like the scented thing you light with a match put on top of the loo, and the spare loo roll from the shelf put in the bath."}
+- {task: bathroom_4_v3_t4, level: clear, text: "Put the spray bottle on the shelf, then pick up the tissue box and bring it to me."}
+- {task: bathroom_4_v3_t4, level: medium, text: "Could you move the spray bottle from the edge of the bath up to the shelf, and then fetch me the box of tissues from the toilet?"}
+- {task: bathroom_4_v3_t4, level: vague, text: "I've a dreadful cold coming on; would you put the cleaning spray up on the shelf out of the way and then bring me the box I pull my tissues from?"}
+- {task: bathroom_4_v3_t5, level: clear, text: "Open the drawer, take the soap bottle out, put it on the toilet, and close the drawer."}
+- {task: bathroom_4_v3_t5, level: medium, text: "Please open up the drawer, fetch the soap bottle from inside and leave it on top of the toilet, then close the drawer again."}
+- {task: bathroom_4_v3_t5, level: vague, text: "We've nothing to wash with by the loo, so I'd be grateful if you'd open the drawer, take out the bottle of liquid hand soap, set it on top of the toilet, and shut the drawer after yourself."}
+- {task: bathroom_5_v3_t1, level: clear, text: "Put the soap bottle in the drawer, and after that put the tissue box on the toilet."}
+- {task: bathroom_5_v3_t1, level: medium, text: "Would you take the soap bottle off the toilet and put it away in the drawer, then bring the tissue box down from the shelf and set it on the toilet?"}
+- {task: bathroom_5_v3_t1, level: vague, text: "I'm tidying before my mother visits: the pump bottle of hand soap belongs in the drawer, not on the toilet, and I'd like the tissues from the shelf sitting on the toilet instead."}
+- {task: bathroom_5_v3_t2, level: clear, text: "Please put the cloth in the drawer, then put the candle in the bathtub."}
+- {task: bathroom_5_v3_t2, level: medium, text: "Please move the cloth from the sink into the drawer, and then take the candle off the toilet and put it in the bathtub."}
+- {task: bathroom_5_v3_t2, level: vague, text: "The cleaning rag by the sink ought to be tucked away in the drawer, and for my bath tonight I'd like the candle on the toilet moved over into the tub."}
+- {task: bathroom_5_v3_t3, level: clear, text: "Pick up the cloth and put it on the shelf, then pick up the toilet paper and put it on the toilet."}
+- {task: bathroom_5_v3_t3, level: medium, text: "Could you take that cloth from the sink up to the shelf, and move the toilet paper off the bathtub onto the toilet?"}
+- {task: bathroom_5_v3_t3, level: vague, text: "Before our guests arrive, would you put the rag I wipe the mirror with on the shelf, and leave the roll we need for the loo on the toilet where it belongs?"}
+- {task: bathroom_5_v3_t4, level: clear, text: "Open the drawer, pick up the cloth, put it in the drawer, and close the drawer."}
+- {task: bathroom_5_v3_t4, level: medium, text: "Please open the drawer, put the cloth from the sink inside it, and shut it again."}
+- {task: bathroom_5_v3_t4, level: vague, text: "The sink should look tidy for company, so kindly open the drawer, tuck the little cleaning rag away inside, and close it up again."}
+- {task: bathroom_5_v3_t5, level: clear, text: "Open the drawer, take out the bar of soap, put it on the toilet, and then close the drawer."}
+- {task: bathroom_5_v3_t5, level: medium, text: "Would you open the drawer, take the soap bar out and leave it on the toilet, then close the drawer?"}
+- {task: bathroom_5_v3_t5, level: vague, text: "The old one is used up, so please open the drawer, get out the solid bar I wash my hands with, put it on top of the toilet, and close the drawer again."}
+- {task: bathroom_6_v3_t1, level: clear, text: "Put the cloth in the bathtub. Then put the spray bottle on the toilet."}
+- {task: bathroom_6_v3_t1, level: medium, text: "Take the cloth that's in the drawer and put it in the bathtub, and then move the spray bottle from the tub over to the toilet, please."}
+- {task: bathroom_6_v3_t1, level: vague, text: "I'm going to scrub the tub later, so I'd like the cleaning rag from the drawer laid in the bath, and the bottle of cleaning spray put on the toilet so it's out of my way."}
+- {task: bathroom_6_v3_t2, level: clear, text: "Pick up the spray bottle and put it on the toilet, then pick up the bar of soap and put it on the shelf."}
+- {task: bathroom_6_v3_t2, level: medium, text: "Could you move the spray bottle off the bathtub onto the toilet, and put the soap bar from the sink up on the shelf?"}
+- {task: bathroom_6_v3_t2, level: vague, text: "The bath needs to be clear for the children tonight, so please set the cleaning spray on the toilet, and then put the solid soap I wash my hands with at the sink up on the shelf."}
+- {task: bathroom_6_v3_t3, level: clear, text: "Put the spray bottle on the toilet, and then put the soap bar on the counter."}
+- {task: bathroom_6_v3_t3, level: medium, text: "Please take the spray bottle from the bathtub to the toilet, then move the bar of soap out of the sink onto the countertop."}
+- {task: bathroom_6_v3_t3, level: vague, text: "It's my weekly clean tomorrow; I'd like the bottle of bathroom cleaner standing on the toilet, and the bar of hand soap lifted out of the basin and left on the counter to dry."}
+- {task: bathroom_6_v3_t4, level: clear, text: "Take the cloth and put it in the sink, then take the spray bottle and put it on the toilet."}
+- {task: bathroom_6_v3_t4, level: medium, text: "Would you fetch the cloth from the drawer and drop it in the sink, and then move the spray bottle off the tub onto the toilet?"}
+- {task: bathroom_6_v3_t4, level: vague, text: "I want to give the bathroom a wipe down, so please put the rag we clean with into the basin where I wash my hands, and set the cleaning spray on the toilet."}
+- {task: bathroom_6_v3_t5, level: clear, text: "Please put the bar of soap in the drawer, and then put the spray bottle on the toilet."}
+- {task: bathroom_6_v3_t5, level: medium, text: "Please put the soap bar from the sink away in the drawer, and move the spray bottle over from the bathtub to the toilet."}
+- {task: bathroom_6_v3_t5, level: vague, text: "Now that I've finished with it, the bar I wash my hands with at the sink can go in the drawer, and I'd like the bottle of cleaning spray moved from the tub to the top of the toilet."}
+- {task: bedroom_1_v3_t1, level: clear, text: "Put the alarm clock on the desk, and then put the cloth on the shelf."}
+- {task: bedroom_1_v3_t1, level: medium, text: "Could you move the alarm clock from the nightstand over to the desk, and take the cloth out of the laundry hamper and put it on the shelf?"}
+- {task: bedroom_1_v3_t1, level: vague, text: "I've an early start for my exams, so I'd like the clock that wakes me each morning moved over to where I sit and study, and the cloth from the laundry basket put up on the shelf."}
+- {task: bedroom_1_v3_t2, level: clear, text: "Put the cell phone on the bed, then put the laptop on the shelf."}
+- {task: bedroom_1_v3_t2, level: medium, text: "Please bring the phone from the nightstand to the bed, and move the laptop off the desk onto the shelf."}
+- {task: bedroom_1_v3_t2, level: vague, text: "I'm having a lie-in, so I'd like my mobile from the bedside table put on the bed beside me, and the computer I work on cleared off the desk and put up on the shelf."}
+- {task: bedroom_1_v3_t3, level: clear, text: "Pick up the laptop and put it on the bed, then pick up the alarm clock and put it on the shelf."}
+- {task: bedroom_1_v3_t3, level: medium, text: "Could you bring the laptop over from the desk to the bed, and then move the alarm clock from the nightstand to the shelf?"}
+- {task: bedroom_1_v3_t3, level: vague, text: "I mean to watch a film in bed tonight, so please put my work computer on the bed, and move the clock that rings every morning from beside the bed up onto the shelf so I don't knock it over."}
+- {task: bedroom_1_v3_t4, level: clear, text: "First place the box on the shelf, then place the watch on the desk."}
+- {task: bedroom_1_v3_t4, level: medium, text: "Please move the box off the desk and onto the shelf, then bring the watch from the dresser to the desk."}
+- {task: bedroom_1_v3_t4, level: vague, text: "I need the desk clear to write my letters, so the little box ought to go up on the shelf; then I'd like the thing I wear on my wrist to tell the time brought over from the dresser and left on the desk."}
+- {task: bedroom_1_v3_t5, level: clear, text: "Put the alarm clock on the dresser, then pick up the basketball and bring it to me."}
+- {task: bedroom_1_v3_t5, level: medium, text: "Would you move the alarm clock from the nightstand onto the dresser, and then fetch me the basketball that's on the dresser?"}
+- {task: bedroom_1_v3_t5, level: vague, text: "Before I head out to practice, please put the clock from my bedside on the chest of drawers, and then hand me the ball I shoot hoops with."}
+- {task: bedroom_2_v3_t1, level: clear, text: "Please put the box on the side table, and once that is done, put the alarm clock on the dresser."}
+- {task: bedroom_2_v3_t1, level: medium, text: "Could you swap things round: take the box off the dresser and put it on the nightstand, then set the alarm clock from the nightstand on the dresser."}
+- {task: bedroom_2_v3_t1, level: vague, text: "So that I actually get out of bed in the mornings, I'd like the small box moved from the dresser to my bedside table, and the clock that wakes me up placed across the room on the dresser instead."}
+- {task: bedroom_2_v3_t2, level: clear, text: "Pick up the cloth and put it on the shelf, then pick up the laptop and put it on the dresser."}
+- {task: bedroom_2_v3_t2, level: medium, text: "Please take the cloth out of the laundry hamper and lay it on the shelf, and move the laptop off the desk to the dresser."}
+- {task: bedroom_2_v3_t2, level: vague, text: "My son's room is a muddle; would you put the cloth from the dirty-washing basket on the shelf, and then move the computer he does his schoolwork on from the desk to the dresser?"}
+- {task: bedroom_2_v3_t3, level: clear, text: "Put the cell phone on the side table, and then put the CD on the desk."}
+- {task: bedroom_2_v3_t3, level: medium, text: "Could you take my phone from the dresser to the nightstand, and bring the CD down from the shelf to the desk?"}
+- {task: bedroom_2_v3_t3, level: vague, text: "Please put my mobile on the bedside table, as I like it by the bed overnight, and leave the music disc from the shelf on the desk where I work."}
+- {task: bedroom_2_v3_t4, level: clear, text: "Put the watch in the box, then put the box on the side table."}
+- {task: bedroom_2_v3_t4, level: medium, text: "Please pop the watch from the nightstand into the box, then carry the box over from the dresser to the nightstand."}
+- {task: bedroom_2_v3_t4, level: vague, text: "I'd like the timepiece I wear every day kept safe overnight, so put it in the little box on the dresser and then carry the box to the table beside my bed."}
+- {task: bedroom_2_v3_t5, level: clear, text: "Put the teddy bear on the side table, and then bring me the laptop."}
+- {task: bedroom_2_v3_t5, level: medium, text: "Would you move the teddy bear off the bed onto the nightstand, then grab the laptop from the desk and bring it to me?"}
+- {task: bedroom_2_v3_t5, level: vague, text: "I want to do a bit of work in bed, so could you sit my daughter's cuddly toy on the bedside table and then hand me the computer from the desk?"}
+- {task: bedroom_3_v3_t1, level: clear, text: "Put the credit card in the box, then put the box on the bed."}
+- {task: bedroom_3_v3_t1, level: medium, text: "Please put the credit card that's in the drawer into the box, then bring the box from the dresser over to the bed."}
+- {task: bedroom_3_v3_t1, level: vague, text: "I'm sorting out the bills on the bed this evening, so I'd like the card I pay for things with put into the box, and then the box brought over and set on the bed."}
+- {task: bedroom_3_v3_t2, level: clear, text: "Open the drawer, take out the credit card, put it on the armchair, and close the drawer."}
+- {task: bedroom_3_v3_t2, level: medium, text: "Could you open the drawer, get the credit card out and leave it on the armchair, then close the drawer again?"}
+- {task: bedroom_3_v3_t2, level: vague, text: "I'm about to order something online, so please open the drawer, take out the card I pay with, leave it on the padded chair with the armrests, and shut the drawer behind you."}
+- {task: bedroom_3_v3_t3, level: clear, text: "Put the watch in the box, and after that put the box on the shelf."}
+- {task: bedroom_3_v3_t3, level: medium, text: "Please put the watch from the dresser into the box, and then move the box up onto the shelf."}
+- {task: bedroom_3_v3_t3, level: vague, text: "Since I shan't need it while I'm away, please put the little timepiece I wear on my wrist into the box, then set the box up on the shelf."}
+- {task: bedroom_3_v3_t4, level: clear, text: "Open the drawer, take the CD, put it in the drawer, and close the drawer."}
+- {task: bedroom_3_v3_t4, level: medium, text: "Would you open the drawer, move the CD from the box into it, and then shut the drawer?"}
+- {task: bedroom_3_v3_t4, level: vague, text: "I'd like my favourite music disc kept somewhere safer than that box, so please open the drawer, put the disc inside, and close the drawer again."}
+- {task: bedroom_3_v3_t5, level: clear, text: "Open the drawer, then pick up the cell phone and put it in the drawer."}
+- {task: bedroom_3_v3_t5, level: medium, text: "Please open the drawer and put the phone from the nightstand inside."}
+- {task: bedroom_3_v3_t5, level: vague, text: "I'd rather not be disturbed tonight, so would you open the drawer and put the little thing that keeps buzzing with text messages inside it?"}
+- {task: house_2_v3_t1, level: clear, text: "Open the cabinet, pick up the fork, put it in the cabinet, and close the cabinet."}
+- {task: house_2_v3_t1, level: medium, text: "Could you open the cupboard, put the fork that's in the drawer inside it, and then close the cupboard?"}
+- {task: house_2_v3_t1, level: vague, text: "I'm reorganising the kitchen, so please open the cabinet, put the pronged thing I eat my dinner with in there rather than in the drawer, and close the cabinet afterwards."}
+- {task: house_2_v3_t2, level: clear, text: "Put the remote control in the box, then put the box on the side table."}
+- {task: house_2_v3_t2, level: medium, text: "Please drop the remote from the coffee table into the box, and then set the box on the side table."}
+- {task: house_2_v3_t2, level: vague, text: "Visitors are coming for tea, so I'd like the thing we change the TV channels with put into the box, and the box placed on the side table."}
+- {task: house_2_v3_t3, level: clear, text: "Put the watch on the TV stand, then pick up the statue and bring it to me."}
+- {task: house_2_v3_t3, level: medium, text: "Would you move the watch from the side table onto the TV stand, and then fetch me the statue from the shelf?"}
+- {task: house_2_v3_t3, level: vague, text: "Please put my wristwatch over on the stand the television sits on, and then bring me the little sculpture from the shelf, as I'd like to give it a polish."}
+- {task: house_2_v3_t4, level: clear, text: "Put the salt shaker on the coffee table, then pick up the credit card and bring it to me."}
+- {task: house_2_v3_t4, level: medium, text: "Please take the salt shaker from the dining table to the coffee table, and then find me the credit card; it's in the box."}
+- {task: house_2_v3_t4, level: vague, text: "We're having supper in front of the television tonight, so I'd like the salt moved from the table where we usually eat to the coffee table, and then could you hand me the card I pay with? It's in the box."}
+- {task: house_3_v3_t1, level: clear, text: "Open the drawer, take out the fork, put it in the cabinet, and close the drawer."}
+- {task: house_3_v3_t1, level: medium, text: "Could you open the drawer, get the fork out and put it in the cupboard, then shut the drawer?"}
+- {task: house_3_v3_t1, level: vague, text: "I'm rearranging the kitchen: please open the drawer, take out the thing with prongs I eat with, put it in the cupboard, and close that drawer again."}
+- {task: house_3_v3_t2, level: clear, text: "Open the microwave, take out the tomato, put it on the side table, and close the microwave."}
+- {task: house_3_v3_t2, level: medium, text: "Please open the microwave, take the tomato out and leave it on the side table, and close the microwave again."}
+- {task: house_3_v3_t2, level: vague, text: "Someone's left food in there again; would you open the box I warm my leftovers in, take out the tomato, set it on the side table, and close it up again?"}
+- {task: house_3_v3_t3, level: clear, text: "Please put the watch in the box, and then put the box on the side table."}
+- {task: house_3_v3_t3, level: medium, text: "Please put the watch from the side table into the box, and then leave the box on the side table."}
+- {task: house_3_v3_t3, level: vague, text: "For safekeeping, I'd like the thing I wear on my wrist to tell the time placed in the little box, and then the box set down on the side table."}
+- {task: house_3_v3_t4, level: clear, text: "Put the remote control in the box, and then put the credit card on the side table."}
+- {task: house_3_v3_t4, level: medium, text: "Could you put the remote from the coffee table into the box, and then take the credit card out of the box and leave it on the side table?"}
+- {task: house_3_v3_t4, level: vague, text: "To keep the coffee table tidy, I'd like the TV clicker tucked into the box, and the card I do my shopping with taken out of that box and left on the side table."}
+- {task: house_4_v3_t1, level: clear, text: "Open the drawer, take out the cloth, put it in the cabinet, and close the drawer."}
+- {task: house_4_v3_t1, level: medium, text: "Please open the drawer, move the cloth from there into the cabinet, and close the drawer again."}
+- {task: house_4_v3_t1, level: vague, text: "Would you open the drawer, take out the rag I use for dusting, put it in the cupboard instead, and close the drawer afterwards? That's where I'd like it kept from now on."}
+- {task: house_4_v3_t2, level: clear, text: "Put the dish sponge on the plate, then put the plate on the dresser."}
+- {task: house_4_v3_t2, level: medium, text: "Please take the sponge from the sink and set it on the plate in the cabinet, then carry the plate over to the dresser."}
+- {task: house_4_v3_t2, level: vague, text: "I'm setting up a little washing-up corner, so I'd like what I scrub the dishes with placed on a plate, and that plate then put on the dresser."}
+- {task: house_4_v3_t3, level: clear, text: "Put the watch on the chair, and then put the knife in the sink."}
+- {task: house_4_v3_t3, level: medium, text: "Could you move the watch from the side table to the chair, and then take the knife off the counter and put it in the sink?"}
+- {task: house_4_v3_t3, level: vague, text: "Before the grandchildren come over, I'd like my wristwatch left on the chair, and the sharp knife from the counter dropped where we do the washing-up; I don't want it lying about."}
+- {task: house_4_v3_t4, level: clear, text: "Move the vase onto the shelf, then move the credit card onto the dresser."}
+- {task: house_4_v3_t4, level: medium, text: "Please move the vase off the dresser up to the shelf, and then take the credit card out of the box and set it on the dresser."}
+- {task: house_4_v3_t4, level: vague, text: "The vase had better go somewhere safe up on the shelf, and do take the card I pay the bills with out of the box and leave it on the dresser for me."}
+- {task: kitchen_1_v3_t1, level: clear, text: "Put the lettuce in the pan, and then put the pan on the counter."}
+- {task: kitchen_1_v3_t1, level: medium, text: "Could you get the lettuce from the fridge and put it in the pan on the shelf, then bring the pan down to the countertop?"}
+- {task: kitchen_1_v3_t1, level: vague, text: "I'm making a stir-fry tonight, so I'd like the salad leaves from the fridge put into the frying pan, and the pan set out on the counter ready for me."}
+- {task: kitchen_1_v3_t2, level: clear, text: "Put the spoon on the counter, and then put the mug on the shelf."}
+- {task: kitchen_1_v3_t2, level: medium, text: "Please take the spoon from the drawer and lay it on the counter, and move the mug from the coffee machine to the shelf."}
+- {task: kitchen_1_v3_t2, level: vague, text: "I'll have tea rather than coffee this afternoon, so please put something to stir my tea with out on the counter, and put the mug sitting on the coffee maker back up on the shelf."}
+- {task: kitchen_1_v3_t3, level: clear, text: "Put the plate on the counter, then pick up the butter knife and bring it to me."}
+- {task: kitchen_1_v3_t3, level: medium, text: "Would you carry the plate from the dining table over to the counter, and then grab me the butter knife from the drawer?"}
+- {task: kitchen_1_v3_t3, level: vague, text: "I'm about to make my toast, so please bring the plate from the dinner table to the counter, and then hand me the little blunt knife I spread my butter with."}
+- {task: kitchen_1_v3_t4, level: clear, text: "Put the bread in the pot, then put the fork in the sink."}
+- {task: kitchen_1_v3_t4, level: medium, text: "Please take the bread off the counter and put it in the pot, and then move the fork from the plate into the sink."}
+- {task: kitchen_1_v3_t4, level: vague, text: "I'd like the loaf put inside the big cooking pot to keep the flies off it, and the fork from my plate dropped where I do the washing-up."}
+- {task: kitchen_1_v3_t5, level: clear, text: "Put the dish sponge away in the cabinet, and then put the pot on the dining table, please."}
+- {task: kitchen_1_v3_t5, level: medium, text: "Could you put the sponge from the sink away in the cupboard, and bring the pot off the stove to the dining table?"}
+- {task: kitchen_1_v3_t5, level: vague, text: "Dinner's ready and the washing-up can wait, so please tuck the thing I scrub the dishes with away in the cupboard, and carry the soup pot from the hob to the table where we eat."}
+- {task: kitchen_2_v3_t1, level: clear, text: "Open the fridge, take the egg, put it in the microwave, and close the fridge."}
+- {task: kitchen_2_v3_t1, level: medium, text: "Please open the fridge, then take the egg from the bowl and put it in the microwave, and close the fridge again."}
+- {task: kitchen_2_v3_t1, level: vague, text: "I'd like the fridge opened and the egg from the bowl put in the little oven we reheat our leftovers in, and then do shut the fridge again, please."}
+- {task: kitchen_2_v3_t2, level: clear, text: "Put the bread in the pot, and then put the salt shaker in the sink."}
+- {task: kitchen_2_v3_t2, level: medium, text: "Please move the bread from the counter into the pot, and take the salt shaker off the counter and put it in the sink."}
+- {task: kitchen_2_v3_t2, level: vague, text: "I'm clearing the counter before I bake, so the loaf can go in the big pot for now, and the little shaker I season my eggs with needs a wash, so it ought to go in the sink."}
+- {task: kitchen_2_v3_t3, level: clear, text: "Place the potato in the pot, and afterwards place the tomato in the pan."}
+- {task: kitchen_2_v3_t3, level: medium, text: "Could you put the potato from the sink into the pot, and then take the tomato out of the fridge and put it in the pan?"}
+- {task: kitchen_2_v3_t3, level: vague, text: "I'm starting lunch, so the spud I washed in the sink should go in the pot to boil, and I'd like the tomato from the fridge in the frying pan."}
+- {task: kitchen_2_v3_t4, level: clear, text: "Open the cabinet, pick up the butter knife, put it in the cabinet, and close the cabinet."}
+- {task: kitchen_2_v3_t4, level: medium, text: "Please open the cupboard, put the butter knife from the plate inside, and then shut it."}
+- {task: kitchen_2_v3_t4, level: vague, text: "Breakfast is over, so kindly open the cupboard, put away the little knife I spread my butter with, and close the cupboard again."}
+- {task: kitchen_2_v3_t5, level: clear, text: "Put the spatula in the mug, then put the mug in the cabinet."}
+- {task: kitchen_2_v3_t5, level: medium, text: "Could you take the spatula from the drawer and stand it in the mug on the coffee machine, then put the mug away in the cabinet?"}
+- {task: kitchen_2_v3_t5, level: vague, text: "I've taken to storing it upright, so please stand the flat thing I flip my pancakes with in the mug from the coffee machine, and then put that mug in the cupboard."}
+- {task: kitchen_3_v3_t1, level: clear, text: "Put the soap bottle on the counter, then put the dish sponge on the shelf."}
+- {task: kitchen_3_v3_t1, level: medium, text: "Please set the soap bottle back down on the counter, and move the sponge from the sink up to the shelf."}
+- {task: kitchen_3_v3_t1, level: vague, text: "So the sink looks tidy for our guests, I'd like the washing-up liquid left standing on the counter and the thing I scrub the pans with put up on the shelf to dry."}
+- {task: kitchen_3_v3_t2, level: clear, text: "Open the fridge, pick up the cup, and put it in the fridge."}
+- {task: kitchen_3_v3_t2, level: medium, text: "Would you open the fridge and put the cup from the coffee machine in there?"}
+- {task: kitchen_3_v3_t2, level: vague, text: "I prefer my coffee iced in this heat, so please open the place where we keep the milk cold and pop the cup from the coffee maker inside."}
+- {task: kitchen_3_v3_t3, level: clear, text: "Open the cabinet, take the pot, put it in the cabinet, and close the cabinet."}
+- {task: kitchen_3_v3_t3, level: medium, text: "Please open the cupboard, put the pot from the stove away inside, and close it again."}
+- {task: kitchen_3_v3_t3, level: vague, text: "Now that it has cooled, would you open the cupboard, put away the big pot I boiled the pasta in, and close the cupboard again?"}
+- {task: kitchen_3_v3_t4, level: clear, text: "Put the lettuce in the pot, then pick up the fork and bring it to me."}
+- {task: kitchen_3_v3_t4, level: medium, text: "Please take the lettuce from the fridge and put it in the pot, and then bring me the fork off the plate."}
+- {task: kitchen_3_v3_t4, level: vague, text: "I'm making soup, so I'd like the head of salad greens from the fridge dropped into the pot, and then could you hand me something to eat with, the fork on the plate?"}
+- {task: kitchen_3_v3_t5, level: clear, text: "Open the drawer, take out the knife, put it in the cup, and close the drawer."}
+- {task: kitchen_3_v3_t5, level: medium, text: "Could you open the drawer, take the knife out and stand it in the cup, then close the drawer?"}
+- {task: kitchen_3_v3_t5, level: vague, text: "I'll be slicing vegetables shortly, so please open the drawer, take out the sharp knife I chop with, stand it in the cup, and close the drawer again."}
+- {task: living_room_1_v3_t1, level: clear, text: "Put the watch in the box, and then put the box on the side table."}
+- {task: living_room_1_v3_t1, level: medium, text: "Would you drop the watch into the box and then set the box back down on the side table?"}
+- {task: living_room_1_v3_t1, level: vague, text: "I'm forever misplacing it, so please put the timepiece I wear on my wrist into the little box, and leave the box on the end table by the sofa."}
+- {task: living_room_1_v3_t2, level: clear, text: "Move the statue onto the side table, and then move the credit card onto the ottoman."}
+- {task: living_room_1_v3_t2, level: medium, text: "Please move the statue from the shelf to the side table, and take the credit card out of the box and leave it on the ottoman."}
+- {task: living_room_1_v3_t2, level: vague, text: "For the guests tonight, I'd like the little sculpture from the shelf displayed on the side table, and the card I pay with set on the footstool so I remember to settle the bill."}
+- {task: living_room_1_v3_t3, level: clear, text: "Put the cell phone on the dresser, then put the book on the TV stand."}
+- {task: living_room_1_v3_t3, level: medium, text: "Could you take the phone off the ottoman and set it on the dresser, then move the book from the shelf to the TV stand?"}
+- {task: living_room_1_v3_t3, level: vague, text: "I'd like my mobile off the footstool and on the dresser, please, and the novel I've been reading brought down from the shelf and left on the stand under the television."}
+- {task: living_room_1_v3_t4, level: clear, text: "Put the watch in the box, then put the box on the TV stand."}
+- {task: living_room_1_v3_t4, level: medium, text: "Please put the watch from the side table into the box, then carry the box over to the TV stand."}
+- {task: living_room_1_v3_t4, level: vague, text: "I'm tidying up before the family film night, so the wristwatch should go into the little box, and the box onto the stand the television sits on."}
+- {task: living_room_1_v3_t5, level: clear, text: "Put the laptop on the side table, then bring me the statue."}
+- {task: living_room_1_v3_t5, level: medium, text: "Could you move the laptop from the coffee table to the side table, and then fetch me the statue from the shelf?"}
+- {task: living_room_1_v3_t5, level: vague, text: "Please shift my work computer off the coffee table onto the side table, and then hand me the small sculpture from the shelf; it's badly in need of a dusting."}
+- {task: living_room_2_v3_t1, level: clear, text: "Put the watch on the armchair, and then put the vase on the shelf."}
+- {task: living_room_2_v3_t1, level: medium, text: "Please take the watch out of the box and leave it on the armchair, and move the vase from the side table up to the shelf."}
+- {task: living_room_2_v3_t1, level: vague, text: "Please put Grandad's watch from the box on his armchair, since he'll want it when he sits down, and move the thing we keep the flowers in from the side table up to the shelf."}
+- {task: living_room_2_v3_t2, level: clear, text: "Open the box, pick up the remote control, put it in the box, and close the box."}
+- {task: living_room_2_v3_t2, level: medium, text: "Would you open the box, put the remote from the coffee table inside, and close the lid?"}
+- {task: living_room_2_v3_t2, level: vague, text: "The children watch far too much television, so please open the box, hide the thing we change the channels with inside it, and close the box up again."}
+- {task: living_room_2_v3_t3, level: clear, text: "Pick up the cell phone and place it on the dresser; next, pick up the tissue box and place it on the coffee table."}
+- {task: living_room_2_v3_t3, level: medium, text: "Please move the phone from the TV stand to the dresser, and then bring the tissue box from the dresser over to the coffee table."}
+- {task: living_room_2_v3_t3, level: vague, text: "We're watching a weepy film tonight, so please put my mobile over on the dresser out of the way, and put the box of tissues on the low table in front of the sofa."}
+- {task: living_room_2_v3_t4, level: clear, text: "Put the candle on the shelf, then put the credit card on the coffee table."}
+- {task: living_room_2_v3_t4, level: medium, text: "Could you take the candle off the dresser and put it on the shelf, and then get the credit card out of the box and leave it on the coffee table?"}
+- {task: living_room_2_v3_t4, level: vague, text: "I'd like the candle up on the shelf where it's safely out of reach, and the card I shop with taken out of the box and left on the coffee table for me."}
+- {task: living_room_2_v3_t5, level: clear, text: "Put the box on the TV stand, and then put the laptop on the dresser."}
+- {task: living_room_2_v3_t5, level: medium, text: "Please move the box off the ottoman onto the TV stand, and take the laptop from the armchair to the dresser."}
+- {task: living_room_2_v3_t5, level: vague, text: "I'd like to put my feet up, so kindly clear the box off the footstool onto the television stand, and then move my work computer from the armchair to the dresser."}
+- {task: living_room_3_v3_t1, level: clear, text: "Kindly place the credit card on the ottoman, and then place the watch on the side table."}
+- {task: living_room_3_v3_t1, level: medium, text: "Could you move the credit card from the side table to the ottoman, and then bring the watch from the dresser to the side table?"}
+- {task: living_room_3_v3_t1, level: vague, text: "I'm paying for the groceries online in a moment, so please leave the card I pay with on the ottoman, and put my wristwatch from the dresser on the little table beside the sofa."}
+- {task: living_room_3_v3_t2, level: clear, text: "Put the statue on the shelf, then put the newspaper on the dresser."}
+- {task: living_room_3_v3_t2, level: medium, text: "Please move the statue from the dresser up to the shelf, and take the newspaper off the coffee table and put it on the dresser."}
+- {task: living_room_3_v3_t2, level: vague, text: "Since the vicar is calling round this afternoon, I'd like the little sculpture from the dresser displayed on the shelf, and this morning's paper cleared off the coffee table onto the dresser."}
+- {task: living_room_3_v3_t3, level: clear, text: "Take the remote control and set it on the dresser, and then take the candle and set it on the TV stand."}
+- {task: living_room_3_v3_t3, level: medium, text: "Would you take the remote off the couch and put it on the dresser, and then move the candle from the side table to the TV stand?"}
+- {task: living_room_3_v3_t3, level: vague, text: "So that nobody sits on it, the TV clicker should go from the couch to the dresser, and I'd like the candle from the side table set on the stand the television rests on, for a bit of atmosphere."}
+- {task: living_room_3_v3_t4, level: clear, text: "Put the laptop on the sofa, and then put the CD on the shelf."}
+- {task: living_room_3_v3_t4, level: medium, text: "Please bring the laptop from the ottoman to the sofa, and take the CD out of the box and put it on the shelf."}
+- {task: living_room_3_v3_t4, level: vague, text: "I'll do my emails from the couch, so please put my work computer from the footstool on the couch, and the music disc in the box ought to go up on the shelf."}
+- {task: living_room_3_v3_t5, level: clear, text: "Put the statue on the side table, then put the watch on the ottoman."}
+- {task: living_room_3_v3_t5, level: medium, text: "Could you move the statue from the dresser to the side table, and the watch from the dresser to the ottoman?"}
+- {task: living_room_3_v3_t5, level: vague, text: "I'm rearranging the dresser before my in-laws arrive, so the figurine should go on the side table, and my wristwatch can sit on the padded footstool for now."}

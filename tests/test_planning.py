@@ -582,7 +582,8 @@ def test_llm_cache_option_on_the_cli(fake_llm, tmp_path, no_llm_env, monkeypatch
 
 # The rule planner on the held-out wordings (wordings/heldout/, written without the planner in view; README,
 # "Planning"): exact plans on the test half. A change of the planner that moves them updates README's figures too.
-HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.958, "vague": 0.625}
+HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.917, "vague": 0.511}
+AUTHORS = ("author_a", "author_b", "author_c", "author_d", "author_e")
 
 
 def test_every_category_a_plan_can_name_says_what_it_is_for():
@@ -684,15 +685,15 @@ def test_heldout_wordings_cover_every_task_and_level_once_per_author(tasks):
 
     dyna = [t for t in tasks if t.benchmark_version == 3]
     words = load_wordings(task_ids=[t.id for t in dyna])
-    assert {w.author for w in words} == {"author_a", "author_b"}
-    for author in ("author_a", "author_b"):
+    assert {w.author for w in words} == set(AUTHORS)
+    for author in AUTHORS:
         assert sorted((w.task, w.level) for w in words if w.author == author) == \
             sorted((t.id, lv) for t in dyna for lv in LEVELS)
     halves = split(w.task for w in words)
     assert sorted(halves.values()).count("dev") == sorted(halves.values()).count("test") == len(dyna) // 2
     own = {" ".join(getattr(t.instructions, lv).lower().split()) for t in tasks for lv in LEVELS}
     same = [w for w in words if w.text.lower() in own]  # the canonical "Pick up the X and put it on the Y, ..."
-    assert {w.level for w in same} <= {"clear"} and len(same) == 16  # of 144 clear ones; no medium or vague one
+    assert {w.level for w in same} <= {"clear"} and len(same) == 23  # of 360 clear ones; no medium or vague one
 
 
 def test_heldout_figures_of_the_rule_planner(tasks, rule):
@@ -702,7 +703,8 @@ def test_heldout_figures_of_the_rule_planner(tasks, rule):
     words = load_wordings(task_ids=[t.id for t in dyna])
     test = heldout_accuracy(rule, dyna, words, "test")
     assert {lv: round(s["exact"], 3) for lv, s in test.items()} == HELDOUT_TEST_EXACT
-    assert {s["n"] for s in test.values()} == {72} and {s["tasks"] for s in test.values()} == {36}
+    assert {s["n"] for s in test.values()} == {180} and {s["tasks"] for s in test.values()} == {36}
+    assert all(set(s["by_author"]) == set(AUTHORS) for s in test.values())
 
 
 def test_heldout_wordings_bad_files(tmp_path, rule, tasks):

@@ -97,7 +97,7 @@ from __future__ import annotations
 
 import re
 import threading
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from hitmem_cli.vocabulary import CATEGORIES, can_place
 
@@ -140,7 +140,9 @@ def _inflections(base: str) -> set[str]:
 VERBS: dict[str, str] = {form: cls for cls, bases in _VERB_BASES.items() for b in bases.split()
                          for form in _inflections(b)}
 VERBS.update({"took": TAKE, "brought": TAKE, "carried": TAKE, "grabbed": PICK, "picked": PICK, "placed": PLACE,
-              "moved": PLACE, "dropped": PLACE, "stored": PLACE})
+              "moved": PLACE, "dropped": PLACE, "stored": PLACE, "taken": TAKE, "laid": PLACE, "tucked": PLACE,
+              "hung": PLACE, "stashed": PLACE, "popped": PLACE, "returned": PLACE, "hidden": PLACE, "left": LEAVE,
+              "kept": KEEP})  # past participles: "(and the novel ...) left on the stand"
 
 # ---- fixed phrases -----------------------------------------------------------------------------------------------
 
@@ -160,14 +162,16 @@ _FILLERS = _seqs(
     "right away|right now|now|soon|any more|anymore|when you are done|when you are finished|once you are done|"
     "when you have a moment|when you get a chance|behind you|if you can|if you could|if possible|thanks|thank you|"
     "first|firstly|at once|somewhere|all over the place|in the morning|in the evening|in the afternoon|"
-    "at night|tonight|today|tomorrow|for me please|by yourself|yourself|for good|anyway|though|actually|"
+    "at night|tonight|today|tomorrow|for me please|by yourself|yourself|for good|anyway|though|actually|pls|plz|"
+    "thx|cheers|"
     "take care of that|take care of it|take care of this|take care of them|see to that|see to it|"
     "deal with that|deal with it|handle that|handle it|sort that out|sort it out")
 _PREFIXES = _seqs(
     "and|then|next|finally|lastly|also|so|after that|now|once|before|when|after|while|first|second|third|"
     "could you|can you|would you|will you|would you mind|do you mind|could you please|can you please|"
     "i would like you to|i want you to|i need you to|i would love you to|i would like for you to|"
-    "i would appreciate it if you could|i would appreciate it if you would|"
+    "i would appreciate it if you could|i would appreciate it if you would|i would be grateful if you would|"
+    "i would be grateful if you could|would you be so kind as to|could you be so kind as to|"
     "you can|you could|you should|you will have to|you will need to|you have to|you need to|you must|you may|"
     "go ahead and|remember to|be sure to|make sure to|try to|do not forget to|help me|let us|just|simply|"
     "make sure that|make sure|ensure that|ensure|see that|check that|please|kindly|okay|ok|alright|well|hey")
@@ -205,6 +209,8 @@ _GENERIC = {"thing", "things", "something", "stuff", "anything"}
 _LOCATIVE = _seqs("that is|which is|that are|which are|that is sitting|that is lying|sitting|lying|that sits|"
                   "that lies|that was|which was")
 _NUDGES = {"pull", "pulls", "push", "pushes"}
+_PREV = "<prev>"  # the object of the clause before: "the CD in the box, (up) on the shelf" moves the CD
+_CONDITIONS = {"once", "when", "after", "before", "while", "until", "if"}  # "once it is on the table, ..."
 _OPENERS = {"the", "my", "our", "your", "a", "an", "something", "some"}  # where a noun phrase may begin
 _RELATIVE = {"that", "one"}  # after another word: "the thing that wakes me up", "the plain one", not a reference
 _PLACE_PRONOUNS = {"there", "here"}
@@ -225,6 +231,7 @@ def normalize(text: str) -> list[str]:
     """Lower-case words and punctuation marks, contractions expanded."""
     t = text.lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
     t = re.sub(r"(\w)-(\w)", r"\1 \2", t)
+    t = re.sub(r"\s[-\u2013\u2014]+\s", " : ", t)  # "shelf - the cloth from the sink": a dash between words is a colon
     for pat, rep in _CONTRACTIONS:
         t = re.sub(pat, rep, t)
     return _TOKEN.findall(t.replace("'", " "))
@@ -276,6 +283,31 @@ def _strip_prefixes(items: list) -> list:
 
 def _text(items: list) -> str:
     return " ".join(x.text if isinstance(x, Ent) else x for x in items)
+
+
+def _place_first(items: list) -> list:
+    """Where first, what second: "toilet: the squirty cleaner from the bath", "couch for my laptop" ->
+    "the squirty cleaner from the bath to the toilet", "my laptop to the couch". Only a piece that names no
+    place of its own is turned ("drawer - soap bar out of it and onto the toilet" keeps the drawer as a topic)."""
+    out, i = [], 0
+    while i < len(items):
+        x = items[i]
+        starts = not out or isinstance(out[-1], str) and out[-1] in _PUNCT
+        if starts and isinstance(x, Ent) and _holds(x.cat) and i + 1 < len(items) \
+                and (items[i + 1] == ":" or items[i + 1] == "for" and not _is_pickupable(x.cat)):
+            end = next((k for k in range(i + 2, len(items)) if isinstance(items[k], str)
+                        and (items[k] in _PUNCT or items[k] in ("and", "then"))), len(items))
+            piece = items[i + 2:end]
+            segs = _segments(piece)
+            if piece and not any(g.kind == "target" and not _located(segs[k].items) or _pronoun(g.items)
+                                 for k, g in enumerate(segs[1:])) \
+                    and not any(isinstance(w, str) and w in VERBS for w in piece):
+                out += [*piece, "to", x]
+                i = end
+                continue
+        out.append(x)
+        i += 1
+    return out
 
 
 def split_clauses(items: list) -> list[list]:
@@ -452,11 +484,13 @@ class RulePlanner:
         items = _remove(items, _FILLERS)
         out: list[Reading] = []
         prev: str | None = None
-        for clause in split_clauses(items):
+        for clause in split_clauses(_place_first(items)):
+            condition = bool(clause) and clause[0] in _CONDITIONS
             clause = _strip_prefixes(clause)
             clause = [x for k, x in enumerate(clause)  # "the box itself": emphasis
                       if not (x == "itself" and k and isinstance(clause[k - 1], Ent))]
-            got = self._clause(clause, prev)
+            self._local.said = bool(out)  # something was read before this clause
+            got = self._clause(clause, prev, condition)
             if clauses is not None and clause:
                 clauses.append({"text": _text(clause), "read": " ; ".join(self._describe(r) for r in got)})
             for r in got:
@@ -467,10 +501,18 @@ class RulePlanner:
 
     # -- clause forms ------------------------------------------------------------------------------------------
 
-    def _clause(self, c: list, prev: str | None) -> list[Reading]:
+    def _clause(self, c: list, prev: str | None, condition: bool = False) -> list[Reading]:
         if not c:
             return []
         first = c[0] if isinstance(c[0], str) else None
+        if not condition and c[:2] in (["it", "is"], ["they", "are"]) and self._state_of(c) is None \
+                and not any(isinstance(x, str) and (x in VERBS or x in ("to", "going", "supposed", "meant"))
+                            for x in c[2:]):
+            # "bring me the card I pay with, it's in the box": where the thing is, not a placement (after "once"
+            # it is one: "once the salt is on the table, ..."); "it's out of my way", "it's all sticky": nothing
+            segs = _segments(c[2:])
+            place = next((h for g in segs[1:] if (h := _head(g.items, _holds)) is not None), None)
+            return [Reading("locate", obj="it", source=place)] if place is not None else []
         if first in _NUDGES and (state := self._state_of(c[1:])) is not None:  # "pull it open", "push it shut"
             return [self._state_reading(OPEN if state == "open" else CLOSE, c[1:])]
         if first in VERBS:
@@ -517,6 +559,8 @@ class RulePlanner:
     def _imperative(self, cls: str, rest: list) -> list[Reading]:
         if rest and rest[0] in ("me", "us") and len(rest) > 1:  # "find me the block", "bring us the cups"
             rest = rest[1:]
+            if cls == MENTION:  # "find me the card": for me to have, as "get me" is
+                cls = TAKE
         if cls == KEEP and rest and rest[0] in ("holding", "hold"):
             cls, rest = HOLD, rest[1:]
         if cls == HOLD:
@@ -532,6 +576,13 @@ class RulePlanner:
             return self._mention(_cut_subordinate(rest), embed=True)
         if cls in (OPEN, CLOSE):
             return [self._state_reading(cls, rest)]
+        segs = _segments(rest)
+        if cls in (PLACE, LEAVE, KEEP) and not segs[0].items and any(g.kind == "target" for g in segs[1:]):
+            # "(that plate then) put on the dresser", "(the novel ...) left on the stand": the thing just named
+            got = self._roles(cls, ["it", *rest], only_if_target=True)
+            for r in got:
+                r.obj = _PREV if r.obj == "it" else r.obj
+            return got
         return self._roles(cls, rest)
 
     def _negated(self, cls: str, rest: list) -> list[Reading]:
@@ -563,16 +614,26 @@ class RulePlanner:
     def _verbless(self, c: list, prev: str | None) -> list[Reading]:
         """A clause without a verb. A continuation ("and the spray bottle on the counter") borrows the previous
         clause's verb; without one, only lexicon nouns count ("make a few calls on the bed" is not a placement)."""
+        words = [x for x in c if not (isinstance(x, str) and x in _OPENERS)]
+        if len(words) == 1 and isinstance(words[0], Ent) and _holds(words[0].cat) and not _is_pickupable(words[0].cat) \
+                and getattr(self._local, "said", False):
+            # a bare place after something was said: "the cloth in the hamper, shelf please"; "my phone's on the
+            # footstool, dresser" (the place said before is where it was: the emitter takes that placement back)
+            return [Reading("put", obj=_PREV, target=words[0])]
         segs = _segments(c)
         if not segs[0].items and len(segs) > 1 and segs[1].kind == "target" \
                 and (segs[1].prep in _TOWARDS or prev is not None and segs[1].prep != ("where",)):
             # only a place to go, after a request or said with a direction: "I need the knife out of the drawer and
             # in the cup", "the salad head from the fridge, into the pot" put that thing there; after a mention,
             # "my wristwatch, also on the dresser, ..." says where it is
-            return self._roles(PLACE, ["it", *c], only_if_target=True)
+            got = self._roles(PLACE, ["it", *c], only_if_target=True)
+            for r in got:
+                r.obj = _PREV if r.obj == "it" else r.obj
+            return got
         if len(c) > 2 and c[-2] in _DESCRIBING_VERBS and isinstance(c[-1], str) and c[-1] not in _NOT_STATES:
             return self._mention(c, embed=True)  # "the fork on my plate is dirty" says where the fork is
-        got = self._roles(PLACE, c, only_if_target=True, embed_object=prev is not None)
+        towards = any(g.kind == "target" and g.prep in _TOWARDS for g in segs[1:])
+        got = self._roles(PLACE, c, only_if_target=True, embed_object=prev is not None or towards)
         if got:
             return got
         if prev == "pick":
@@ -582,7 +643,7 @@ class RulePlanner:
         # a description that is no request is still a mention a later "it" refers to: "kids keep stealing the
         # thing I change channels with, so open the box and hide it in there" (from where its phrase begins)
         c = _cut_subordinate(c)
-        for k in (k for k, x in enumerate(c) if x in _OPENERS):  # the leftmost phrase first
+        for k in (k for k, x in enumerate(c) if x in _OPENERS or k == 0 and isinstance(x, Ent)):  # leftmost first
             got = self._mention(c[k:], embed=True)
             if got:
                 return got
@@ -680,6 +741,10 @@ class RulePlanner:
         """One reading: (Reading, or None without an object; index of a doubtful embedded role, or None)."""
         obj_items = list(segs[0].items)
         target = source = obj_near = target_near = None
+        # "the candle on the toilet moved over into the tub": a plain "on / in" place before a direction is where
+        # the thing is
+        towards = next((k for k, g in enumerate(segs) if k and g.kind == "target" and g.prep in _TOWARDS
+                        and _head(g.items, _holds) is not None), None)  # not "(up on the shelf) to dry"
         embedded: dict[str, int] = {}  # role -> segment index, for roles the embedding found
         last_role = "object"
         for k, seg in enumerate(segs[1:], start=1):
@@ -687,6 +752,8 @@ class RulePlanner:
             if kind == "target" and (cls in _PICKING or (cls == TAKE and seg.prep in (("in",), ("on",), ("at",)))
                                      or k < subject_segs and seg.prep != ("where",)
                                      or k == 1 and _located(obj_items) and any(g.kind == "target" for g in segs[2:])):
+                kind = "source"
+            if kind == "target" and towards is not None and k < towards and seg.prep in (("on",), ("in",), ("at",)):
                 kind = "source"
             if k in describe:
                 kind = "describe"
@@ -769,7 +836,7 @@ class RulePlanner:
         mentions: list[str] = []
         sources: dict[str, str] = {}
         plan: list[SubGoal] = []
-        state = {"hand": None}
+        state: dict[str, str | None] = {"hand": None, "topic": None}  # topic: the object of the clause before
         opened: set[str] = set()
 
         def last(ok, exclude=()) -> str | None:
@@ -800,6 +867,16 @@ class RulePlanner:
         for f in readings:
             if f.act == "mention":
                 mentions.extend(e.cat for e in f.others)
+                state["topic"] = next((e.cat for e in reversed(f.others) if _is_pickupable(e.cat)), state.get("topic"))
+                continue
+            if f.act == "locate":  # where the last thing is: the source of its Pick
+                obj = last(_is_pickupable)
+                if obj is not None and obj != f.source.cat:
+                    sources[obj] = f.source.cat
+                    k = next((k for k in range(len(plan) - 1, -1, -1) if plan[k].obj == obj), None)
+                    if k is not None and plan[k].verb == "Pick" and plan[k].source is None:
+                        plan[k] = replace(plan[k], source=f.source.cat)
+                    mentions.extend([f.source.cat, obj])
                 continue
             if f.act in ("open", "close", "ensure_open"):
                 cat = f.obj.cat if isinstance(f.obj, Ent) else last(_is_openable) if f.obj else None
@@ -815,7 +892,10 @@ class RulePlanner:
                 continue
             into = last(_holds) if f.act == "put" and f.target == "it-place" and not isinstance(f.obj, Ent) else None
             # "hide it in there": "it" is not the container it goes into
-            obj = f.obj.cat if isinstance(f.obj, Ent) else last(_is_pickupable, exclude={into})
+            if f.obj == _PREV and state.get("topic"):
+                obj = state["topic"]
+            else:
+                obj = f.obj.cat if isinstance(f.obj, Ent) else last(_is_pickupable, exclude={into})
             said = content_words(f.obj.text) if isinstance(f.obj, Ent) and f.obj.how.startswith("embedding") else []
             if len(said) == 1:
                 # "the bottle" after the pump soap is that soap bottle: a definite noun that names a word of
@@ -829,6 +909,7 @@ class RulePlanner:
             # the clause's object is its last mention: "take the apple from the bowl and put it on the table" puts
             # the apple, not the bowl it came from (nor a landmark named beside it)
             mentions.extend([*(e.cat for e in f.others), *([src] if src else []), obj])
+            state["topic"] = obj
             pick(obj, src, f.obj_near.cat if f.obj_near else None)
             if f.act == "pick":
                 continue

@@ -262,7 +262,10 @@ def words_of(text: str) -> tuple[str, ...]:
 # a word that names several kinds of thing, read as its default unless the words around it say which: "the little
 # table by my bed" is a side table, "the low table in front of the couch" a coffee table (EmbeddingMatcher.refine)
 BROAD: dict[str, tuple[str, ...]] = {"table": ("DiningTable", "SideTable", "CoffeeTable", "Desk"),
-                                     "stand": ("TVStand", "SideTable")}
+                                     "stand": ("TVStand", "SideTable"),
+                                     "box": ("Box", "TissueBox", "Fridge", "Microwave"),  # "the big cold box"
+                                     "clock": ("AlarmClock", "Watch"),  # "my wrist clock"
+                                     "chair": ("Chair", "ArmChair")}  # "the soft chair for one person"
 REFINE_MARGIN = 0.05
 
 

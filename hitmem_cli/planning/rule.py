@@ -198,7 +198,8 @@ _PREPS: list[tuple[tuple[str, ...], str]] = sorted(
         ("target", "on top of|over to|onto|into|inside of|inside|in|on|to|at|upon|within|where|along"),
         ("source", "out of|off of|from|off"),
         ("near", "next to|close to|in front of|beside|besides|near|nearby|by|alongside|behind|at the end of|"
-                 "at the foot of|at the side of|to the left of|to the right of|across from|opposite"),
+                 "at the foot of|at the side of|to the left of|to the right of|across from|opposite|under|"
+                 "underneath|below|beneath"),
     ) for p in ps.split("|")], key=lambda x: len(x[0]), reverse=True)
 _IN_HAND = _seqs("in hand|in your hand|in your hands|in hands|in my hand|in the hand|on hand")
 _STATES = {"open": "open", "opened": "open", "closed": "closed", "shut": "closed"}
@@ -209,6 +210,8 @@ _GENERIC = {"thing", "things", "something", "stuff", "anything"}
 _LOCATIVE = _seqs("that is|which is|that are|which are|that is sitting|that is lying|sitting|lying|that sits|"
                   "that lies|that was|which was")
 _NUDGES = {"pull", "pulls", "push", "pushes"}
+_AUX = {"would", "will", "want", "need", "like", "am", "are", "have", "do", "can", "could", "should", "must"}
+_NOW = {"lying", "sitting", "still", "now", "currently", "already", "standing"}  # "is (still) lying on ..."
 _PREV = "<prev>"  # the object of the clause before: "the CD in the box, (up) on the shelf" moves the CD
 _CONDITIONS = {"once", "when", "after", "before", "while", "until", "if"}  # "once it is on the table, ..."
 _OPENERS = {"the", "my", "our", "your", "a", "an", "something", "some"}  # where a noun phrase may begin
@@ -383,20 +386,23 @@ def _pronoun(items: list, extra=frozenset()) -> str | None:
                  and (k == 0 or x not in _RELATIVE) and not _determiner(items, k)), None)
 
 
-def _located(items: list) -> bool:
+def _located(items: list, relative: bool = False) -> bool:
     """The object phrase ends by saying where the thing is, so the next place is its source: "the statue that's
-    on the dresser (up on the shelf)", "the cup sitting on the table"."""
-    return any(_starts(items, len(items) - len(s), s) for s in _LOCATIVE if len(items) >= len(s))
+    on the dresser (up on the shelf)", "the cup sitting on the table"; ``relative``: only by a relative clause
+    ("the card that is (in the box)", which never says where a thing should go, while "I'd like the box sitting
+    on the table" can)."""
+    return any(_starts(items, len(items) - len(s), s) for s in _LOCATIVE if len(items) >= len(s)
+               and (not relative or s[0] in ("that", "which")))
 
 
 def _generic_head(items: list) -> bool:
     """A generic noun ("thing", "something") comes before the first named one: "the scrubby thing I wash the pans
     with" is described, and the pans only describe it."""
-    for x in items:
+    for k, x in enumerate(items):
         if isinstance(x, Ent):
             return False
-        if x in _GENERIC:
-            return True
+        if x in _GENERIC or k and x in _SPEAKERS | {"you"} and k + 1 < len(items) and items[k + 1] not in _AUX:
+            return True  # "the little shaker I season my eggs with", not "for my bath I would like the candle"
     return False
 
 
@@ -544,7 +550,7 @@ class RulePlanner:
             # a predicate whose subject came before a comma: "my wristwatch, also on the dresser, can go on the
             # footstool", "the card I shop with, which is in there, should go on the side table"
             c = ["it", *c]
-        stmt = self._statement(c)
+        stmt = self._statement(c, condition)
         if stmt is not None:
             return stmt
         for k in range(len(c) - 1):
@@ -553,7 +559,7 @@ class RulePlanner:
                 if sub:
                     return sub
         if first in _SPEAKERS:  # "(so) I can charge it there": the speaker's remark, not a continuation
-            return self._mention(c)
+            return self._phrase_mention(c[1:]) or self._mention(c)  # "I look at the thing I call people with"
         return self._verbless(c, prev)
 
     def _imperative(self, cls: str, rest: list) -> list[Reading]:
@@ -570,6 +576,9 @@ class RulePlanner:
                     break
         if cls == PICK and rest and rest[0] == "up":
             rest = rest[1:]
+        if cls == PICK and any(g.kind == "target" and g.prep in _TOWARDS and _head(g.items, _holds)
+                               for g in _segments(rest)[1:]):
+            cls = TAKE  # "lift the vase from the dresser up to the shelf" puts it there
         if cls == MENTION:
             if rest and rest[0] in ("to", "for", "at"):  # go to X, look for X, look at X
                 rest = rest[1:]
@@ -596,12 +605,22 @@ class RulePlanner:
             return [self._state_reading("ensure_open", rest)]
         return self._mention(rest)
 
-    def _statement(self, c: list) -> list[Reading] | None:
+    def _statement(self, c: list, condition: bool = False) -> list[Reading] | None:
         for k in range(1, len(c)):
             hit = next((s for s in _PREDICATES if _starts(c, k, s)), None)
-            if hit is None:
+            if hit is None or c[k - 1] in ("that", "which", "who"):  # "the watch that's in the box should go ..."
                 continue
             subject, pred = c[:k], c[k + len(hit):]
+            if hit in (("is",), ("are",)) and not condition:
+                # "my watch is in the box(, leave it on the armchair)": where the thing is now (after "once" it is
+                # the goal: "once the salt is on the table, ...")
+                while pred and isinstance(pred[0], str) and pred[0] in _NOW:
+                    pred = pred[1:]
+                segs = _segments(pred)
+                place = next((h for g in segs[1:] if g.kind == "target" and (h := _head(g.items, _holds))), None)
+                thing = _head(subject, _is_pickupable)
+                if not segs[0].items and place is not None and thing is not None and thing.cat != place.cat:
+                    return [Reading("locate", obj=thing, source=place)]
             if pred and isinstance(pred[0], str) and pred[0] in _STATES:  # "it is shut", "the box should be open"
                 return [self._state_reading(CLOSE if _STATES[pred[0]] == "closed" else "ensure_open", subject)]
             segs = _segments(pred)
@@ -633,7 +652,7 @@ class RulePlanner:
         if len(c) > 2 and c[-2] in _DESCRIBING_VERBS and isinstance(c[-1], str) and c[-1] not in _NOT_STATES:
             return self._mention(c, embed=True)  # "the fork on my plate is dirty" says where the fork is
         towards = any(g.kind == "target" and g.prep in _TOWARDS for g in segs[1:])
-        got = self._roles(PLACE, c, only_if_target=True, embed_object=prev is not None or towards)
+        got = self._roles(PLACE, c, only_if_target=True, embed_object=prev is not None or towards, verbless=True)
         if got:
             return got
         if prev == "pick":
@@ -642,12 +661,16 @@ class RulePlanner:
                 return [Reading("pick", obj=ent)]
         # a description that is no request is still a mention a later "it" refers to: "kids keep stealing the
         # thing I change channels with, so open the box and hide it in there" (from where its phrase begins)
-        c = _cut_subordinate(c)
-        for k in (k for k, x in enumerate(c) if x in _OPENERS or k == 0 and isinstance(x, Ent)):  # leftmost first
+        return self._phrase_mention(_cut_subordinate(c)) or self._mention(c, embed=True)
+
+    def _phrase_mention(self, c: list) -> list[Reading]:
+        """The first noun phrase of ``c`` that resolves (from where a phrase may begin, leftmost first), as a
+        mention."""
+        for k in (k for k, x in enumerate(c) if x in _OPENERS or k == 0 and isinstance(x, Ent)):
             got = self._mention(c[k:], embed=True)
             if got:
                 return got
-        return self._mention(c, embed=True)
+        return []
 
     def _mention(self, items: list, embed: bool = False) -> list[Reading]:
         items = [x for x in items if not (isinstance(x, str) and x in _PUNCT)]
@@ -686,6 +709,8 @@ class RulePlanner:
     def _state_reading(self, act: str, items: list) -> Reading:
         items = [x for x in items if not (isinstance(x, str) and x in _STATES)]
         ent = _head(items, _is_openable)
+        if ent is not None:
+            ent = self._refine_words(ent, items)  # "open the big cold box for food"
         if ent is None:
             segs = _segments(items)
             pron = _pronoun(segs[0].items, _PARTS)
@@ -695,13 +720,14 @@ class RulePlanner:
         return Reading(act, obj=ent)
 
     def _roles(self, cls: str, items: list, *, hold_if_no_target: bool = False, only_if_target: bool = False,
-               embed_object: bool = True, subject_segs: int = 0) -> list[Reading]:
+               embed_object: bool = True, subject_segs: int = 0, verbless: bool = False) -> list[Reading]:
         """Read object / target / source / landmarks from a clause's words (see the module docstring, point 5).
 
         A receptacle or source found only by the embedding must be able to hold the object; when it cannot
         ("the thing I wear on my wrist" -> wrist ~ Mug), that phrase is re-read as part of the object's
         description and the clause is read again. The first ``subject_segs`` segments are a statement's subject:
-        a place named there is a source, not a target.
+        a place named there is a source, not a target. ``verbless``: a clause without a verb, where "the card that
+        is in the box" says only where the card is (with a verb, "leave the mug that's on the desk" puts it there).
         """
         items = list(items)
         hold = False
@@ -716,7 +742,7 @@ class RulePlanner:
         segs = _segments(items)
         describe: set[int] = set()
         while True:
-            r, doubtful = self._read_roles(cls, segs, describe, place_pron, embed_object, subject_segs)
+            r, doubtful = self._read_roles(cls, segs, describe, place_pron, embed_object, subject_segs, verbless)
             if doubtful is None:
                 break
             describe.add(doubtful)
@@ -737,7 +763,8 @@ class RulePlanner:
         return [r]
 
     def _read_roles(self, cls: str, segs: list[_Seg], describe: set[int], place_pron: str | None,
-                    embed_object: bool, subject_segs: int = 0) -> tuple[Reading | None, int | None]:
+                    embed_object: bool, subject_segs: int = 0, verbless: bool = False
+                    ) -> tuple[Reading | None, int | None]:
         """One reading: (Reading, or None without an object; index of a doubtful embedded role, or None)."""
         obj_items = list(segs[0].items)
         target = source = obj_near = target_near = None
@@ -751,6 +778,7 @@ class RulePlanner:
             kind = seg.kind
             if kind == "target" and (cls in _PICKING or (cls == TAKE and seg.prep in (("in",), ("on",), ("at",)))
                                      or k < subject_segs and seg.prep != ("where",)
+                                     or k == 1 and verbless and _located(obj_items, relative=True)
                                      or k == 1 and _located(obj_items) and any(g.kind == "target" for g in segs[2:])):
                 kind = "source"
             if kind == "target" and towards is not None and k < towards and seg.prep in (("on",), ("in",), ("at",)):
@@ -799,7 +827,11 @@ class RulePlanner:
         others = [x for x in obj_items if isinstance(x, Ent) and x is not obj]
         text = _text(obj_items)
         if isinstance(obj, Ent) and embed_object and _generic_head(obj_items):
-            obj = self._embed(text, "object") or obj
+            # what the description names is not what it describes ("the thing I scrub the pans with")
+            named = {x.cat for x in obj_items if isinstance(x, Ent)}
+            obj = self._embed(text, "object", exclude=named) or obj
+        elif isinstance(obj, Ent):
+            obj = self._refine_words(obj, obj_items)  # "my wrist clock", "the box with soft paper for the nose"
         if obj is None:
             obj = _pronoun(obj_items)
         if obj is None and embed_object:
@@ -816,15 +848,19 @@ class RulePlanner:
     def _refine(self, head: Ent, seg: _Seg, after: _Seg | None) -> Ent:
         """A receptacle named by a generic word ("table"), read with its modifiers and a landmark after it ("the
         little table by my bed" -> SideTable; ``lexicon.EmbeddingMatcher.refine``)."""
+        words = [*seg.items, *((*after.prep, *after.items) if after is not None and after.kind == "near" else ())]
+        return self._refine_words(head, words)
+
+    def _refine_words(self, head: Ent, words: list) -> Ent:
+        """``head`` read with the words of its phrase when it is a broad word (``lexicon.BROAD``)."""
         if not self.use_embeddings:
             return head
-        words = [*seg.items, *((*after.prep, *after.items) if after is not None and after.kind == "near" else ())]
         return self.matcher.refine(head, _text(words))
 
-    def _embed(self, text: str, slot: str) -> Ent | None:
+    def _embed(self, text: str, slot: str, exclude=frozenset()) -> Ent | None:
         if not self.use_embeddings or not text.strip():
             return None
-        ent, best, score = self.matcher.best(text, candidates(slot))
+        ent, best, score = self.matcher.best(text, tuple(c for c in candidates(slot) if c not in exclude))
         trace = getattr(self._local, "unresolved", None)
         if ent is None and best is not None and trace is not None:
             trace.append({"phrase": text.strip(), "slot": slot, "best": best, "score": round(score, 3)})
@@ -869,8 +905,8 @@ class RulePlanner:
                 mentions.extend(e.cat for e in f.others)
                 state["topic"] = next((e.cat for e in reversed(f.others) if _is_pickupable(e.cat)), state.get("topic"))
                 continue
-            if f.act == "locate":  # where the last thing is: the source of its Pick
-                obj = last(_is_pickupable)
+            if f.act == "locate":  # where the thing (the last one, for "it") is: the source of its Pick
+                obj = f.obj.cat if isinstance(f.obj, Ent) else last(_is_pickupable)
                 if obj is not None and obj != f.source.cat:
                     sources[obj] = f.source.cat
                     k = next((k for k in range(len(plan) - 1, -1, -1) if plan[k].obj == obj), None)

@@ -189,7 +189,8 @@ def test_a_row_scores_the_plan_it_executed_after_the_checker_repaired_it(smoke, 
         def plan(self, instruction, *, task=None):
             return Plan([SubGoal("Put", "Pot", "Shelf")], planner=self.name)
 
-    info = Controller(kitchen_env, smoke["smoke_kitchen"], HitMem(get_encoder()), Terse()).run().to_json()["method_info"]
+    row = Controller(kitchen_env, smoke["smoke_kitchen"], HitMem(get_encoder()), Terse()).run().to_json()
+    info = row["method_info"]
     assert info["plan"] == ["<Pick, Pot>", "<Put, Pot, Shelf>"] and info["repairs"]
     assert info["plan_exact"] and info["plan_subgoal_acc"] == 1.0
 

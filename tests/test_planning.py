@@ -675,6 +675,34 @@ def test_every_category_a_plan_can_name_says_what_it_is_for():
      [["Pick", "DishSponge"], ["Put", "DishSponge", "CounterTop"]]),
     ("Put the little ornament on the shelf.", [["Pick", "Statue"], ["Put", "Statue", "Shelf"]]),
     ("Take the thing I browse the web on to the desk.", [["Pick", "Laptop"], ["Put", "Laptop", "Desk"]]),
+    # round 2 (the dev half of authors c, d, e): a dash is a colon, and the place may come first; a bare place
+    # after something was said is where it goes; "it's in the drawer" and "X is in R" say where a thing is;
+    # "find me X"; past participles and a verb without its object; a plain place before a direction is a
+    # source; broad words read with their phrase; a description's own nouns are not what it names
+    ("desk - the pen from the shelf", [["Pick", "Pen"], ["Put", "Pen", "Desk"]]),
+    ("sofa: the pillow from the armchair", [["Pick", "Pillow"], ["Put", "Pillow", "Sofa"]]),
+    ("dresser for my watch, it's on the desk", [["Pick", "Watch"], ["Put", "Watch", "Dresser"]]),
+    ("the mug on the counter, sink pls", [["Pick", "Mug"], ["Put", "Mug", "Sink"]]),
+    ("my keys are on the sofa, desk please", [["Pick", "KeyChain"], ["Put", "KeyChain", "Desk"]]),
+    ("Bring me the pen, it's in the drawer.", [["Pick", "Pen"]]),
+    ("Grab the apple, open the fridge and put it inside.",
+     [["Open", "Fridge"], ["Pick", "Apple"], ["Put", "Apple", "Fridge"]]),
+    ("Find me the keys.", [["Pick", "KeyChain"]]),
+    ("I'd like the book taken off the desk and left on the shelf.", [["Pick", "Book"], ["Put", "Book", "Shelf"]]),
+    ("Put the apple in the bowl, and that bowl then put on the counter.",
+     [["Pick", "Apple"], ["Put", "Apple", "Bowl"], ["Pick", "Bowl"], ["Put", "Bowl", "CounterTop"]]),
+    ("I'd like the towel on the bathtub moved over onto the towel rail.",
+     [["Pick", "Towel"], ["Put", "Towel", "TowelHolder"]]),
+    ("Put the box with tissues for my nose on the desk.", [["Pick", "TissueBox"], ["Put", "TissueBox", "Desk"]]),
+    ("Put my wrist clock on the dresser.", [["Pick", "Watch"], ["Put", "Watch", "Dresser"]]),
+    ("The card is in the box; leave it on the desk.", [["Pick", "CreditCard"], ["Put", "CreditCard", "Desk"]]),
+    ("Put the pen in the cup, and the card that is in the box, leave it on the desk.",
+     [["Pick", "Pen"], ["Put", "Pen", "Cup"], ["Pick", "CreditCard"], ["Put", "CreditCard", "Desk"]]),
+    ("Lift the kettle from the stove up onto the shelf.", [["Pick", "Kettle"], ["Put", "Kettle", "Shelf"]]),
+    ("Put the thing I scrub the pots with on the shelf.", [["Pick", "DishSponge"], ["Put", "DishSponge", "Shelf"]]),
+    ("I keep losing the thing I unlock the door with, so put it in the box.",
+     [["Pick", "KeyChain"], ["Put", "KeyChain", "Box"]]),
+    ("the cushion from the armchair, up on the sofa.", [["Pick", "Pillow"], ["Put", "Pillow", "Sofa"]]),
 ])
 def test_rule_planner_reads_what_users_say(rule, text, gold):
     assert plan_instruction(rule, text).gold() == gold

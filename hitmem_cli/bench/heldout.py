@@ -96,8 +96,8 @@ def with_wordings(tasks, author: str, level: str, folder: Path = WORDINGS_DIR) -
 def heldout_accuracy(planner, tasks, wordings: list[Wording], half: str, levels=LEVELS) -> dict:
     """Exact-plan and sub-goal accuracy of ``planner`` on the wordings of one half whose task is in ``tasks``, per
     level: ``{level: {"exact", "subgoal_acc", "n", "tasks", "by_author": {author: exact}, "misses": [(task, author,
-    text, predicted, gold)]}}``; a planner error is an empty plan. The halves are those of every task in ``wordings``, whatever ``tasks``
-    selects."""
+    text, predicted, gold)]}}``; a planner error is an empty plan. The halves are those of every task in
+    ``wordings``, whatever ``tasks`` selects."""
     if half not in HALVES:
         raise PlannerError(f"held-out half '{half}' is not one of {', '.join(HALVES)}")
     by_id = {t.id: t for t in tasks}

@@ -28,12 +28,12 @@ Repairs (each one appended to ``repairs`` as a line of text):
     the fridge; you'll have to open it first", "put the key chain in the box and leave the box open");
   * otherwise, a ``Close C`` later in the plan means the plan takes charge of C: ``Open C`` is inserted in front
     of the use ("put the kettle away in the cabinet and close it afterwards");
-  * otherwise the use is left as it is (implicit open).
-
-  An ``Open C`` right after a ``Pick`` ("take the soap, open the drawer and put it in") moves in front of that
-  ``Pick``: the object goes into C or came out of it, and the convention opens C first. ``implicit_open=False`` turns that convention off and
+  * otherwise the use is left as it is (implicit open). ``implicit_open=False`` turns that convention off and
     inserts ``Open C`` before every such use of an openable *carrier* (furniture such as Fridge, Cabinet, Drawer;
     an openable carried container such as Box is often open-topped, so it is never forced open).
+
+  An ``Open C`` right after a ``Pick`` ("take the soap, open the drawer and put it in") moves in front of that
+  ``Pick``: the object goes into C or came out of it, and the convention opens C first.
 
 A plan that already satisfies all of this (every gold plan of the task files) comes out unchanged.
 """

@@ -81,6 +81,19 @@ What the grammar covers
    "across from" are landmarks; the relative "that" after a place is no pronoun ("on my wrist that tells me
    ..."); a one-word description names something just mentioned when that is one of its words ("the pump soap
    ...; set the bottle on the toilet" is the soap bottle).
+10. From the second round of held-out authors (c, d, e; their dev half only): a dash between words is a colon,
+   and a place may come first ("toilet: the squirty cleaner from the bath", "couch for my laptop"); a bare place
+   after something was said is where the thing of the clause before goes ("the cloth in the hamper, shelf pls":
+   the place said before is where it was), unless the next clause begins with that thing's predicate; "it's in
+   the box" after a request, and "X is (lying) in R" without a modal and not after once / when, say where the
+   thing is (the Pick's source); "it's all sticky" asks nothing; "find me X" hands X over; past participles
+   read as their verbs ("the novel ... left on the stand"), and a verb without its object acts on the thing just
+   named ("that plate then put on the dresser"); a plain "on / in" place before a direction is where the thing
+   is ("the candle on the toilet moved over into the tub"); "lift X up to R" puts it; in a clause without a
+   verb, "the card that is in the box" says where the card is; the broad words box / clock / chair are read
+   with their phrase ("my wrist clock" -> Watch); the nouns inside a description are not candidates for what
+   it describes ("the thing I scrub the pans with" is no pan); a speaker's remark mentions the phrase it
+   describes ("I look too much at the thing I call people with, so ... hide it").
    ``RulePlanner.explain`` shows each clause's reading and each phrase's resolution; a plan with no sub-goal
    carries why (``unresolved_reason``).
 
@@ -198,8 +211,7 @@ _PREPS: list[tuple[tuple[str, ...], str]] = sorted(
         ("target", "on top of|over to|onto|into|inside of|inside|in|on|to|at|upon|within|where|along"),
         ("source", "out of|off of|from|off"),
         ("near", "next to|close to|in front of|beside|besides|near|nearby|by|alongside|behind|at the end of|"
-                 "at the foot of|at the side of|to the left of|to the right of|across from|opposite|under|"
-                 "underneath|below|beneath"),
+                 "at the foot of|at the side of|to the left of|to the right of|across from|opposite"),
     ) for p in ps.split("|")], key=lambda x: len(x[0]), reverse=True)
 _IN_HAND = _seqs("in hand|in your hand|in your hands|in hands|in my hand|in the hand|on hand")
 _STATES = {"open": "open", "opened": "open", "closed": "closed", "shut": "closed"}
@@ -234,7 +246,7 @@ def normalize(text: str) -> list[str]:
     """Lower-case words and punctuation marks, contractions expanded."""
     t = text.lower().replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
     t = re.sub(r"(\w)-(\w)", r"\1 \2", t)
-    t = re.sub(r"\s[-\u2013\u2014]+\s", " : ", t)  # "shelf - the cloth from the sink": a dash between words is a colon
+    t = re.sub(r"\s[-\u2013\u2014]+\s", " : ", t)  # a dash between words is a colon: "shelf - the cloth"
     for pat, rep in _CONTRACTIONS:
         t = re.sub(pat, rep, t)
     return _TOKEN.findall(t.replace("'", " "))
@@ -490,9 +502,13 @@ class RulePlanner:
         items = _remove(items, _FILLERS)
         out: list[Reading] = []
         prev: str | None = None
-        for clause in split_clauses(_place_first(items)):
+        pieces = split_clauses(_place_first(items))
+        for n, clause in enumerate(pieces):
             condition = bool(clause) and clause[0] in _CONDITIONS
             clause = _strip_prefixes(clause)
+            after = _strip_prefixes(pieces[n + 1]) if n + 1 < len(pieces) else []
+            # the next clause gives the thing a place of its own: "my watch, also on the dresser, can go on ..."
+            self._local.placed_next = any(_starts(after, 0, p) for p in _LEADING_PREDICATES)
             clause = [x for k, x in enumerate(clause)  # "the box itself": emphasis
                       if not (x == "itself" and k and isinstance(clause[k - 1], Ent))]
             self._local.said = bool(out)  # something was read before this clause
@@ -641,7 +657,9 @@ class RulePlanner:
             return [Reading("put", obj=_PREV, target=words[0])]
         segs = _segments(c)
         if not segs[0].items and len(segs) > 1 and segs[1].kind == "target" \
-                and (segs[1].prep in _TOWARDS or prev is not None and segs[1].prep != ("where",)):
+                and (segs[1].prep in _TOWARDS or segs[1].prep != ("where",) and (
+                    prev is not None or getattr(self._local, "said", False)
+                    and not getattr(self._local, "placed_next", False))):
             # only a place to go, after a request or said with a direction: "I need the knife out of the drawer and
             # in the cup", "the salad head from the fridge, into the pot" put that thing there; after a mention,
             # "my wristwatch, also on the dresser, ..." says where it is
@@ -913,6 +931,7 @@ class RulePlanner:
                     if k is not None and plan[k].verb == "Pick" and plan[k].source is None:
                         plan[k] = replace(plan[k], source=f.source.cat)
                     mentions.extend([f.source.cat, obj])
+                    state["topic"] = obj
                 continue
             if f.act in ("open", "close", "ensure_open"):
                 cat = f.obj.cat if isinstance(f.obj, Ent) else last(_is_openable) if f.obj else None

@@ -582,7 +582,7 @@ def test_llm_cache_option_on_the_cli(fake_llm, tmp_path, no_llm_env, monkeypatch
 
 # The rule planner on the held-out wordings (wordings/heldout/, written without the planner in view; README,
 # "Planning"): exact plans on the test half. A change of the planner that moves them updates README's figures too.
-HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.917, "vague": 0.511}
+HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.972, "vague": 0.644}
 AUTHORS = ("author_a", "author_b", "author_c", "author_d", "author_e")
 
 

@@ -110,7 +110,7 @@ def _dot3(X: np.ndarray, m: np.ndarray) -> np.ndarray:
     """X @ m for (N, 3) rows and a 3-vector, as elementwise products and sums: the same bits on every CPU.
     BLAS's product is not (its kernels differ by CPU in their order and fused multiply-adds: with OpenBLAS's
     Sandybridge kernel forced, DynaMem's voxel map came out different from the one with the Haswell kernel it
-    picks on an AMD EPYC, and both from the Intel Xeon's that made results/reference before this change)."""
+    picks on an AMD EPYC, and both from the Intel Xeon's that made results/v1 before this change)."""
     return (X[:, 0] * m[0] + X[:, 1] * m[1]) + X[:, 2] * m[2]
 
 

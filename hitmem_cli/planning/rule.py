@@ -604,11 +604,15 @@ class RulePlanner:
         segs = _segments(rest)
         if cls in (PLACE, LEAVE, KEEP) and not segs[0].items and any(g.kind == "target" for g in segs[1:]):
             # "(that plate then) put on the dresser", "(the novel ...) left on the stand": the thing just named
-            got = self._roles(cls, ["it", *rest], only_if_target=True)
-            for r in got:
-                r.obj = _PREV if r.obj == "it" else r.obj
-            return got
+            return self._on_topic(cls, rest)
         return self._roles(cls, rest)
+
+    def _on_topic(self, cls: str, items: list) -> list[Reading]:
+        """``items`` (only a verb's places) acting on the thing of the clause before (``_PREV``)."""
+        got = self._roles(cls, ["it", *items], only_if_target=True)
+        for r in got:
+            r.obj = _PREV if r.obj == "it" else r.obj
+        return got
 
     def _negated(self, cls: str, rest: list) -> list[Reading]:
         if cls in (LEAVE, KEEP):
@@ -663,10 +667,7 @@ class RulePlanner:
             # only a place to go, after a request or said with a direction: "I need the knife out of the drawer and
             # in the cup", "the salad head from the fridge, into the pot" put that thing there; after a mention,
             # "my wristwatch, also on the dresser, ..." says where it is
-            got = self._roles(PLACE, ["it", *c], only_if_target=True)
-            for r in got:
-                r.obj = _PREV if r.obj == "it" else r.obj
-            return got
+            return self._on_topic(PLACE, c)
         if len(c) > 2 and c[-2] in _DESCRIBING_VERBS and isinstance(c[-1], str) and c[-1] not in _NOT_STATES:
             return self._mention(c, embed=True)  # "the fork on my plate is dirty" says where the fork is
         towards = any(g.kind == "target" and g.prep in _TOWARDS for g in segs[1:])
@@ -845,8 +846,10 @@ class RulePlanner:
         others = [x for x in obj_items if isinstance(x, Ent) and x is not obj]
         text = _text(obj_items)
         if isinstance(obj, Ent) and embed_object and _generic_head(obj_items):
-            # what the description names is not what it describes ("the thing I scrub the pans with")
-            named = {x.cat for x in obj_items if isinstance(x, Ent)}
+            # what the speaker's clause in a description names is not what it describes ("the thing I scrub the
+            # pans with"; "something to keep my keys together" is the key chain)
+            speaker = next((k for k, x in enumerate(obj_items) if x in _SPEAKERS | {"you"}), None)
+            named = {x.cat for x in obj_items[speaker:] if isinstance(x, Ent)} if speaker is not None else set()
             obj = self._embed(text, "object", exclude=named) or obj
         elif isinstance(obj, Ent):
             obj = self._refine_words(obj, obj_items)  # "my wrist clock", "the box with soft paper for the nose"

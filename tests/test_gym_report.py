@@ -100,7 +100,9 @@ def test_a_variant_is_paired_with_its_own_reference():
 
     got = suite_pairs(suite, {"clear": rows("clear", [1, 1, 1, 0]), "vague": rows("vague", [1, 1, 0, 0]),
                               "vague b": rows("vague", [0, 0, 0, 0]), "oracle": rows("clear", [1, 1, 1, 1])})
-    assert [(p.a, p.b, p.keys, p.b_only) for p in got] == [("vague b", "vague", 4, 2), ("oracle", "clear", 4, 0)]
+    # the vague wording against the clear one: paired by task and seed (Table 6)
+    assert [(p.a, p.b, p.keys, p.b_only) for p in got] == [("vague", "clear", 4, 1), ("vague b", "vague", 4, 2),
+                                                         ("oracle", "clear", 4, 0)]
     with pytest.raises(ValueError, match=r"variants\[1\].compare_to: 'nope' is not a variant"):
         Suite.model_validate({"name": "s", "variants": [{"name": "a"}, {"name": "b", "compare_to": "nope"}]})
 
@@ -167,6 +169,11 @@ def test_paired_statistics_separate_a_clear_difference_and_not_noise():
     f = paired("A", strong, "F", noisy)
     assert f.a_flips == (0, 40) and f.b_flips == (1, 40)
     assert paired("A", strong, "D", strong[:3]).a_flips == (0, 1)  # one task, its three seeds
+    # one wording against another (Table 6): the same task and seed at different levels
+    vague = [dict(r, instruction_level="vague") for r in weak]
+    v = paired("clear", strong, "vague", vague)
+    assert v is not None and v.keys == 120 and v.diffs["SR"].value == 50.0 and verdict(v) == "clear > vague"
+    assert paired("A", strong + vague, "B", [dict(r, instruction_level="medium") for r in weak]) is None
 
 
 def test_report_writes_paired_tables_for_methods_and_suites(tmp_path):

@@ -81,10 +81,14 @@ def _figures(ok: np.ndarray, spl: np.ndarray, met: np.ndarray, total: np.ndarray
 
 
 def paired(a_name: str, a_rows: list[dict], b_name: str, b_rows: list[dict], n_boot: int = 2000) -> Paired | None:
-    """A vs B over their shared keys; None when they share none."""
+    """A vs B over their shared keys; None when they share none. Two runs of one instruction level each, and not
+    the same one (Table 6: clear wording against vague), are paired by task and seed."""
     a = {_key(r): r for r in a_rows}
     b = {_key(r): r for r in b_rows}
     keys = sorted(a.keys() & b.keys())
+    if not keys and len({k[2] for k in a}) == 1 and len({k[2] for k in b}) == 1:
+        a, b = ({(k[0], k[1], "any level"): r for k, r in x.items()} for x in (a, b))
+        keys = sorted(a.keys() & b.keys())
     if not keys:
         return None
 
@@ -139,7 +143,8 @@ def paired_table(title: str, pairs: list[Paired]) -> Table:
 
     rows = [[f"{p.a} vs {p.b}", str(p.keys), *(p.diffs[m].text() for m in METRICS), f"{p.a_only} / {p.b_only}",
              f"{p.p_mcnemar:.3g}", verdict(p), f"{flip_text(p.a_flips)} / {flip_text(p.b_flips)}"] for p in pairs]
-    notes = ("Δ: A - B in percentage points over the episodes (task, seed, level) both runs have; [low, high]: 95% "
+    notes = ("Δ: A - B in percentage points over the episodes (task, seed, level) both runs have (two runs of "
+             "different levels: task and seed); [low, high]: 95% "
              "paired bootstrap over tasks (a task's seeds and levels drawn together), 2000 draws.",
              "McNemar: exact two-sided test on the episodes only A (or only B) solved. SR verdict: separable when "
              "the interval excludes 0 and p < 0.05; otherwise not separable at this n.",

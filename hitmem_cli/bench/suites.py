@@ -53,7 +53,8 @@ class Variant(_Strict):
     wordings: str | None = Field(None, description="an author of wordings/heldout/ (author_a): each task's "
                                                    "instruction at this level is that author's held-out wording")
     compare_to: str | None = Field(None, description="the variant this one is paired with, when not the suite's "
-                                                     "(paired episodes share task, seed and level)")
+                                                     "(paired episodes share task, seed and level, or task and seed "
+                                                     "when the two run different levels)")
 
     @property
     def slug(self) -> str:

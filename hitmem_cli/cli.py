@@ -394,18 +394,30 @@ def reproduce_cmd(out: Annotated[Path, typer.Option(help="the reproduction: a fo
                   dry_run: Annotated[bool, typer.Option(help="print the configurations, the runs each feeds and "
                                                              "their episodes (done / to run); run nothing")]
                   = False,
+                  report_only: Annotated[bool, typer.Option(help="write the report and claims.md of the runs "
+                                                                 "done so far (a reproduction still running, or "
+                                                                 "killed); run nothing")] = False,
                   cache_dir: CacheDir = None, no_cache: NoCache = False, llm_cache: LLMCache = None):
     """The paper's suites in one command (Table 2, Tables 3-6, Fig. 5, the probes), each episode run once and
     shared by every table it belongs to; resumable; ends with the report and claims.md."""
     from .agent.cache import set_cache_dir
     from .bench.progress import RunDisplay
-    from .bench.reproduce import parse_only, plan, plan_lines, reproduce
+    from .bench.reproduce import parse_only, plan, plan_lines, report_so_far, reproduce
     from .outputs import check_out_dir
 
     parts = parse_only(only)
     if dry_run:
         for line in plan_lines(out, plan(parts, tasks, typer.echo)[0], seeds):
             typer.echo(line)
+        return
+    if report_only:
+        if not out.is_dir():
+            from .errors import HitmemError
+
+            raise HitmemError(f"{out}: no such folder (--report-only reads a reproduction)")
+        files = report_so_far(out, parts, tasks, seeds, typer.echo)
+        typer.echo(files[0].read_text(), nl=False)
+        typer.echo(f"{len(files)} files -> {out / 'report'}")
         return
     with RunDisplay(typer.echo) as display:
         display.phase("checking the parts, options and tasks")

@@ -130,6 +130,35 @@ def test_the_part_folders_read_as_hitmem_ablate_and_run_wrote_them(killed_and_cl
         in claims
 
 
+def test_the_report_so_far_leaves_out_the_runs_not_done(killed_and_clean, tmp_path):
+    """``--report-only`` on a reproduction with a run unfinished: its claims say "not run", the others are judged,
+    and nothing runs."""
+    import shutil
+
+    from hitmem_cli.bench.reproduce import report_so_far
+
+    killed, _, _ = killed_and_clean
+    part = tmp_path / "part"
+    shutil.copytree(killed, part)
+    shutil.rmtree(part / "report")
+    rows = (part / "components" / "w_o_decay" / "episodes.jsonl").read_text().splitlines(keepends=True)
+    (part / "components" / "w_o_decay" / "episodes.jsonl").write_text("".join(rows[:2]))  # 2 of its 4 episodes
+    said: list[str] = []
+    files = report_so_far(part, ("table2", "components"), tasks="smoke", seeds=1, progress=said.append)
+    assert files[0].name == "claims.md"
+    assert "components: 3 of 4 runs done" in said and "table2: 5 of 5 runs done" in said
+    claims = files[0].read_text()
+    assert "| decay helps (Table 3) | full vs w/o decay | 51.67 vs 43.33 | not run | **not run** |" in claims
+    assert "| the hierarchy helps (Table 3) | full vs w/o hierarchical structure | 51.67 vs 46.67 | not run" \
+        not in claims
+    suite = json.loads((part / "components" / "suite.json").read_text())
+    assert [v["folder"] for v in suite["variants"]] == ["full", "w_o_hierarchical_structure",
+                                                        "w_o_retrieval_strategy_and_decay"]
+    names = sorted(p.name for p in (part / ".episodes").iterdir())
+    assert names == sorted(p.name for p in (killed / ".episodes").iterdir())  # nothing ran
+    assert len((part / "components" / "w_o_decay" / "episodes.jsonl").read_text().splitlines()) == 2
+
+
 def test_a_dry_run_counts_what_is_done_and_what_is_left(killed_and_clean):
     killed, _, _ = killed_and_clean
     jobs, _ = plan(("table2", "components"), tasks="smoke", progress=lambda s: None)

@@ -36,6 +36,8 @@ did, under the default 4 GB). Unless ``HITMEM_CACHE_MAX_GB`` is set, the cap is 
 
 At the end: ``DIR/report/`` (``hitmem report`` over the part folders) and ``DIR/report/claims.md``
 (``bench.claims``): a line per claim of the paper with its numbers, ours with intervals, and a verdict.
+``report_so_far`` writes the same from the runs that are done, for a reproduction still running or killed
+(``--report-only``): a claim whose runs are not all there says "not run".
 """
 
 from __future__ import annotations
@@ -323,6 +325,31 @@ def _write_probes(root: Path, jobs: list[Job], rows: dict[str, list[dict]], seed
                                             progress=progress))
 
 
+def report_so_far(out: Path, parts: tuple[str, ...] = PARTS, tasks: str | None = None, seeds: int = 3,
+                  progress=print) -> list[Path]:
+    """The report of the runs of ``parts`` whose episodes are all in ``out`` (a suite's record names only those);
+    runs nothing. Returns the report's files, claims.md first."""
+    from .runner import read_rows
+
+    out = Path(out)
+    jobs, suites = plan(parts, tasks, progress)
+    done_parts = []
+    for part in parts:
+        mine = [j for j in jobs if j.part == part]
+        rows = {j.name: read_rows(out / j.folder / "episodes.jsonl") if (out / j.folder / "episodes.jsonl").exists()
+                else [] for j in mine}
+        done = [j for j in mine if len({(r["task"], r["seed"]) for r in rows[j.name]}) >= len(j.tasks) * seeds]
+        progress(f"{part}: {len(done)} of {len(mine)} runs done")
+        if not done:
+            continue
+        if part in suites:
+            _write_suite(out, part, suites[part], done, tasks, seeds)
+        elif part == "probes" and len(done) == len(mine):
+            _write_probes(out / "probes", done, rows, seeds, progress)
+        done_parts.append(part)
+    return write_report(out, tuple(done_parts))
+
+
 def write_report(out: Path, parts: tuple[str, ...]) -> list[Path]:
     """``hitmem report`` over the part folders into ``out/report``, and ``claims.md`` there; claims.md first."""
     from ..report import report
@@ -335,4 +362,5 @@ def write_report(out: Path, parts: tuple[str, ...]) -> list[Path]:
     return [claims, *files]
 
 
-__all__ = ["PARTS", "Job", "parse_only", "plan", "plan_lines", "reproduce", "shared_runs", "write_report"]
+__all__ = ["PARTS", "Job", "parse_only", "plan", "plan_lines", "report_so_far", "reproduce", "shared_runs",
+           "write_report"]

@@ -281,6 +281,13 @@ def test_checker_open_state_rules():
     assert check_plan(plan)[1] == []
     out, repairs = check_plan(plan, implicit_open=False)
     assert [s.gold() for s in out] == [["Open", "Cabinet"], *plan]  # Box, a carried container, is not forced open
+    # an Open right after a Pick goes in front of it (what is picked goes in, or came out)
+    out, repairs = check_plan([["Pick", "SoapBottle"], ["Open", "Drawer"], ["Put", "SoapBottle", "Toilet"],
+                               ["Close", "Drawer"]])
+    assert [s.gold() for s in out] == [["Open", "Drawer"], ["Pick", "SoapBottle"], ["Put", "SoapBottle", "Toilet"],
+                                       ["Close", "Drawer"]]
+    assert repairs == ["moved <Open, Drawer> before <Pick, SoapBottle>: a plan opens a container before it picks "
+                       "what goes in or comes out"]
     # duplicates are dropped
     out, repairs = check_plan([["Open", "Drawer"], ["Open", "Drawer"], ["Pick", "Pen"], ["Pick", "Pen"]])
     assert [s.gold() for s in out] == [["Open", "Drawer"], ["Pick", "Pen"]] and len(repairs) == 2

@@ -222,6 +222,8 @@ _GENERIC = {"thing", "things", "something", "stuff", "anything"}
 _LOCATIVE = _seqs("that is|which is|that are|which are|that is sitting|that is lying|sitting|lying|that sits|"
                   "that lies|that was|which was")
 _NUDGES = {"pull", "pulls", "push", "pushes"}
+_SUBJECTS = _SPEAKERS | {"you"}  # the subject of a description's own clause: "the thing I scrub the pans with"
+_PLAIN_PLACES = (("in",), ("on",), ("at",))  # where a thing is, not where it goes ("into", "onto", "to")
 _AUX = {"would", "will", "want", "need", "like", "am", "are", "have", "do", "can", "could", "should", "must"}
 _NOW = {"lying", "sitting", "still", "now", "currently", "already", "standing"}  # "is (still) lying on ..."
 _PREV = "<prev>"  # the object of the clause before: "the CD in the box, (up) on the shelf" moves the CD
@@ -413,7 +415,7 @@ def _generic_head(items: list) -> bool:
     for k, x in enumerate(items):
         if isinstance(x, Ent):
             return False
-        if x in _GENERIC or k and x in _SPEAKERS | {"you"} and k + 1 < len(items) and items[k + 1] not in _AUX:
+        if x in _GENERIC or k and x in _SUBJECTS and k + 1 < len(items) and items[k + 1] not in _AUX:
             return True  # "the little shaker I season my eggs with", not "for my bath I would like the candle"
     return False
 
@@ -503,16 +505,16 @@ class RulePlanner:
         out: list[Reading] = []
         prev: str | None = None
         pieces = split_clauses(_place_first(items))
-        for n, clause in enumerate(pieces):
-            condition = bool(clause) and clause[0] in _CONDITIONS
-            clause = _strip_prefixes(clause)
-            after = _strip_prefixes(pieces[n + 1]) if n + 1 < len(pieces) else []
-            # the next clause gives the thing a place of its own: "my watch, also on the dresser, can go on ..."
-            self._local.placed_next = any(_starts(after, 0, p) for p in _LEADING_PREDICATES)
+        stripped = [_strip_prefixes(c) for c in pieces]
+        for n, clause in enumerate(stripped):
+            after = stripped[n + 1] if n + 1 < len(stripped) else []
             clause = [x for k, x in enumerate(clause)  # "the box itself": emphasis
                       if not (x == "itself" and k and isinstance(clause[k - 1], Ent))]
-            self._local.said = bool(out)  # something was read before this clause
-            got = self._clause(clause, prev, condition)
+            got = self._clause(clause, prev, condition=bool(pieces[n]) and pieces[n][0] in _CONDITIONS,
+                               said=bool(out),
+                               # the next clause gives the thing a place of its own: "my watch, also on the
+                               # dresser, can go on ..."
+                               placed_next=any(_starts(after, 0, p) for p in _LEADING_PREDICATES))
             if clauses is not None and clause:
                 clauses.append({"text": _text(clause), "read": " ; ".join(self._describe(r) for r in got)})
             for r in got:
@@ -523,7 +525,11 @@ class RulePlanner:
 
     # -- clause forms ------------------------------------------------------------------------------------------
 
-    def _clause(self, c: list, prev: str | None, condition: bool = False) -> list[Reading]:
+    def _clause(self, c: list, prev: str | None, *, condition: bool = False, said: bool = False,
+                placed_next: bool = False) -> list[Reading]:
+        """One clause's reading. ``prev``: the last act read before it; ``condition``: it began with "once" /
+        "when" ...; ``said``: something was read before it; ``placed_next``: the next clause begins with a
+        predicate (``_verbless``)."""
         if not c:
             return []
         first = c[0] if isinstance(c[0], str) else None
@@ -576,7 +582,7 @@ class RulePlanner:
                     return sub
         if first in _SPEAKERS:  # "(so) I can charge it there": the speaker's remark, not a continuation
             return self._phrase_mention(c[1:]) or self._mention(c)  # "I look at the thing I call people with"
-        return self._verbless(c, prev)
+        return self._verbless(c, prev, said, placed_next)
 
     def _imperative(self, cls: str, rest: list) -> list[Reading]:
         if rest and rest[0] in ("me", "us") and len(rest) > 1:  # "find me the block", "bring us the cups"
@@ -592,8 +598,8 @@ class RulePlanner:
                     break
         if cls == PICK and rest and rest[0] == "up":
             rest = rest[1:]
-        if cls == PICK and any(g.kind == "target" and g.prep in _TOWARDS and _head(g.items, _holds)
-                               for g in _segments(rest)[1:]):
+        segs = _segments(rest)
+        if cls == PICK and any(g.kind == "target" and g.prep in _TOWARDS and _head(g.items, _holds) for g in segs[1:]):
             cls = TAKE  # "lift the vase from the dresser up to the shelf" puts it there
         if cls == MENTION:
             if rest and rest[0] in ("to", "for", "at"):  # go to X, look for X, look at X
@@ -601,7 +607,6 @@ class RulePlanner:
             return self._mention(_cut_subordinate(rest), embed=True)
         if cls in (OPEN, CLOSE):
             return [self._state_reading(cls, rest)]
-        segs = _segments(rest)
         if cls in (PLACE, LEAVE, KEEP) and not segs[0].items and any(g.kind == "target" for g in segs[1:]):
             # "(that plate then) put on the dresser", "(the novel ...) left on the stand": the thing just named
             return self._on_topic(cls, rest)
@@ -650,20 +655,19 @@ class RulePlanner:
                 return self._roles(PLACE, subject + pred, subject_segs=len(_segments(subject)))
         return None
 
-    def _verbless(self, c: list, prev: str | None) -> list[Reading]:
+    def _verbless(self, c: list, prev: str | None, said: bool = False, placed_next: bool = False) -> list[Reading]:
         """A clause without a verb. A continuation ("and the spray bottle on the counter") borrows the previous
         clause's verb; without one, only lexicon nouns count ("make a few calls on the bed" is not a placement)."""
         words = [x for x in c if not (isinstance(x, str) and x in _OPENERS)]
         if len(words) == 1 and isinstance(words[0], Ent) and _holds(words[0].cat) and not _is_pickupable(words[0].cat) \
-                and getattr(self._local, "said", False):
+                and said:
             # a bare place after something was said: "the cloth in the hamper, shelf please"; "my phone's on the
             # footstool, dresser" (the place said before is where it was: the emitter takes that placement back)
             return [Reading("put", obj=_PREV, target=words[0])]
         segs = _segments(c)
         if not segs[0].items and len(segs) > 1 and segs[1].kind == "target" \
                 and (segs[1].prep in _TOWARDS or segs[1].prep != ("where",) and (
-                    prev is not None or getattr(self._local, "said", False)
-                    and not getattr(self._local, "placed_next", False))):
+                    prev is not None or said and not placed_next)):
             # only a place to go, after a request or said with a direction: "I need the knife out of the drawer and
             # in the cup", "the salad head from the fridge, into the pot" put that thing there; after a mention,
             # "my wristwatch, also on the dresser, ..." says where it is
@@ -795,12 +799,12 @@ class RulePlanner:
         last_role = "object"
         for k, seg in enumerate(segs[1:], start=1):
             kind = seg.kind
-            if kind == "target" and (cls in _PICKING or (cls == TAKE and seg.prep in (("in",), ("on",), ("at",)))
+            if kind == "target" and (cls in _PICKING or (cls == TAKE and seg.prep in _PLAIN_PLACES)
                                      or k < subject_segs and seg.prep != ("where",)
                                      or k == 1 and verbless and _located(obj_items, relative=True)
                                      or k == 1 and _located(obj_items) and any(g.kind == "target" for g in segs[2:])):
                 kind = "source"
-            if kind == "target" and towards is not None and k < towards and seg.prep in (("on",), ("in",), ("at",)):
+            if kind == "target" and towards is not None and k < towards and seg.prep in _PLAIN_PLACES:
                 kind = "source"
             if k in describe:
                 kind = "describe"
@@ -848,7 +852,7 @@ class RulePlanner:
         if isinstance(obj, Ent) and embed_object and _generic_head(obj_items):
             # what the speaker's clause in a description names is not what it describes ("the thing I scrub the
             # pans with"; "something to keep my keys together" is the key chain)
-            speaker = next((k for k, x in enumerate(obj_items) if x in _SPEAKERS | {"you"}), None)
+            speaker = next((k for k, x in enumerate(obj_items) if x in _SUBJECTS), None)
             named = {x.cat for x in obj_items[speaker:] if isinstance(x, Ent)} if speaker is not None else set()
             obj = self._embed(text, "object", exclude=named) or obj
         elif isinstance(obj, Ent):

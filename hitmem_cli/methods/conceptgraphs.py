@@ -100,7 +100,7 @@ from typing import Any
 import numpy as np
 
 from hitmem_cli.memory.dbscan import dbscan_labels
-from hitmem_cli.memory.fusion import NearTree, voxel_downsample
+from hitmem_cli.memory.fusion import NearTree, bounds, voxel_downsample
 from hitmem_cli.methods.base import MemoryMethod, Search, config_from_params
 from hitmem_cli.methods.retrieval import Candidate
 from hitmem_cli.perception.embeddings import label_text
@@ -194,8 +194,7 @@ class MapObject:
 
     def set_points(self, points: np.ndarray, *, denoised: bool = False) -> None:
         self.points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
-        self.bbox_min = self.points.min(axis=0)
-        self.bbox_max = self.points.max(axis=0)
+        self.bbox_min, self.bbox_max = bounds(self.points)  # min / max(axis=0), the same values, faster
         self._tree = None
         self.denoised = denoised
 
@@ -257,7 +256,8 @@ class ConceptGraphs(MemoryMethod):
         if det.raw_count < max(cfg.min_points_threshold, 5):
             self.counts["dropped_points"] += 1
             return None
-        if float(np.prod(pts.max(axis=0) - pts.min(axis=0))) < cfg.min_bbox_volume:
+        lo, hi = bounds(pts)
+        if float(np.prod(hi - lo)) < cfg.min_bbox_volume:
             self.counts["dropped_volume"] += 1
             return None
         return MapObject(id=-1, points=self._denoise(pts), feature=_unit(det.embedding),

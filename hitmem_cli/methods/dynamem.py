@@ -479,7 +479,7 @@ class DynaMem(MemoryMethod):
         self.cam_xy = cam[:2].copy()
         r = cfg.visited_radius_m
         disc = np.array([(dx, dy) for dx in (-r, 0.0, r) for dy in (-r, 0.0, r) if math.hypot(dx, dy) <= r + 1e-9])
-        cells = np.unique(self.grid.cells(cam[:2] + disc), axis=0)
+        cells = self.grid.cells(cam[:2] + disc)  # mark sets cells True: repeats need no np.unique
         self.grid.mark("visited", cells)
         self.grid.mark("explored", cells)
         has_depth = percept.depth is not None and percept.intrinsics is not None
@@ -521,7 +521,7 @@ class DynaMem(MemoryMethod):
         rows = sem.slot[idx]
         u, v, d, ok = project_to_image(sem.pos[rows], percept)
         ok &= d <= cfg.remove_max_depth_m
-        D = np.asarray(percept.depth, dtype=np.float64)[v, u]
+        D = np.asarray(percept.depth)[v, u].astype(np.float64)  # gather, then widen (exact): not the whole image
         ok &= (D >= 0.01) & (D >= d - cfg.occlusion_tol_m)
         cand = np.flatnonzero(ok)
         if len(cand) == 0:
@@ -545,18 +545,18 @@ class DynaMem(MemoryMethod):
     def _update_obstacles(self, percept: Percept) -> None:
         """The 0.1 m obstacle map from a depth subsample: clear what rays pass through, add band points."""
         cfg, obs = self.config, self.obstacles
-        depth = np.asarray(percept.depth, dtype=np.float64)
+        depth = np.asarray(percept.depth)  # pixels are gathered, then widened to float64 (exact)
         if len(obs):
             idx = obs.near(percept.cam_pos, cfg.max_depth_m + cfg.cell_m)
             if len(idx):
                 u, v, d, ok = project_to_image(obs.pos[obs.slot[idx]], percept)
-                D = depth[v, u]
+                D = depth[v, u].astype(np.float64)
                 through = ok & (d <= cfg.max_depth_m) & (D >= 0.01) & (D > d + cfg.occlusion_tol_m)
                 obs.remove_at(idx[through])
         s = cfg.depth_stride
         h, w = depth.shape
         vv, uu = np.mgrid[s // 2: h: s, s // 2: w: s]
-        d = depth[vv, uu].ravel()
+        d = depth[vv, uu].ravel().astype(np.float64)
         ok = (d >= cfg.min_depth_m) & (d <= cfg.max_depth_m)
         if not ok.any():
             return
@@ -566,7 +566,7 @@ class DynaMem(MemoryMethod):
         world = _times3(cam, np.asarray(percept.cam_rot, dtype=np.float64).T) + np.asarray(percept.cam_pos, float)
         z = world[:, 2]
         low = z < cfg.obs_max_height_m
-        self.grid.mark("explored", np.unique(self.grid.cells(world[low, :2]), axis=0))
+        self.grid.mark("explored", self.grid.cells(world[low, :2]))  # repeated cells are marked once anyway
         band = (z >= cfg.obs_min_height_m) & low
         if band.any():
             keys, ijk, psum, cnt, _ = _group(world[band], cfg.cell_m)

@@ -195,6 +195,13 @@ class LazyTree:
         self.points = points
         self._tree: NearTree | None = None
         self._bounds: tuple[np.ndarray, np.ndarray] | None = None
+        self._sample: tuple[int, np.ndarray] | None = None
+
+    def sample(self, n: int) -> np.ndarray:
+        """``sample_points(points, n)``, kept for the next candidate node of the same detection."""
+        if self._sample is None or self._sample[0] != n:
+            self._sample = (n, sample_points(self.points, n))
+        return self._sample[1]
 
     @property
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
@@ -432,7 +439,7 @@ def bidirectional_match(
     floor_f = p.sigma_fwd - (p.icp_band if p.icp_refine == "ambiguous" else 0.0)
 
     def scores(aligned: np.ndarray, tree: LazyTree) -> tuple[float, float, float]:
-        f, d = forward_score(sample_points(aligned, n_s), node_tree, p.eps_m)
+        f, d = forward_score(tree.sample(n_s), node_tree, p.eps_m)  # tree is over aligned
         novel = _fraction(~(d <= novel_m)) if len(d) else 1.0
         if f < floor_f:
             return f, 1.0, novel  # hopeless forward: skip the backward work

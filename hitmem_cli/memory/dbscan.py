@@ -47,16 +47,23 @@ class _Within:
         self.points = points
         self.e2 = float(eps) * float(eps)
         self.bound = float(eps) * (1 + 1e-9)  # candidates: a hair beyond eps, then the exact test
+        self.sure = float(eps) * (1 - 1e-9)  # a tree distance below this passes open3d's test too
         self.tree = NearTree(points)
 
     def knn(self, q: np.ndarray, k: int) -> np.ndarray:
-        """(len(q), k) indices of the k nearest points within eps, -1 where there are fewer."""
+        """(len(q), k) indices of the k nearest points within eps, -1 where there are fewer.
+
+        Only the candidates whose tree distance lies within a relative 1e-9 of eps are re-tested with open3d's
+        expression: the tree's float64 distance and that expression both err by ~1e-16 relative, so one below
+        ``sure`` is within eps by either (the same indices as testing all, without gathering every neighbour)."""
         n = len(self.points)
-        _, idx = self.tree.query(q, k=k, distance_upper_bound=self.bound)
+        dist, idx = self.tree.query(q, k=k, distance_upper_bound=self.bound)
         idx = np.asarray(idx, dtype=np.int64).reshape(len(q), k)
         found = idx < n
-        safe = np.where(found, idx, 0)
-        found &= _sq_dist(self.points[safe], q[:, None, :]) < self.e2
+        check = found & ~(np.asarray(dist).reshape(len(q), k) < self.sure)
+        if check.any():
+            r, c = np.nonzero(check)
+            found[r, c] = _sq_dist(self.points[idx[r, c]], q[r]) < self.e2
         return np.where(found, idx, -1)
 
 

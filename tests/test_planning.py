@@ -288,6 +288,15 @@ def test_checker_open_state_rules():
                                        ["Close", "Drawer"]]
     assert repairs == ["moved <Open, Drawer> before <Pick, SoapBottle>: a plan opens a container before it picks "
                        "what goes in or comes out"]
+    # a Close of what the plan never opened: what it took came out of it (the Pick from it, else the last one)
+    out, repairs = check_plan([["Pick", "Pen"], ["Put", "Pen", "Desk"], ["Close", "Drawer"]])
+    assert [s.gold() for s in out] == [["Open", "Drawer"], ["Pick", "Pen"], ["Put", "Pen", "Desk"],
+                                       ["Close", "Drawer"]]
+    assert out[1].source == "Drawer" and repairs[0].startswith("inserted <Open, Drawer> before <Pick, Pen>")
+    out, _ = check_plan([SubGoal("Pick", "Egg", source="Fridge"), SubGoal("Put", "Egg", "Sink"),
+                         SubGoal("Pick", "Pen"), SubGoal("Put", "Pen", "Desk"), SubGoal("Close", "Fridge")])
+    assert [s.gold() for s in out][:2] == [["Open", "Fridge"], ["Pick", "Egg"]]
+    assert check_plan([["Close", "Fridge"]]) == ([SubGoal("Close", "Fridge")], [])  # nothing taken: as it is
     # duplicates are dropped
     out, repairs = check_plan([["Open", "Drawer"], ["Open", "Drawer"], ["Pick", "Pen"], ["Pick", "Pen"]])
     assert [s.gold() for s in out] == [["Open", "Drawer"], ["Pick", "Pen"]] and len(repairs) == 2
@@ -589,7 +598,7 @@ def test_llm_cache_option_on_the_cli(fake_llm, tmp_path, no_llm_env, monkeypatch
 
 # The rule planner on the held-out wordings (wordings/heldout/, written without the planner in view; README,
 # "Planning"): exact plans on the test half. A change of the planner that moves them updates README's figures too.
-HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.972, "vague": 0.644}
+HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.983, "vague": 0.678}
 AUTHORS = ("author_a", "author_b", "author_c", "author_d", "author_e")
 
 
@@ -600,6 +609,16 @@ def test_every_category_a_plan_can_name_says_what_it_is_for():
     named = {c for c, i in CATEGORIES.items() if i.pickupable or i.receptacle}
     assert set(USES) == named and all(USES[c] and all(u.strip() for u in USES[c]) for c in USES)
     assert all(set(kinds) <= named for kinds in BROAD.values())
+
+
+def test_usage_bank_describes_every_category_a_plan_can_name_without_repeats():
+    from hitmem_cli.planning.lexicon import USES
+    from hitmem_cli.planning.usage_bank import BANK
+
+    assert set(USES) <= set(BANK)
+    for cat, descs in BANK.items():
+        assert len(descs) >= 6 and len(set(descs)) == len(descs), cat
+        assert all(d and d == d.strip().lower() for d in descs), cat
 
 
 @pytest.mark.parametrize("text, gold", [
@@ -710,6 +729,19 @@ def test_every_category_a_plan_can_name_says_what_it_is_for():
     ("I keep losing the thing I unlock the door with, so put it in the box.",
      [["Pick", "KeyChain"], ["Put", "KeyChain", "Box"]]),
     ("the cushion from the armchair, up on the sofa.", [["Pick", "Pillow"], ["Put", "Pillow", "Sofa"]]),
+    # round 3 (the dev half again): "in R there's X" says where X is; a verbless "drawer shut after" and "lid
+    # open" are states to leave things in, a bare "shut" closes the last thing that opens; a Close of what was
+    # never opened opens it before the Pick (checker); descriptions with a generic head also meet usage_bank
+    ("in the fridge there's an egg, put it on the counter. fridge shut after",
+     [["Open", "Fridge"], ["Pick", "Egg"], ["Put", "Egg", "CounterTop"], ["Close", "Fridge"]]),
+    ("pen into the box, lid open then shut", [["Open", "Box"], ["Pick", "Pen"], ["Put", "Pen", "Box"],
+                                             ["Close", "Box"]]),
+    ("cabinet - the mug out of it and onto the desk, close it after",
+     [["Open", "Cabinet"], ["Pick", "Mug"], ["Put", "Mug", "Desk"], ["Close", "Cabinet"]]),
+    ("the apple is in the fridge, I'd like it on the table. open, grab, shut the fridge",  # a bare "open": not bound
+     [["Open", "Fridge"], ["Pick", "Apple"], ["Put", "Apple", "DiningTable"], ["Close", "Fridge"]]),
+    ("Put the one with the black spice on the table.",
+     [["Pick", "PepperShaker"], ["Put", "PepperShaker", "DiningTable"]]),
 ])
 def test_rule_planner_reads_what_users_say(rule, text, gold):
     assert plan_instruction(rule, text).gold() == gold

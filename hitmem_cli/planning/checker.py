@@ -35,6 +35,11 @@ Repairs (each one appended to ``repairs`` as a line of text):
   An ``Open C`` right after a ``Pick`` ("take the soap, open the drawer and put it in") moves in front of that
   ``Pick``: the object goes into C or came out of it, and the convention opens C first.
 
+  A ``Close C`` the plan never opened C for, with nothing in the hand, means the plan manages C too (no gold plan
+  of the task files closes what it did not open): ``Open C`` goes before the ``Pick`` of what came out of C (the
+  ``Pick`` whose source is C, else the last ``Pick``, which then gets C as its source): "drawer - soap bar out of
+  it and onto the toilet, then close it back up". With no ``Pick`` before it, a ``Close`` stays as it is.
+
 A plan that already satisfies all of this (every gold plan of the task files) comes out unchanged.
 """
 
@@ -104,6 +109,22 @@ def _next_state_change(rest: list[SubGoal], cat: str) -> tuple[str, int] | None:
     return None
 
 
+def _open_for_close(out: list[SubGoal], close: SubGoal, repairs: list[str]) -> None:
+    """``Close C`` when the plan never opened C: the thing it handled came out of C ("drawer - soap bar out of it
+    and onto the toilet, then close it back up"), so ``Open C`` goes before that thing's ``Pick`` (the one from C,
+    else the last one), which gets C as its source. No Pick before it: left as it is ("close the fridge")."""
+    picks = [k for k, p in enumerate(out) if p.verb == "Pick"]
+    if not picks:
+        return
+    k = next((k for k in reversed(picks) if out[k].source == close.obj), picks[-1])
+    if out[k].source is None and can_place(out[k].obj, close.obj):
+        out[k] = SubGoal("Pick", out[k].obj, source=close.obj, near=out[k].near)
+    open_sg = SubGoal("Open", close.obj)
+    out.insert(k, open_sg)
+    repairs.append(f"inserted {open_sg.describe()} before {out[k + 1].describe()}: the plan closes {close.obj} "
+                   "it never opened, so what it took came out of it")
+
+
 def check_plan(subgoals: Iterable[SubGoal | list[str]], *, implicit_open: bool = True
                ) -> tuple[list[SubGoal], list[str]]:
     """Verify a plan's preconditions in order; return ``(repaired sub-goals, repairs)`` or raise ``PlannerError``.
@@ -157,6 +178,8 @@ def check_plan(subgoals: Iterable[SubGoal | list[str]], *, implicit_open: bool =
                 repairs.append(f"dropped {sg.describe()}: the plan already closed {sg.obj}")
                 i += 1
                 continue
+            if sg.obj not in opened and hand is None:
+                _open_for_close(out, sg, repairs)
             closed.add(sg.obj)
             opened.discard(sg.obj)
 

@@ -31,6 +31,15 @@ labels ("a photo of a thing I wear on my wrist"; a leading determiner is dropped
 article): on the benchmark's descriptive phrases that symmetric form ranked the right category first 12 times
 out of 15, the bare phrase 10 times.
 
+A phrase with a generic head (``DESCRIPTION_HEADS``: "the thing I ...", "something to ...", "the one for ...") is
+also compared with ``usage_bank.BANK``, eight descriptions per category written without the project in view
+(its docstring says how), in the same "label, description" form, each counting ``BANK_MARGIN`` (0.05) less than
+a ``USES`` line. Only generic heads, because with every phrase the bank lifted non-objects over the acceptance
+rule ("having dinner on the sofa" -> Plate, "room for my tea" -> Mug); the margin, because at full weight one
+bank line ("what you boil water in on the stove", Pot) outscored the kettle in 9 in-sample plans of "the thing I
+boil water in" (0.00 / 0.02: in-sample vague 95.0; 0.04 / 0.06: 98.0, as without the bank; the dev half the same
+at each). On the held-out dev half, vague 81.7 -> 84.4 with the gate, and no plan of the task files changed.
+
 A phrase's cue words count too (``cue_hits``): each word of it (up to an ending: "scrubbing" / "scrubber") that
 only one candidate's label, uses and synonyms contain adds ``CUE_BONUS`` (0.1) to that candidate's score, so "the
 thing I put cut flowers in" is the vase ("holds flowers") and "the leafy green head" the lettuce, where MiniLM's
@@ -64,8 +73,11 @@ import numpy as np
 
 from hitmem_cli.vocabulary import CATEGORIES
 
+from .usage_bank import BANK
+
 MIN_COS = 0.5
 MIN_Z = 2.5
+BANK_MARGIN = 0.05  # a usage_bank description counts this much less than a USES line (EmbeddingMatcher._use_scores)
 CUE_BONUS = 0.1  # added to a candidate's cosine per cue word only it has (cue_hits)
 MIN_Z_CANDIDATES = 20  # fewer candidates than this: z against every nameable category (EmbeddingMatcher.best)
 
@@ -228,6 +240,9 @@ is are be been being was were am do does did have has had can could will would s
 when where which who what while if so and or but not no never always just very really also too
 """.split())
 
+# a phrase with one of these words describes a thing rather than names it: it is also compared with usage_bank
+DESCRIPTION_HEADS = frozenset("thing things something one stuff item piece bit kind sort type".split())
+
 _IRREGULAR_PLURAL = {"shelf": "shelves", "knife": "knives", "loaf": "loaves", "tomato": "tomatoes",
                      "potato": "potatoes", "glass": "glasses", "box": "boxes", "dish": "dishes", "couch": "couches",
                      "bench": "benches", "watch": "watches", "brush": "brushes"}
@@ -343,18 +358,32 @@ class EmbeddingMatcher:
             self._encoder = get_encoder()
         return self._encoder
 
-    def _table(self, cands: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _table(self, cands: tuple[str, ...], bank: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The candidates' label vectors, their use vectors (``USES``: "remote control, to change the TV
-        channels ..."), and for each use vector the index of its candidate."""
+        channels ..."; with ``bank`` the descriptions of ``usage_bank.BANK`` instead, in the same form), and for
+        each use vector the index of its candidate."""
         with self._lock:
-            if cands not in self._tables:
+            if (cands, bank) not in self._tables:
                 from hitmem_cli.perception.embeddings import label_text
 
-                uses = [(k, f"{CATEGORIES[c].text}, {u}") for k, c in enumerate(cands) for u in USES.get(c, ())]
-                self._tables[cands] = (self.encoder.encode([label_text(c) for c in cands]),
-                                       self.encoder.encode([t for _, t in uses]) if uses else np.zeros((0, 1)),
-                                       np.array([k for k, _ in uses], dtype=int))
-            return self._tables[cands]
+                uses = [(k, f"{CATEGORIES[c].text}, {u}") for k, c in enumerate(cands)
+                        for u in (BANK if bank else USES).get(c, ())]
+                self._tables[cands, bank] = (
+                    self.encoder.encode([label_text(c) for c in cands]),
+                    self.encoder.encode([t for _, t in uses]) if uses else np.zeros((0, 1)),
+                    np.array([k for k, _ in uses], dtype=int))
+            return self._tables[cands, bank]
+
+    def _use_scores(self, cands: tuple[str, ...], q_bare: np.ndarray, bank: bool, out: np.ndarray,
+                    margin: float = BANK_MARGIN) -> None:
+        """Raise ``out`` (one score per candidate) to the best cosine of each candidate's uses with ``q_bare``,
+        and with ``bank`` to its best bank description's, less ``margin``."""
+        _, uses, owner = self._table(cands)
+        if len(owner):
+            np.maximum.at(out, owner, uses @ q_bare)
+        if bank:
+            _, descs, owner = self._table(cands, bank=True)
+            np.maximum.at(out, owner, descs @ q_bare - margin)
 
     @staticmethod
     def query_text(phrase: str) -> str:
@@ -371,13 +400,12 @@ class EmbeddingMatcher:
 
     def scores(self, phrase: str, cands: tuple[str, ...], cues: np.ndarray | None = None) -> np.ndarray:
         """Per candidate: the best of its label against the templated phrase and its uses against the bare
-        phrase ("the thing I change channels with"), plus ``CUE_BONUS`` for each cue word of the phrase that
+        phrase ("the thing I change channels with"; the bank's descriptions too when the phrase has a generic head,
+        ``DESCRIPTION_HEADS``), plus ``CUE_BONUS`` for each cue word of the phrase that
         only this candidate's words have (``cues``: ``cue_hits(phrase, cands)``, computed when not given)."""
-        labels, uses, owner = self._table(cands)
         q_label, q_bare = self.encoder.encode([self.query_text(phrase), phrase.strip()])
-        s = labels @ q_label
-        if len(owner):
-            np.maximum.at(s, owner, uses @ q_bare)
+        s = self._table(cands)[0] @ q_label
+        self._use_scores(cands, q_bare, not DESCRIPTION_HEADS.isdisjoint(words_of(phrase)), s)
         return s + CUE_BONUS * (cue_hits(phrase, cands) if cues is None else cues)
 
     def refine(self, ent: Ent, phrase: str) -> Ent:
@@ -387,9 +415,9 @@ class EmbeddingMatcher:
         said = [w for w in words_of(phrase) if w not in _DETS and w.rstrip("s") not in BROAD]
         if not kinds or ent.cat not in kinds or not said:  # "the table" alone: the default
             return ent
-        _, uses, owner = self._table(kinds)
         s = np.full(len(kinds), -1.0)
-        np.maximum.at(s, owner, uses @ self.encoder.encode([phrase.strip()])[0])
+        # the kinds of one broad word: REFINE_MARGIN already guards the default, so the bank counts in full
+        self._use_scores(kinds, self.encoder.encode([phrase.strip()])[0], True, s, margin=0.0)
         k = int(np.argmax(s))
         if kinds[k] != ent.cat and s[k] >= s[kinds.index(ent.cat)] + REFINE_MARGIN:
             return Ent(kinds[k], phrase, "refined", float(s[k]))

@@ -541,6 +541,14 @@ class RulePlanner:
             segs = _segments(c[2:])
             place = next((h for g in segs[1:] if (h := _head(g.items, _holds)) is not None), None)
             return [Reading("locate", obj="it", source=place)] if place is not None else []
+        if first in ("in", "on", "inside") and (k := next((k for k in range(2, len(c)) for e in _EXIST
+                                                           if _starts(c, k, e)), None)) is not None:
+            # "in the drawer there's the pump hand wash": where the thing is, as "the soap is in the drawer"
+            place = _head(c[1:k], _holds)
+            rest = next(c[k + len(e):] for e in sorted(_EXIST, key=len, reverse=True) if _starts(c, k, e))
+            thing = _head(rest, _is_pickupable) or self._embed(_text(rest), "object")
+            if place is not None and thing is not None and thing.cat != place.cat:
+                return [Reading("locate", obj=thing, source=place)]
         if first in _NUDGES and (state := self._state_of(c[1:])) is not None:  # "pull it open", "push it shut"
             return [self._state_reading(OPEN if state == "open" else CLOSE, c[1:])]
         if first in VERBS:
@@ -659,6 +667,11 @@ class RulePlanner:
         """A clause without a verb. A continuation ("and the spray bottle on the counter") borrows the previous
         clause's verb; without one, only lexicon nouns count ("make a few calls on the bed" is not a placement)."""
         words = [x for x in c if not (isinstance(x, str) and x in _OPENERS)]
+        state = self._state_of(c)
+        if state is not None and all(_is_openable(x.cat) for x in c if isinstance(x, Ent)) \
+                and (any(isinstance(x, Ent) for x in c) or _pronoun(c, _PARTS)):
+            # "drawer closed after pls", "lid open then shut again": the state the thing is to be left in
+            return [self._state_reading(CLOSE if state == "closed" else OPEN, c)]
         if len(words) == 1 and isinstance(words[0], Ent) and _holds(words[0].cat) and not _is_pickupable(words[0].cat) \
                 and said:
             # a bare place after something was said: "the cloth in the hamper, shelf please"; "my phone's on the
@@ -941,7 +954,11 @@ class RulePlanner:
                     state["topic"] = obj
                 continue
             if f.act in ("open", "close", "ensure_open"):
-                cat = f.obj.cat if isinstance(f.obj, Ent) else last(_is_openable) if f.obj else None
+                # a pronoun or part ("close it", "shut the lid") is the last thing that opens, and so is a bare
+                # "shut" ("lid open then shut again"); a bare "open" may name its thing later ("open, grab, close
+                # the drawer"), and the checker opens what the plan closes
+                bare = f.act == "close" and not f.obj_text
+                cat = f.obj.cat if isinstance(f.obj, Ent) else last(_is_openable) if f.obj or bare else None
                 if cat is None:
                     continue
                 mentions.append(cat)

@@ -598,7 +598,7 @@ def test_llm_cache_option_on_the_cli(fake_llm, tmp_path, no_llm_env, monkeypatch
 
 # The rule planner on the held-out wordings (wordings/heldout/, written without the planner in view; README,
 # "Planning"): exact plans on the test half. A change of the planner that moves them updates README's figures too.
-HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.983, "vague": 0.678}
+HELDOUT_TEST_EXACT = {"clear": 1.0, "medium": 0.983, "vague": 0.694}
 AUTHORS = ("author_a", "author_b", "author_c", "author_d", "author_e")
 
 
@@ -742,6 +742,17 @@ def test_usage_bank_describes_every_category_a_plan_can_name_without_repeats():
      [["Open", "Fridge"], ["Pick", "Apple"], ["Put", "Apple", "DiningTable"], ["Close", "Fridge"]]),
     ("Put the one with the black spice on the table.",
      [["Pick", "PepperShaker"], ["Put", "PepperShaker", "DiningTable"]]),
+    # a place described by its own clause up to a stranded preposition, by its label ("telly" -> television)
+    ("Leave my keys on the thing the telly sits on.", [["Pick", "KeyChain"], ["Put", "KeyChain", "TVStand"]]),
+    ("the book I'm reading, off the desk onto the shelf", [["Pick", "Book"], ["Put", "Book", "Shelf"]]),
+    ("To keep the coffee table clear, put the remote in the box.",  # a purpose clause asks nothing
+     [["Pick", "RemoteControl"], ["Put", "RemoteControl", "Box"]]),
+    ("Open the place where we keep the milk cold and put the egg inside.",
+     [["Open", "Fridge"], ["Pick", "Egg"], ["Put", "Egg", "Fridge"]]),
+    ("The little table by my bed should have the book on it.", [["Pick", "Book"], ["Put", "Book", "SideTable"]]),
+    ("drawer: the cloth by the tub that i dry my hands with", [["Pick", "Cloth"], ["Put", "Cloth", "Drawer"]]),
+    ("the scrubby thing by the sink that I do the pans with, shelf please",
+     [["Pick", "DishSponge"], ["Put", "DishSponge", "Shelf"]]),
 ])
 def test_rule_planner_reads_what_users_say(rule, text, gold):
     assert plan_instruction(rule, text).gold() == gold

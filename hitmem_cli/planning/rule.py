@@ -94,6 +94,17 @@ What the grammar covers
    with their phrase ("my wrist clock" -> Watch); the nouns inside a description are not candidates for what
    it describes ("the thing I scrub the pans with" is no pan); a speaker's remark mentions the phrase it
    describes ("I look too much at the thing I call people with, so ... hide it").
+11. Third round (the dev half of all five authors again): "in the drawer there's X" says where X is; a verbless
+   "drawer shut after" / "lid open" is a state to leave a thing in, and a bare "shut" closes the last thing that
+   opens (a bare "open" may name its thing later: "open, grab, close the drawer"); a place described by a clause
+   of its own up to a stranded preposition is embedded whole, named things by their labels ("the thing the
+   telly sits on" -> "the thing the television sits on" -> TVStand), and a stranded preposition ends no
+   statement; a clause of only a source and a direction moves the thing just named ("the novel ..., off the
+   shelf onto the stand"); a leading "to <verb> ..." clause is a purpose ("To keep the table clear, ..."); "open
+   the place where we keep the milk cold" is described by its whole clause; "R should have X on it" puts X on
+   R; a verb after a subject or a determiner inside a place-first piece ("shelf: the bar by the sink that I wash
+   my hands with") is no request; a described thing beside a landmark ("the scrubby thing by the sink") is
+   embedded on its own. With them the checker's Close rule and ``usage_bank`` (see ``checker``, ``lexicon``).
    ``RulePlanner.explain`` shows each clause's reading and each phrase's resolution; a plan with no sub-goal
    carries why (``unresolved_reason``).
 
@@ -298,8 +309,9 @@ def _strip_prefixes(items: list) -> list:
     return items
 
 
-def _text(items: list) -> str:
-    return " ".join(x.text if isinstance(x, Ent) else x for x in items)
+def _text(items: list, labels: bool = False) -> str:
+    """The words of ``items``; ``labels``: a named thing by its category's label ("telly" -> "television")."""
+    return " ".join((CATEGORIES[x.cat].text if labels else x.text) if isinstance(x, Ent) else x for x in items)
 
 
 def _place_first(items: list) -> list:
@@ -318,7 +330,8 @@ def _place_first(items: list) -> list:
             segs = _segments(piece)
             if piece and not any(g.kind == "target" and not _located(segs[k].items) or _pronoun(g.items)
                                  for k, g in enumerate(segs[1:])) \
-                    and not any(isinstance(w, str) and w in VERBS for w in piece):
+                    and not any(isinstance(w, str) and w in VERBS and not (k and piece[k - 1] in _SUBJECTS | _OPENERS)
+                                for k, w in enumerate(piece)):  # in "... the sink i wash my hands at", no request
                 out += [*piece, "to", x]
                 i = end
                 continue
@@ -551,6 +564,8 @@ class RulePlanner:
                 return [Reading("locate", obj=thing, source=place)]
         if first in _NUDGES and (state := self._state_of(c[1:])) is not None:  # "pull it open", "push it shut"
             return [self._state_reading(OPEN if state == "open" else CLOSE, c[1:])]
+        if first == "to" and len(c) > 1 and isinstance(c[1], str) and c[1] in VERBS:
+            return self._mention(c)  # "To keep the coffee table tidy, ...": why, not what
         if first in VERBS:
             return self._imperative(VERBS[first], c[1:])
         if _starts(c, 0, ("do", "not")) or first in ("never", "not"):
@@ -580,6 +595,11 @@ class RulePlanner:
             # a predicate whose subject came before a comma: "my wristwatch, also on the dresser, can go on the
             # footstool", "the card I shop with, which is in there, should go on the side table"
             c = ["it", *c]
+        k = next((k for k in range(1, len(c) - 3) if c[k] in _MODALS and c[k + 1] in ("have", "get")
+                  and c[-1] == "it" and c[-2] in ("on", "in", "inside")), None)
+        if k is not None and _head(c[:k], _holds) is not None:
+            # "the little table next to my bed should have the box on it": the box goes on that table
+            return self._roles(PLACE, [*c[k + 2:-2], c[-2], *c[:k]], only_if_target=True)
         stmt = self._statement(c, condition)
         if stmt is not None:
             return stmt
@@ -644,6 +664,8 @@ class RulePlanner:
             if hit is None or c[k - 1] in ("that", "which", "who"):  # "the watch that's in the box should go ..."
                 continue
             subject, pred = c[:k], c[k + len(hit):]
+            if pred and not any(g.items for g in _segments(pred)):  # "my watch on the thing the telly sits on":
+                continue  # a stranded preposition ends a description, not a statement
             if hit in (("is",), ("are",)) and not condition:
                 # "my watch is in the box(, leave it on the armchair)": where the thing is now (after "once" it is
                 # the goal: "once the salt is on the table, ...")
@@ -678,6 +700,9 @@ class RulePlanner:
             # footstool, dresser" (the place said before is where it was: the emitter takes that placement back)
             return [Reading("put", obj=_PREV, target=words[0])]
         segs = _segments(c)
+        if not segs[0].items and len(segs) > 2 and segs[1].kind == "source" \
+                and any(g.kind == "target" and g.prep in _TOWARDS for g in segs[2:]):
+            return self._on_topic(PLACE, c)  # "(the novel ...,) off the shelf onto the stand"
         if not segs[0].items and len(segs) > 1 and segs[1].kind == "target" \
                 and (segs[1].prep in _TOWARDS or segs[1].prep != ("where",) and (
                     prev is not None or said and not placed_next)):
@@ -714,9 +739,9 @@ class RulePlanner:
         segs = _segments(items)
         head = _head(segs[0].items, _is_pickupable)
         if head is None and embed and segs[0].items and not any(isinstance(x, Ent) for x in segs[0].items) \
-                and any(g.kind in ("target", "source") and (h := _head(g.items)) is not None and _holds(h.cat)
-                        for g in segs[1:]):
-            # a described thing and the named place it is in: "the whole green salad head from the fridge"
+                and any(g.kind in ("target", "source", "near") and (h := _head(g.items)) is not None
+                        and _holds(h.cat) for g in segs[1:]):
+            # a described thing and the named place it is in or by: "the whole green salad head from the fridge"
             # mentions the lettuce ("the thing I wear on my wrist" is described by all its words: below)
             head = self._embed(_text(segs[0].items), "object")
             if head is not None:
@@ -751,6 +776,8 @@ class RulePlanner:
             segs = _segments(items)
             pron = _pronoun(segs[0].items, _PARTS)
             text = _text(segs[0].items)
+            if not content_words(text):  # "open the place where we keep the milk cold": described by the rest
+                text = _text(items)
             obj = pron if pron is not None else self._embed(text, "openable")
             return Reading(act, obj=obj, obj_text=text)
         return Reading(act, obj=ent)
@@ -827,6 +854,14 @@ class RulePlanner:
                 res = None
                 if seg.prep == ("where",):  # "where I wash the dishes": the place by what is done there
                     res = self._embed(_text([*seg.prep, *seg.items]), "receptacle") if kind == "target" else None
+                    if res is not None:
+                        embedded[kind] = k
+                elif head is not None and not _holds(head.cat) and _generic_head(seg.items):
+                    # a place described by a clause of its own, up to a stranded preposition: "the thing the
+                    # telly sits on" is no television (named by its label: MiniLM knows "television", not "telly")
+                    tail = segs[k + 1].prep if k + 1 < len(segs) and not segs[k + 1].items else ()
+                    res = self._embed(_text([*seg.items, *tail], labels=True),
+                                      "receptacle" if kind == "target" else "source")
                     if res is not None:
                         embedded[kind] = k
                 elif head is not None and _holds(head.cat):

@@ -207,6 +207,7 @@ _REMARK = _seqs("i am done with|i am finished with|i have finished with|i am don
                 "i can not seem to find|i could not find|i dropped|where is|where are|have you seen|"
                 "i am looking for|i was using|i used")
 _EXIST = _seqs("there is|there are|there is always|there should be|there will be|there is a|there is an")
+_EXIST_LONGEST_FIRST = sorted(_EXIST, key=len, reverse=True)
 _MODALS = ("should", "must", "can", "could", "will", "would", "may", "might", "ought to", "needs to", "need to",
            "has to", "have to", "is to", "is going to", "seems to", "seem to", "never seems to", "always seems to",
            "is supposed to", "are supposed to", "should always", "must always", "should really", "should probably")
@@ -554,11 +555,13 @@ class RulePlanner:
             segs = _segments(c[2:])
             place = next((h for g in segs[1:] if (h := _head(g.items, _holds)) is not None), None)
             return [Reading("locate", obj="it", source=place)] if place is not None else []
-        if first in ("in", "on", "inside") and (k := next((k for k in range(2, len(c)) for e in _EXIST
-                                                           if _starts(c, k, e)), None)) is not None:
+        if first in ("in", "on", "inside") and (there := next(((k, e) for k in range(2, len(c))
+                                                               for e in _EXIST_LONGEST_FIRST if _starts(c, k, e)),
+                                                              None)) is not None:
             # "in the drawer there's the pump hand wash": where the thing is, as "the soap is in the drawer"
+            k, e = there
             place = _head(c[1:k], _holds)
-            rest = next(c[k + len(e):] for e in sorted(_EXIST, key=len, reverse=True) if _starts(c, k, e))
+            rest = c[k + len(e):]
             thing = _head(rest, _is_pickupable) or self._embed(_text(rest), "object")
             if place is not None and thing is not None and thing.cat != place.cat:
                 return [Reading("locate", obj=thing, source=place)]

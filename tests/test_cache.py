@@ -117,6 +117,18 @@ def test_every_ingredient_changes_the_key(tiny_env, tiny_scene, task, tmp_path):
     assert _scene_env_key(tmp_path / "same" / "tiny_room.yaml", task) == base  # the path is not the scene
 
 
+def test_the_key_names_the_encoders_model_not_its_class(tiny_env, task, monkeypatch):
+    # a pool worker's RemoteEncoder and a serial or Ray worker's MiniLMEncoder give the same vectors: one entry
+    import hitmem_cli.agent.cache as cache_mod
+    from hitmem_cli.perception.embeddings import MiniLMEncoder, RemoteEncoder, TextEncoder
+
+    keys = {}
+    for name, enc in (("local", MiniLMEncoder()), ("remote", RemoteEncoder(remote=None)), ("other", TextEncoder())):
+        monkeypatch.setattr(cache_mod, "get_encoder", lambda enc=enc: enc)
+        keys[name] = _key(tiny_env, task)
+    assert keys["local"] == keys["remote"] != keys["other"]
+
+
 def test_code_version_follows_the_source_bytes(tmp_path):
     import mujoco
 

@@ -162,7 +162,9 @@ def describe(env, task, seed: int, noise, explore_max_steps: int) -> dict:
         "explore_max_steps": int(explore_max_steps),
         "image": None if obs is None else {"shape": list(obs.depth.shape),
                                            "intrinsics": np.asarray(obs.intrinsics, float).tolist()},
-        "encoder": f"{type(enc).__module__}.{type(enc).__qualname__}",
+        # the model, where the encoder names one: a pool worker's RemoteEncoder and a serial or Ray worker's
+        # MiniLMEncoder give the same vectors, so they share entries
+        "encoder": getattr(enc, "model", None) or f"{type(enc).__module__}.{type(enc).__qualname__}",
         "gl": os.environ.get("MUJOCO_GL", ""),
         "code": code_version(),
     }

@@ -46,6 +46,7 @@ A plan that already satisfies all of this (every gold plan of the task files) co
 from __future__ import annotations
 
 from collections.abc import Iterable
+from dataclasses import replace
 
 from hitmem_cli.vocabulary import CATEGORIES, can_place, suggest
 
@@ -118,7 +119,7 @@ def _open_for_close(out: list[SubGoal], close: SubGoal, repairs: list[str]) -> N
         return
     k = next((k for k in reversed(picks) if out[k].source == close.obj), picks[-1])
     if out[k].source is None and can_place(out[k].obj, close.obj):
-        out[k] = SubGoal("Pick", out[k].obj, source=close.obj, near=out[k].near)
+        out[k] = replace(out[k], source=close.obj)
     open_sg = SubGoal("Open", close.obj)
     out.insert(k, open_sg)
     repairs.append(f"inserted {open_sg.describe()} before {out[k + 1].describe()}: the plan closes {close.obj} "

@@ -241,6 +241,7 @@ _NOW = {"lying", "sitting", "still", "now", "currently", "already", "standing"} 
 _PREV = "<prev>"  # the object of the clause before: "the CD in the box, (up) on the shelf" moves the CD
 _CONDITIONS = {"once", "when", "after", "before", "while", "until", "if"}  # "once it is on the table, ..."
 _OPENERS = {"the", "my", "our", "your", "a", "an", "something", "some"}  # where a noun phrase may begin
+_NOUN_BEFORE = _SUBJECTS | _OPENERS  # a verb's word after these is the description's verb or a noun ("my hands")
 _RELATIVE = {"that", "one"}  # after another word: "the thing that wakes me up", "the plain one", not a reference
 _PLACE_PRONOUNS = {"there", "here"}
 _NOT_STATES = _PLACE_PRONOUNS | _PARTICLES | {"inside", "in", "on"}  # "is ..." words that describe no thing
@@ -331,7 +332,7 @@ def _place_first(items: list) -> list:
             segs = _segments(piece)
             if piece and not any(g.kind == "target" and not _located(segs[k].items) or _pronoun(g.items)
                                  for k, g in enumerate(segs[1:])) \
-                    and not any(isinstance(w, str) and w in VERBS and not (k and piece[k - 1] in _SUBJECTS | _OPENERS)
+                    and not any(isinstance(w, str) and w in VERBS and not (k and piece[k - 1] in _NOUN_BEFORE)
                                 for k, w in enumerate(piece)):  # in "... the sink i wash my hands at", no request
                 out += [*piece, "to", x]
                 i = end
@@ -855,18 +856,14 @@ class RulePlanner:
             pron = _pronoun(seg.items, _PLACE_PRONOUNS)  # not the relative "that" of "on my wrist that tells ..."
             if kind in ("target", "source"):
                 res = None
+                described = None  # the words the embedding reads this place from
                 if seg.prep == ("where",):  # "where I wash the dishes": the place by what is done there
-                    res = self._embed(_text([*seg.prep, *seg.items]), "receptacle") if kind == "target" else None
-                    if res is not None:
-                        embedded[kind] = k
+                    described = _text([*seg.prep, *seg.items]) if kind == "target" else None
                 elif head is not None and not _holds(head.cat) and _generic_head(seg.items):
                     # a place described by a clause of its own, up to a stranded preposition: "the thing the
                     # telly sits on" is no television (named by its label: MiniLM knows "television", not "telly")
                     tail = segs[k + 1].prep if k + 1 < len(segs) and not segs[k + 1].items else ()
-                    res = self._embed(_text([*seg.items, *tail], labels=True),
-                                      "receptacle" if kind == "target" else "source")
-                    if res is not None:
-                        embedded[kind] = k
+                    described = _text([*seg.items, *tail], labels=True)
                 elif head is not None and _holds(head.cat):
                     res = self._refine(head, seg, segs[k + 1] if k + 1 < len(segs) else None)
                 elif head is None and pron is not None:
@@ -874,7 +871,9 @@ class RulePlanner:
                 elif head is None and not seg.items and seg.prep == ("inside",) and k == len(segs) - 1:
                     res = "it-place"
                 elif head is None and seg.items:
-                    res = self._embed(_text(seg.items), "receptacle" if kind == "target" else "source")
+                    described = _text(seg.items)
+                if described is not None:
+                    res = self._embed(described, "receptacle" if kind == "target" else "source")
                     if res is not None:
                         embedded[kind] = k
                 if res is not None and kind == "target" and target is None:
